@@ -1,0 +1,115 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Traits that tell the package how to read and build the user's points.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_POINT_TRAITS_H
+#define CGAL_MESHLESS_SUBDIVISION_POINT_TRAITS_H
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/number_utils.h>
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// The coordinate vector the engine and the oracles compute on: a fixed-size
+/// Eigen column vector of `m` doubles, whatever the user's point type.
+template <int m>
+using Vector = Eigen::Matrix<double, m, 1>;
+
+/// A point set in the engine's own coordinates.
+template <int m>
+using Point_vector = std::vector<Vector<m>, Eigen::aligned_allocator<Vector<m>>>;
+
+/// \ingroup PkgMeshlessSubdivisionTraits
+/// Model of `MeshlessSubdivisionTraits` for the 3D points of a CGAL kernel
+/// (`Epick`, `Simple_cartesian<double>`, `Epeck`, ...).
+/// \tparam K a CGAL kernel.
+template <class K>
+struct Kernel_3_traits {
+  typedef K Kernel;
+  typedef typename K::Point_3 Point;
+  static constexpr int dimension = 3;
+
+  /// returns coordinate `i` of `p` as a double.
+  static double coordinate(const Point& p, int i) { return CGAL::to_double(p[i]); }
+  /// returns the point with the coordinates `v`.
+  static Point construct(const Vector<3>& v) { return Point(v[0], v[1], v[2]); }
+};
+
+/// \ingroup PkgMeshlessSubdivisionTraits
+/// Model of `MeshlessSubdivisionTraits` for points of R^m stored as
+/// `std::array<double, m>`.
+/// \tparam m the ambient dimension, at least 3.
+template <int m>
+struct Cartesian_d_traits {
+  static_assert(m >= 2, "the ambient dimension m must be at least 2");
+  typedef std::array<double, m> Point;
+  static constexpr int dimension = m;
+
+  /// returns coordinate `i` of `p`.
+  static double coordinate(const Point& p, int i) { return p[static_cast<std::size_t>(i)]; }
+  /// returns the point with the coordinates `v`.
+  static Point construct(const Vector<m>& v) {
+    Point p;
+    for (int i = 0; i < m; ++i) p[static_cast<std::size_t>(i)] = v[i];
+    return p;
+  }
+};
+
+/// \ingroup PkgMeshlessSubdivisionTraits
+/// Model of `MeshlessSubdivisionTraits` for the engine's own vectors.
+template <int m>
+struct Eigen_vector_traits {
+  typedef Vector<m> Point;
+  static constexpr int dimension = m;
+  static double coordinate(const Point& p, int i) { return p[i]; }
+  static Point construct(const Vector<m>& v) { return v; }
+};
+
+/// Chooses the default traits of a point type: `Kernel_3_traits` of its
+/// kernel for a CGAL 3D point; `Cartesian_d_traits<m>` for `std::array<double,m>`.
+template <class Point, class = void>
+struct Default_point_traits {
+  typedef Kernel_3_traits<typename CGAL::Kernel_traits<Point>::Kernel> type;
+};
+template <std::size_t m>
+struct Default_point_traits<std::array<double, m>> {
+  typedef Cartesian_d_traits<static_cast<int>(m)> type;
+};
+template <int m>
+struct Default_point_traits<Vector<m>> {
+  typedef Eigen_vector_traits<m> type;
+};
+
+/// converts a range of user points to the engine's coordinates.
+template <class Traits, class PointRange>
+Point_vector<Traits::dimension> to_vectors(const PointRange& points) {
+  Point_vector<Traits::dimension> out;
+  out.reserve(points.size());
+  for (const auto& p : points) {
+    Vector<Traits::dimension> v;
+    for (int i = 0; i < Traits::dimension; ++i) v[i] = Traits::coordinate(p, i);
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// converts the engine's coordinates back to user points.
+template <class Traits>
+std::vector<typename Traits::Point> from_vectors(const Point_vector<Traits::dimension>& vs) {
+  std::vector<typename Traits::Point> out;
+  out.reserve(vs.size());
+  for (const auto& v : vs) out.push_back(Traits::construct(v));
+  return out;
+}
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_POINT_TRAITS_H

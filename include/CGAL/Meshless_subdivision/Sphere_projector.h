@@ -1,0 +1,28 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H
+#define CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// \ingroup PkgMeshlessSubdivisionProjectors
+/// Model of `Projector`: the orthogonal projection onto the unit sphere
+/// S^{m-1} of R^m (normalisation).
+template <int m>
+struct Sphere_projector {
+  static constexpr int dimension = m;
+  /// does nothing: the sphere does not depend on the points.
+  void reset(const Point_vector<m>&) {}
+  /// returns `x / |x|`.
+  /// \pre `x` is not the origin.
+  Vector<m> project(const Vector<m>& x) const { return x / x.norm(); }
+};
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H

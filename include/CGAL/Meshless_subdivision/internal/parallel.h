@@ -1,0 +1,55 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_PARALLEL_H
+#define CGAL_MESHLESS_SUBDIVISION_INTERNAL_PARALLEL_H
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <cstddef>
+#include <type_traits>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// calls `f(i)` for every i in [begin, end): on TBB's threads for
+/// `Parallel_tag` when TBB is linked, else in order.  `f` must write only
+/// what belongs to `i`, which makes the result independent of the threads.
+template <class ConcurrencyTag, class F>
+void parallel_for(std::size_t begin, std::size_t end, const F& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+                      });
+    return;
+  }
+#endif
+  for (std::size_t i = begin; i < end; ++i) f(i);
+}
+
+/// like `parallel_for`, in blocks of `block` indices, calling `progress(fraction)`
+/// on the calling thread between blocks; stops and returns false as soon as
+/// `progress` returns false.
+template <class ConcurrencyTag, class F, class P>
+bool parallel_for_with_progress(std::size_t n, const F& f, const P& progress, std::size_t block = 4096) {
+  for (std::size_t b = 0; b < n; b += block) {
+    if (!progress(double(b) / double(std::max<std::size_t>(n, 1)))) return false;
+    parallel_for<ConcurrencyTag>(b, std::min(n, b + block), f);
+  }
+  return progress(1.);
+}
+
+}  // namespace internal
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_INTERNAL_PARALLEL_H

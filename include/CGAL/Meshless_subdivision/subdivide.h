@@ -1,0 +1,201 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The subdivision engine: Algorithm 1 of the paper over any DistanceOracle.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
+#define CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Weights.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
+
+#include <CGAL/tags.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <iterator>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// What the engine reports to a progress callback.
+struct Progress {
+  int iteration = 0;            ///< the iteration under way, from 1
+  int iterations = 0;           ///< the iterations asked for
+  const char* phase = "";       ///< "neighbours", "refinement" or "averaging"
+  double fraction = 0.;         ///< the fraction of the phase done, in [0, 1]
+};
+
+/// The options of `subdivide()`.  (CGAL's named-parameter chain has a fixed
+/// set of tags that a package outside CGAL cannot extend; these options are
+/// the package's one mechanism for its own settings.)
+struct Subdivision_options {
+  /// the number of iterations of Algorithm 1
+  int iterations = 1;
+  /// how many times the averaging rule runs after each refinement (the paper
+  /// runs it once; its Sec. 7 suggests more); each run recomputes the
+  /// natural neighbours of the current positions first
+  int averaging_steps = 1;
+  /// set when `oracle.reset(points)` has already been called on exactly the
+  /// input points (e.g. by farthest point simplification): the first
+  /// iteration then reuses the oracle's natural neighbours
+  bool oracle_is_reset = false;
+  /// called between blocks of work; returning false cancels the subdivision
+  std::function<bool(const Progress&)> callback;
+};
+
+namespace internal {
+
+template <class Oracle, class Weights>
+void neighbourhood_weights(const Oracle& oracle, const Weights& weights, const std::vector<std::size_t>& nb,
+                           std::size_t p, std::size_t q, std::vector<double>& w) {
+  w.resize(nb.size());
+  double sum = 0.;
+  for (std::size_t k = 0; k < nb.size(); ++k) {
+    if (Weights::needs_distances) {
+      double d = oracle.geodesic_distance(p, nb[k]);
+      if (q != p) d = 0.5 * (d + oracle.geodesic_distance(q, nb[k]));
+      w[k] = weights(d);
+    } else {
+      w[k] = weights(0.);
+    }
+    sum += w[k];
+  }
+  for (double& x : w) x /= sum;
+}
+
+}  // namespace internal
+
+/// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
+/// oracle's current point set, in increasing order.
+template <class Oracle>
+std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
+  std::vector<std::array<std::size_t, 2>> pairs;
+  for (std::size_t p = 0; p < oracle.number_of_points(); ++p)
+    for (std::size_t q : oracle.natural_neighbors(p))
+      if (q > p) pairs.push_back({p, q});
+  return pairs;
+}
+
+/// applies the refinement rule to the oracle's current point set: appends to
+/// `points` one point per unordered natural-neighbour pair {p, q}, the
+/// weighted geodesic centroid of N_p ∪ N_q (which holds p and q), in the
+/// order of `neighbour_pairs()`.  Returns false if `progress` cancelled
+/// (then `points` is unchanged).
+/// \pre `oracle.reset(points)` was called.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights, class ProgressFn>
+bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Weights& weights,
+            const ProgressFn& progress) {
+  const auto pairs = neighbour_pairs(oracle);
+  Point_vector<Oracle::dimension> inserted(pairs.size());
+  auto body = [&](std::size_t e) {
+    const std::size_t p = pairs[e][0], q = pairs[e][1];
+    const auto& np = oracle.natural_neighbors(p);
+    const auto& nq = oracle.natural_neighbors(q);
+    std::vector<std::size_t> joint;
+    joint.reserve(np.size() + nq.size() + 2);
+    std::set_union(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(joint));
+    for (std::size_t s : {p, q}) {  // already there when the relation is symmetric
+      auto it = std::lower_bound(joint.begin(), joint.end(), s);
+      if (it == joint.end() || *it != s) joint.insert(it, s);
+    }
+    std::vector<double> w;
+    internal::neighbourhood_weights(oracle, weights, joint, p, q, w);
+    inserted[e] = oracle.weighted_centroid(joint, w);
+  };
+  if (!internal::parallel_for_with_progress<ConcurrencyTag>(pairs.size(), body, progress)) return false;
+  points.insert(points.end(), inserted.begin(), inserted.end());
+  return true;
+}
+
+/// applies the averaging rule: every point p moves to the weighted geodesic
+/// centroid of its natural neighbourhood N_p (p excluded, as in the paper),
+/// all computed from the positions before the step.  Returns false if
+/// `progress` cancelled (then `points` is unchanged).
+/// \pre `oracle.reset(points)` was called.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights, class ProgressFn>
+bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Weights& weights,
+             const ProgressFn& progress) {
+  Point_vector<Oracle::dimension> moved(points.size());
+  auto body = [&](std::size_t p) {
+    const auto& np = oracle.natural_neighbors(p);
+    if (np.empty()) {
+      moved[p] = points[p];  // an isolated point has nothing to average with
+      return;
+    }
+    std::vector<double> w;
+    internal::neighbourhood_weights(oracle, weights, np, p, p, w);
+    moved[p] = oracle.weighted_centroid(np, w);
+  };
+  if (!internal::parallel_for_with_progress<ConcurrencyTag>(points.size(), body, progress)) return false;
+  points.swap(moved);
+  return true;
+}
+
+/// runs `options.iterations` iterations of meshless subdivision (Algorithm 1)
+/// on `points`: refinement over the natural neighbours of the current set,
+/// then `options.averaging_steps` times the natural neighbours of the refined
+/// set and the averaging rule.  On a closed genus-0 surface with exact
+/// natural neighbours, each iteration maps n points to 4n - 6.
+///
+/// Returns false if the callback cancelled; `points` is then unchanged.
+/// The result does not depend on the number of threads.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
+/// \tparam Oracle a model of `DistanceOracle`.
+/// \tparam Weights a model of `SubdivisionWeights`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights = Uniform_weights>
+bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const Weights& weights = Weights(),
+               const Subdivision_options& options = Subdivision_options()) {
+  if (options.iterations < 0) throw std::invalid_argument("the number of iterations must be >= 0");
+  if (options.averaging_steps < 0) throw std::invalid_argument("the number of averaging steps must be >= 0");
+  Point_vector<Oracle::dimension> current = points;
+  Progress info;
+  info.iterations = options.iterations;
+  auto report = [&](const char* phase) {
+    return [&, phase](double f) {
+      info.phase = phase;
+      info.fraction = f;
+      return !options.callback || options.callback(info);
+    };
+  };
+  for (int it = 1; it <= options.iterations; ++it) {
+    info.iteration = it;
+    if (!report("neighbours")(0.)) return false;
+    if (it > 1 || !options.oracle_is_reset) oracle.reset(current);
+    if (!refine<ConcurrencyTag>(current, oracle, weights, report("refinement"))) return false;
+    for (int s = 0; s < options.averaging_steps; ++s) {
+      if (!report("neighbours")(0.)) return false;
+      oracle.reset(current);
+      if (!average<ConcurrencyTag>(current, oracle, weights, report("averaging"))) return false;
+    }
+  }
+  points.swap(current);
+  return true;
+}
+
+/// subdivides a range of user points (any point type with a
+/// `MeshlessSubdivisionTraits` model; CGAL 3D points and `std::array<double,m>`
+/// need none): returns the subdivided points, or an empty vector if cancelled.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Oracle,
+          class Weights = Uniform_weights,
+          class Traits = typename Default_point_traits<typename PointRange::value_type>::type>
+std::vector<typename Traits::Point> subdivide_point_set(const PointRange& input, Oracle& oracle,
+                                                        const Weights& weights = Weights(),
+                                                        const Subdivision_options& options = Subdivision_options()) {
+  static_assert(Traits::dimension == Oracle::dimension, "the oracle's dimension is not the points'");
+  auto v = to_vectors<Traits>(input);
+  if (!subdivide<ConcurrencyTag>(v, oracle, weights, options)) return {};
+  return from_vectors<Traits>(v);
+}
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
