@@ -19,7 +19,8 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
-find_package(OpenMesh REQUIRED)
+# CGAL ships a FindOpenMesh module that misses Debian's layout: use OpenMesh's own config.
+find_package(OpenMesh CONFIG REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TBB QUIET)
 include(CGAL_TBB_support)
@@ -43,8 +44,10 @@ target_link_libraries(Meshless_subdivision_loop INTERFACE Meshless_subdivision O
 
 add_subdirectory(examples)
 
-include(CTest)
-if(BUILD_TESTING)
+# CGAL's configuration turns BUILD_TESTING off: the package has its own switch.
+option(MESHLESS_BUILD_TESTS "Build the tests" ON)
+if(MESHLESS_BUILD_TESTS)
+  enable_testing()
   add_subdirectory(test)
 endif()
 

@@ -32,6 +32,19 @@ struct Progress {
   double fraction = 0.;         ///< the fraction of the phase done, in [0, 1]
 };
 
+/// What `subdivide()` measured, level by level.
+struct Subdivision_report {
+  /// the number of points before the first iteration and after each one
+  std::vector<std::size_t> sizes;
+  /// per iteration, the number of natural-neighbour pairs (= inserted points)
+  std::vector<std::size_t> pairs;
+  /// per iteration, the refinement points that coincided exactly with an
+  /// earlier one and were merged into it.  The paper's rule with uniform
+  /// weights gives two pairs the same point when their joint neighbourhoods
+  /// N_p ∪ N_q are the same set (it happens around adjacent points of valence 4).
+  std::vector<std::size_t> merged;
+};
+
 /// The options of `subdivide()`.  (CGAL's named-parameter chain has a fixed
 /// set of tags that a package outside CGAL cannot extend; these options are
 /// the package's one mechanism for its own settings.)
@@ -48,6 +61,8 @@ struct Subdivision_options {
   bool oracle_is_reset = false;
   /// called between blocks of work; returning false cancels the subdivision
   std::function<bool(const Progress&)> callback;
+  /// if not null, receives the sizes and counts of every level
+  Subdivision_report* report = nullptr;
 };
 
 namespace internal {
@@ -68,6 +83,33 @@ void neighbourhood_weights(const Oracle& oracle, const Weights& weights, const s
     sum += w[k];
   }
   for (double& x : w) x /= sum;
+}
+
+/// removes from `points[first, end)` the points equal to an earlier point
+/// of `points`, keeping the order of the rest; returns how many it removed.
+template <int m>
+std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::size_t a, std::size_t b) {
+    for (int c = 0; c < m; ++c)
+      if (points[a][c] != points[b][c]) return points[a][c] < points[b][c];
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<char> drop(points.size(), 0);
+  std::size_t removed = 0;
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (points[order[k]] == points[order[k - 1]] && order[k] >= first) {
+      drop[order[k]] = 1;  // order[k-1] < order[k] holds within a run of equal points
+      ++removed;
+    }
+  if (removed == 0) return 0;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!drop[i]) points[out++] = points[i];
+  points.resize(out);
+  return removed;
 }
 
 }  // namespace internal
@@ -142,7 +184,8 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
 /// on `points`: refinement over the natural neighbours of the current set,
 /// then `options.averaging_steps` times the natural neighbours of the refined
 /// set and the averaging rule.  On a closed genus-0 surface with exact
-/// natural neighbours, each iteration maps n points to 4n - 6.
+/// natural neighbours, each iteration maps n points to 4n - 6 (less the
+/// coinciding refinement points it merges, see `Subdivision_report`).
 ///
 /// Returns false if the callback cancelled; `points` is then unchanged.
 /// The result does not depend on the number of threads.
@@ -165,18 +208,25 @@ bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const We
       return !options.callback || options.callback(info);
     };
   };
+  Subdivision_report levels;
+  levels.sizes.push_back(current.size());
   for (int it = 1; it <= options.iterations; ++it) {
     info.iteration = it;
     if (!report("neighbours")(0.)) return false;
     if (it > 1 || !options.oracle_is_reset) oracle.reset(current);
+    const std::size_t before = current.size();
     if (!refine<ConcurrencyTag>(current, oracle, weights, report("refinement"))) return false;
+    levels.pairs.push_back(current.size() - before);
+    levels.merged.push_back(internal::remove_coinciding_points<Oracle::dimension>(current, before));
     for (int s = 0; s < options.averaging_steps; ++s) {
       if (!report("neighbours")(0.)) return false;
       oracle.reset(current);
       if (!average<ConcurrencyTag>(current, oracle, weights, report("averaging"))) return false;
     }
+    levels.sizes.push_back(current.size());
   }
   points.swap(current);
+  if (options.report) *options.report = levels;
   return true;
 }
 

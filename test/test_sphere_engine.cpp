@@ -1,0 +1,371 @@
+// Tests of the subdivision engine on the exact sphere oracle, and of the
+// concepts through minimal stubs.
+#include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <cstring>
+#include <map>
+#include <set>
+
+using namespace CGAL::Meshless_subdivision;
+
+namespace {
+
+// The base set of the sphere experiment (examples/sphere_experiment.cpp).
+const Point_vector<3>& base_2144() {
+  static const Point_vector<3> p = regular_sphere_points<3>(2144, 2);
+  return p;
+}
+
+double max_radius_error(const Point_vector<3>& pts) {
+  double e = 0;
+  for (const auto& p : pts) e = std::max(e, std::abs(p.norm() - 1.));
+  return e;
+}
+
+std::size_t distinct_points(const Point_vector<3>& pts) {
+  std::set<std::array<double, 3>> s;
+  for (const auto& p : pts) s.insert({p[0], p[1], p[2]});
+  return s.size();
+}
+
+}  // namespace
+
+TEST(SphereEngine, CountsAreFourNMinusSixAndPointsStayOnTheSphere) {
+  Point_vector<3> pts = base_2144();
+  Exact_sphere_oracle<3> oracle;
+  Subdivision_report report;
+  Subdivision_options options;
+  options.iterations = 2;
+  options.report = &report;
+  ASSERT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  ASSERT_EQ(report.sizes.size(), 3u);
+  EXPECT_EQ(report.sizes[0], 2144u);
+  EXPECT_EQ(report.pairs[0], 3u * 2144u - 6u);
+  EXPECT_EQ(report.sizes[1], 8570u);
+  EXPECT_EQ(report.sizes[2], 34274u);
+  EXPECT_EQ(report.merged[0] + report.merged[1], 0u);
+  EXPECT_EQ(pts.size(), 34274u);
+  EXPECT_EQ(distinct_points(pts), pts.size());
+  EXPECT_LT(max_radius_error(pts), 1e-12);
+}
+
+TEST(SphereEngine, NeighboursAreTheConvexHullEdges) {
+  // The octahedron: every vertex has the four vertices of its "equator" as neighbours.
+  Point_vector<3> pts;
+  for (int a = 0; a < 3; ++a)
+    for (double s : {1., -1.}) {
+      Vector<3> v = Vector<3>::Zero();
+      v[a] = s;
+      pts.push_back(v);
+    }
+  // tilt slightly so that the hull is a unique triangulation
+  Eigen::AngleAxisd R(0.3, Eigen::Vector3d(1, 2, 3).normalized());
+  for (auto& p : pts) p = R * p;
+  Exact_sphere_oracle<3> oracle;
+  oracle.reset(pts);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& n = oracle.natural_neighbors(i);
+    EXPECT_EQ(n.size(), 4u);
+    EXPECT_TRUE(std::find(n.begin(), n.end(), i ^ 1u) == n.end());  // not the antipode
+  }
+  EXPECT_EQ(neighbour_pairs(oracle).size(), 12u);
+  EXPECT_EQ(oracle.hull_triangles().size(), 8u);
+  EXPECT_NEAR(oracle.geodesic_distance(0, 2), M_PI / 2, 1e-15);
+  EXPECT_NEAR(oracle.geodesic_distance(0, 1), M_PI, 1e-15);
+}
+
+TEST(SphereEngine, KarcherMeanHasVanishingGradient) {
+  const auto& pts = base_2144();
+  Exact_sphere_oracle<3> oracle;
+  oracle.reset(pts);
+  double worst = 0;
+  for (std::size_t p = 0; p < pts.size(); p += 7) {
+    std::vector<std::size_t> nb = oracle.natural_neighbors(p);
+    std::vector<double> w(nb.size());
+    double s = 0;
+    for (std::size_t k = 0; k < nb.size(); ++k) s += (w[k] = 1. + double((k * 7919 + p) % 5));
+    for (double& x : w) x /= s;
+    const Vector<3> g = oracle.weighted_centroid(nb, w);
+    EXPECT_NEAR(g.norm(), 1., 1e-15);
+    worst = std::max(worst, oracle.karcher_gradient(nb, w, g).norm());
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(SphereEngine, KarcherMeanOfASymmetricSetIsItsCentre) {
+  // five points on a circle of latitude around the north pole, plus one far point
+  // of weight zero: the mean is the pole, and not the projected Euclidean centroid
+  // of an asymmetric set.
+  Point_vector<3> pts;
+  const double t = 0.7;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 2 * M_PI * k / 5;
+    pts.push_back(Vector<3>(std::sin(t) * std::cos(a), std::sin(t) * std::sin(a), std::cos(t)));
+  }
+  pts.push_back(Vector<3>(0, 0, -1));
+  Exact_sphere_oracle<3> oracle;
+  oracle.reset(pts);
+  const Vector<3> g = oracle.weighted_centroid({0, 1, 2, 3, 4}, {.2, .2, .2, .2, .2});
+  EXPECT_LT((g - Vector<3>(0, 0, 1)).norm(), 1e-14);
+  // two points: the mean is the great-circle midpoint with the weights' ratio of arc
+  const Vector<3> h = oracle.weighted_centroid({0, 5}, {0.25, 0.75});
+  const double d0 = oracle.geodesic_distance(0, 5);
+  EXPECT_NEAR(internal::great_circle_distance<3>(h, pts[0]), 0.75 * d0, 1e-12);
+  EXPECT_NEAR(internal::great_circle_distance<3>(h, pts[5]), 0.25 * d0, 1e-12);
+}
+
+TEST(SphereEngine, RotatingTheInputRotatesTheOutput) {
+  const Point_vector<3> pts = regular_sphere_points<3>(600, 5);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  Point_vector<3> rotated;
+  for (const auto& p : pts) rotated.push_back(R * p);
+  for (int weights = 0; weights < 2; ++weights) {
+    Point_vector<3> a = pts, b = rotated;
+    Exact_sphere_oracle<3> oracle;
+    Subdivision_options options;
+    options.iterations = 2;
+    if (weights == 0) {
+      subdivide(a, oracle, Uniform_weights(), options);
+      subdivide(b, oracle, Uniform_weights(), options);
+    } else {
+      subdivide(a, oracle, Reciprocal_distance_weights(), options);
+      subdivide(b, oracle, Reciprocal_distance_weights(), options);
+    }
+    ASSERT_EQ(a.size(), b.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, (R * a[i] - b[i]).norm());
+    EXPECT_LT(worst, 1e-9) << "weights " << weights;
+  }
+}
+
+TEST(SphereEngine, OutputDoesNotDependOnTheThreads) {
+  Point_vector<3> seq = base_2144(), par = base_2144();
+  Exact_sphere_oracle<3> o1, o2;
+  Subdivision_options options;
+  options.iterations = 1;
+  subdivide<CGAL::Sequential_tag>(seq, o1, Reciprocal_distance_weights(), options);
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+#endif
+    subdivide<CGAL::Parallel_tag>(par, o2, Reciprocal_distance_weights(), options);
+  }
+  ASSERT_EQ(seq.size(), par.size());
+  EXPECT_EQ(0, std::memcmp(seq.data(), par.data(), seq.size() * sizeof(Vector<3>)));
+}
+
+TEST(SphereEngine, RunsOnTheThreeSphereInR4) {
+  Point_vector<4> pts = random_sphere_points<4>(1500, 3);
+  Exact_sphere_oracle<4> oracle;
+  oracle.reset(pts);
+  const std::size_t pairs = neighbour_pairs(oracle).size();
+  Subdivision_report report;
+  Subdivision_options options;
+  options.report = &report;
+  ASSERT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  EXPECT_EQ(report.pairs[0], pairs);
+  EXPECT_EQ(pts.size(), 1500u + pairs - report.merged[0]);
+  double e = 0;
+  for (const auto& p : pts) e = std::max(e, std::abs(p.norm() - 1.));
+  EXPECT_LT(e, 1e-12);
+  // the 3D hull of points on S^3 is a simplicial 3-sphere: V - E + F - T = 0
+  // and every vertex has at least 4 neighbours
+  for (std::size_t i = 0; i < 1500; ++i) EXPECT_GE(oracle.natural_neighbors(i).size(), 4u);
+}
+
+TEST(SphereEngine, CallbackCancelsAndLeavesThePointsUnchanged) {
+  Point_vector<3> pts = regular_sphere_points<3>(300, 4);
+  const Point_vector<3> before = pts;
+  Exact_sphere_oracle<3> oracle;
+  Subdivision_options options;
+  options.iterations = 2;
+  int calls = 0;
+  std::set<std::string> phases;
+  options.callback = [&](const Progress& p) {
+    phases.insert(p.phase);
+    return ++calls < 4;
+  };
+  EXPECT_FALSE(subdivide(pts, oracle, Uniform_weights(), options));
+  EXPECT_EQ(pts, before);
+  EXPECT_EQ(calls, 4);
+  options.callback = [&](const Progress& p) {
+    phases.insert(p.phase);
+    EXPECT_GE(p.fraction, 0.);
+    EXPECT_LE(p.fraction, 1.);
+    return true;
+  };
+  EXPECT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  EXPECT_EQ(phases, (std::set<std::string>{"neighbours", "refinement", "averaging"}));
+}
+
+TEST(SphereEngine, AveragingStepsRecomputeNeighbours) {
+  const Point_vector<3> base = regular_sphere_points<3>(400, 6);
+  Exact_sphere_oracle<3> oracle;
+  Subdivision_options options;
+  Point_vector<3> k0 = base, k1 = base, k2 = base;
+  options.averaging_steps = 0;
+  subdivide(k0, oracle, Uniform_weights(), options);
+  options.averaging_steps = 1;
+  subdivide(k1, oracle, Uniform_weights(), options);
+  options.averaging_steps = 2;
+  subdivide(k2, oracle, Uniform_weights(), options);
+  ASSERT_EQ(k0.size(), 4u * 400u - 6u);
+  // without averaging the old points stay where they were
+  for (std::size_t i = 0; i < base.size(); ++i) EXPECT_EQ(k0[i], base[i]);
+  // one averaging step is the averaging rule applied to the refined set
+  Point_vector<3> manual = k0;
+  oracle.reset(manual);
+  average(manual, oracle, Uniform_weights(), [](double) { return true; });
+  EXPECT_EQ(manual, k1);
+  // a second step averages again, over the neighbours of the moved points
+  oracle.reset(manual);
+  average(manual, oracle, Uniform_weights(), [](double) { return true; });
+  EXPECT_EQ(manual, k2);
+  EXPECT_NE(k1, k2);
+}
+
+TEST(SphereEngine, BadInputIsRefusedWithAClearMessage) {
+  Exact_sphere_oracle<3> oracle;
+  auto message = [&](Point_vector<3> pts) {
+    try {
+      oracle.reset(pts);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  Point_vector<3> pts = regular_sphere_points<3>(50, 1);
+  EXPECT_NE(message(Point_vector<3>(pts.begin(), pts.begin() + 3)).find("at least 4"), std::string::npos);
+  Point_vector<3> off = pts;
+  off[7] *= 1.01;
+  EXPECT_NE(message(off).find("point 7"), std::string::npos);
+  Point_vector<3> nan = pts;
+  nan[9][1] = std::nan("");
+  EXPECT_NE(message(nan).find("NaN"), std::string::npos);
+  Point_vector<3> dup = pts;
+  dup[20] = dup[11];
+  const std::string m = message(dup);
+  EXPECT_NE(m.find("11"), std::string::npos);
+  EXPECT_NE(m.find("20"), std::string::npos);
+  EXPECT_NE(m.find("same point"), std::string::npos);
+  Point_vector<3> flat;
+  for (int k = 0; k < 10; ++k) flat.push_back(Vector<3>(std::cos(k * .6), std::sin(k * .6), 0));
+  EXPECT_NE(message(flat).find("plane"), std::string::npos);
+  // the projecting policy moves off-sphere points and counts them
+  Exact_sphere_oracle<3> projecting(Off_sphere_policy::project);
+  projecting.reset(off);
+  EXPECT_EQ(projecting.number_of_projected_points(), 1u);
+  EXPECT_NEAR(projecting.points()[7].norm(), 1., 1e-15);
+}
+
+TEST(SphereEngine, UserPointTypesNeedNoTraits) {
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+  std::vector<K::Point_3> cgal_points;
+  std::vector<std::array<double, 3>> arrays;
+  for (const auto& v : regular_sphere_points<3>(200, 8)) {
+    cgal_points.emplace_back(v[0], v[1], v[2]);
+    arrays.push_back({v[0], v[1], v[2]});
+  }
+  Exact_sphere_oracle<3> oracle;
+  const auto a = subdivide_point_set(cgal_points, oracle);
+  const auto b = subdivide_point_set(arrays, oracle);
+  ASSERT_EQ(a.size(), 4u * 200u - 6u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(a[i][c], b[i][c]);
+}
+
+// ---------------------------------------------------------------------------
+// Concept stubs: each has only what its concept page lists.  If the engine
+// compiles against them, the pages are complete.
+
+namespace stubs {
+
+// DistanceOracle: a closed polygon in the plane z = 0 of R^3 (a 1-manifold),
+// neighbours i-1 and i+1, distances along the polygon, Euclidean centroids.
+struct Polygon_oracle {
+  static constexpr int dimension = 3;
+  void reset(const Point_vector<3>& pts) {
+    pts_ = pts;
+    nb_.assign(pts.size(), {});
+    const std::size_t n = pts.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      nb_[i] = {(i + n - 1) % n, (i + 1) % n};
+      std::sort(nb_[i].begin(), nb_[i].end());
+    }
+  }
+  std::size_t number_of_points() const { return pts_.size(); }
+  const Point_vector<3>& points() const { return pts_; }
+  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const { return nb_[i]; }
+  double geodesic_distance(std::size_t i, std::size_t j) const { return (pts_[i] - pts_[j]).norm(); }
+  Vector<3> weighted_centroid(const std::vector<std::size_t>& idx, const std::vector<double>& w) const {
+    Vector<3> c = Vector<3>::Zero();
+    for (std::size_t k = 0; k < idx.size(); ++k) c += w[k] * pts_[idx[k]];
+    return c;
+  }
+  Point_vector<3> pts_;
+  std::vector<std::vector<std::size_t>> nb_;
+};
+
+// SubdivisionWeights
+struct Square_weights {
+  static constexpr bool needs_distances = true;
+  double operator()(double d) const { return d * d; }
+};
+
+// MeshlessSubdivisionTraits
+struct Traits {
+  struct Point {
+    double xyz[3];
+  };
+  static constexpr int dimension = 3;
+  static double coordinate(const Point& p, int i) { return p.xyz[i]; }
+  static Point construct(const Vector<3>& v) { return Point{{v[0], v[1], v[2]}}; }
+};
+
+// Projector
+struct Plane_projector {
+  static constexpr int dimension = 3;
+  void reset(const Point_vector<3>&) {}
+  Vector<3> project(const Vector<3>& x) const { return Vector<3>(x[0], x[1], 0); }
+};
+
+}  // namespace stubs
+
+TEST(Concepts, EngineRunsOnMinimalStubs) {
+  // a regular 10-gon: refinement puts the centroid of {i-1, i, i+1, i+2} on each
+  // edge, averaging moves each point to the mean of its two neighbours
+  std::vector<stubs::Traits::Point> pts;
+  const int n = 10;
+  for (int i = 0; i < n; ++i) pts.push_back({{std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.}});
+  stubs::Polygon_oracle oracle;
+  Subdivision_options options;
+  options.averaging_steps = 0;
+  const auto refined = subdivide_point_set<CGAL::Sequential_tag, std::vector<stubs::Traits::Point>,
+                                           stubs::Polygon_oracle, Uniform_weights, stubs::Traits>(
+      pts, oracle, Uniform_weights(), options);
+  ASSERT_EQ(refined.size(), 2u * n);
+  // pair {0, 1} is the first pair: N_0 ∪ N_1 = {9, 0, 1, 2} (sorted {0,1,2,9})
+  auto P = [&](int i) { return Vector<3>(pts[i].xyz[0], pts[i].xyz[1], pts[i].xyz[2]); };
+  const Vector<3> expected = (P(9) + P(0) + P(1) + P(2)) / 4.;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(refined[n].xyz[c], expected[c], 1e-15);
+  // with weights d^2 and averaging: the engine runs and keeps 2n points
+  options.averaging_steps = 1;
+  const auto averaged = subdivide_point_set<CGAL::Sequential_tag, std::vector<stubs::Traits::Point>,
+                                            stubs::Polygon_oracle, stubs::Square_weights, stubs::Traits>(
+      pts, oracle, stubs::Square_weights(), options);
+  EXPECT_EQ(averaged.size(), 2u * n);
+  stubs::Plane_projector projector;
+  projector.reset(Point_vector<3>());
+  EXPECT_EQ(projector.project(Vector<3>(1, 2, 3)), Vector<3>(1, 2, 0));
+}
