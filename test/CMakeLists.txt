@@ -19,3 +19,8 @@ meshless_test(test_fast_marching Meshless_subdivision)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh AND TARGET meshless_subdivide)
   add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:meshless_subdivide>)
 endif()
+
+# Examples run as tests, so that they cannot rot.
+if(TARGET subdivide_sphere_points)
+  add_test(NAME example_subdivide_sphere_points COMMAND subdivide_sphere_points)
+endif()
