@@ -1,0 +1,372 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// A sparse Cartesian grid of R^m that stores only the vertices of an offset
+// band around a point cloud (paper Sec. 4 and 6.2.1): blocks of 4^m vertices
+// in a hash map, per-vertex data in contiguous arrays.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_SPARSE_BAND_GRID_H
+#define CGAL_MESHLESS_SUBDIVISION_INTERNAL_SPARSE_BAND_GRID_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// The memory a sparse band grid and its fast-marching workspace need per
+/// vertex slot (allocated vertex of a block), in bytes: the band flag (1),
+/// the distance (8), the state (1) and the label (4).
+constexpr double fast_marching_bytes_per_slot = 14.;
+
+/// A sparse Cartesian grid of spacing `dx` in R^m restricted to a band.
+///
+/// Vertices are grouped in cubic blocks of side 4 (4^m vertices: 64 in R^3,
+/// 256 in R^4).  A hash map takes the integer block coordinates to a block
+/// index; a vertex is addressed by its slot `block * block_size + local`,
+/// where `local` = sum_i c_i 4^i with c_i in [0,4) its coordinates in the
+/// block.  Every block keeps the indices of its 2m face neighbours, so that
+/// the 2m axis neighbours of a vertex are found by index arithmetic, without
+/// hashing.  Only the blocks that hold at least one band vertex are stored:
+/// the memory follows the band's volume, not the bounding box.
+///
+/// (Blocks of side 4 rather than 8 in R^3: the band of a surface is a few
+/// vertices thick, and a side of 8 left most of each block outside the band,
+/// doubling the slots for the same band.)
+template <int m>
+class Sparse_band_grid {
+ public:
+  static_assert(m >= 2 && m <= 6, "the sparse band grid supports 2 <= m <= 6");
+  /// the side of a block, in vertices
+  static constexpr int block_side = 4;
+  /// the number of vertices of a block, 4^m
+  static constexpr std::uint32_t block_size = 1u << (2 * m);
+  /// the index that stands for "no vertex"
+  static constexpr std::uint32_t invalid = 0xffffffffu;
+  /// integer coordinates of a grid vertex
+  typedef std::array<std::int64_t, m> Coordinates;
+
+  /// returns the grid spacing.
+  double spacing() const { return dx_; }
+  /// returns the position of the grid vertex of integer coordinates 0.
+  const Vector<m>& origin() const { return origin_; }
+  /// returns the number of blocks.
+  std::size_t number_of_blocks() const { return block_coords_.size(); }
+  /// returns the number of vertex slots (blocks times block size): the size
+  /// of a per-vertex array.
+  std::size_t number_of_slots() const { return block_coords_.size() * std::size_t(block_size); }
+  /// returns the number of vertices in the band.
+  std::size_t number_of_band_vertices() const { return band_vertices_; }
+  /// returns whether slot `v` is a vertex of the band.
+  bool in_band(std::uint32_t v) const { return flags_[v] != 0; }
+
+  /// returns the bytes the grid and one fast-marching workspace use per band
+  /// vertex (slots, hash map and neighbour tables included).
+  double bytes_per_band_vertex() const {
+    if (band_vertices_ == 0) return 0.;
+    const double per_block = double(sizeof(std::uint32_t)) * 2 * m + sizeof(std::array<std::int32_t, m>) +
+                             48.;  // the hash-map node and bucket
+    return (double(number_of_slots()) * fast_marching_bytes_per_slot + double(number_of_blocks()) * per_block) /
+           double(band_vertices_);
+  }
+
+  /// returns the neighbour of vertex slot `v` along `axis` in direction
+  /// `dir` (+1 or -1), or `invalid` when its block is not stored (the caller
+  /// checks `in_band()`).
+  std::uint32_t neighbor(std::uint32_t v, int axis, int dir) const {
+    const std::uint32_t local = v & (block_size - 1);
+    const int shift = 2 * axis;
+    const std::uint32_t c = (local >> shift) & 3u;
+    if (dir > 0) {
+      if (c < 3u) return v + (1u << shift);
+      const std::uint32_t nb = neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis + 1];
+      return nb == invalid ? invalid : nb * block_size + (local - (3u << shift));
+    }
+    if (c > 0u) return v - (1u << shift);
+    const std::uint32_t nb = neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis];
+    return nb == invalid ? invalid : nb * block_size + (local + (3u << shift));
+  }
+
+  /// returns the integer coordinates of slot `v`.
+  Coordinates coordinates(std::uint32_t v) const {
+    const auto& b = block_coords_[v >> (2 * m)];
+    const std::uint32_t local = v & (block_size - 1);
+    Coordinates c;
+    for (int i = 0; i < m; ++i) c[i] = std::int64_t(b[i]) * block_side + ((local >> (2 * i)) & 3u);
+    return c;
+  }
+
+  /// returns the position of slot `v` in R^m.
+  Vector<m> position(std::uint32_t v) const {
+    const Coordinates c = coordinates(v);
+    Vector<m> x;
+    for (int i = 0; i < m; ++i) x[i] = origin_[i] + dx_ * double(c[i]);
+    return x;
+  }
+
+  /// returns the slot of the vertex of integer coordinates `c`, or `invalid`
+  /// when its block is not stored.
+  std::uint32_t vertex(const Coordinates& c) const {
+    std::array<std::int64_t, m> b;
+    std::uint32_t local = 0;
+    for (int i = 0; i < m; ++i) {
+      if (c[i] < 0) return invalid;
+      b[i] = c[i] >> 2;
+      local |= std::uint32_t(c[i] & 3) << (2 * i);
+    }
+    const std::uint32_t blk = find_block(b);
+    return blk == invalid ? invalid : blk * block_size + local;
+  }
+
+  /// returns the integer coordinates of the grid cell that contains `x`
+  /// (its lowest corner) and, in `f`, the position of `x` in the cell, in [0,1]^m.
+  Coordinates cell(const Vector<m>& x, Vector<m>& f) const {
+    Coordinates c;
+    for (int i = 0; i < m; ++i) {
+      const double u = (x[i] - origin_[i]) / dx_;
+      const double fl = std::floor(u);
+      c[i] = std::int64_t(fl);
+      f[i] = u - fl;
+    }
+    return c;
+  }
+
+  /// calls `f(slot, squared_distance)` for every band vertex within
+  /// `radius` of `x`.
+  template <class F>
+  void for_each_band_vertex_in_ball(const Vector<m>& x, double radius, const F& f) const {
+    Coordinates lo, hi;
+    for (int i = 0; i < m; ++i) {
+      lo[i] = std::max<std::int64_t>(0, std::int64_t(std::ceil((x[i] - radius - origin_[i]) / dx_)));
+      hi[i] = std::int64_t(std::floor((x[i] + radius - origin_[i]) / dx_));
+      if (hi[i] < lo[i]) return;
+    }
+    const double r2 = radius * radius;
+    Coordinates c = lo;
+    for (;;) {
+      double d2 = 0.;
+      for (int i = 0; i < m; ++i) {
+        const double t = origin_[i] + dx_ * double(c[i]) - x[i];
+        d2 += t * t;
+      }
+      if (d2 <= r2) {
+        const std::uint32_t v = vertex(c);
+        if (v != invalid && flags_[v]) f(v, d2);
+      }
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++c[i] <= hi[i]) break;
+        c[i] = lo[i];
+      }
+      if (i == m) return;
+    }
+  }
+
+  /// returns the bytes that `build()` would allocate for balls of radii
+  /// `radii` around `points` at spacing `dx`, counting the candidate blocks
+  /// (the blocks that meet a ball); stops counting and extrapolates as soon
+  /// as the count exceeds `stop_bytes`.  `band_fraction` is the expected
+  /// fraction of the candidate slots that a `filter` keeps (1 without filter).
+  static double estimate_bytes(const Point_vector<m>& points, const std::vector<double>& radii, double dx,
+                               double band_fraction, double stop_bytes) {
+    const Vector<m> org = make_origin(points, radii, dx);
+    std::unordered_set<std::uint64_t> keys;
+    const double per_candidate = double(block_size) * 1. + 64.;
+    const double per_block = double(block_size) * fast_marching_bytes_per_slot + 48. + 8. * m;
+    auto bytes = [&](double blocks) { return blocks * per_candidate + blocks * band_fraction * per_block; };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      for_each_block_meeting_ball(org, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
+        keys.insert(pack(b));
+      });
+      if ((i & 63) == 63 && bytes(double(keys.size())) > stop_bytes)
+        return bytes(double(keys.size())) * double(points.size()) / double(i + 1);
+    }
+    return bytes(double(keys.size()));
+  }
+
+  /// builds the band: the grid vertices within `radii[i]` of some point
+  /// `points[i]` for which `keep(x)` is true (`keep` is called concurrently
+  /// on TBB threads when `Parallel_tag` is given; it must be thread-safe).
+  /// Throws `std::length_error` when the estimated memory exceeds
+  /// `budget_bytes`, before allocating.
+  template <class ConcurrencyTag, class Keep>
+  void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
+             double band_fraction, const Keep& keep) {
+    if (!(dx > 0.) || !std::isfinite(dx)) throw std::invalid_argument("the grid spacing must be positive and finite");
+    double rmax = 0.;
+    for (double r : radii) {
+      if (!(r > 0.) || !std::isfinite(r)) throw std::invalid_argument("the band radii must be positive and finite");
+      rmax = std::max(rmax, r);
+    }
+    const double est = estimate_bytes(points, radii, dx, band_fraction, budget_bytes);
+    if (est > budget_bytes) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "the grid of spacing " << dx << " and band radius " << rmax << " needs about " << est / 1073741824.
+         << " GiB, more than the budget " << budget_bytes / 1073741824.
+         << " GiB; increase --grid-spacing or reduce --band-radius";
+      throw std::length_error(os.str());
+    }
+    dx_ = dx;
+    origin_ = make_origin(points, radii, dx);
+    map_.clear();
+    block_coords_.clear();
+    // candidate blocks, in a deterministic order (points in order, blocks
+    // lexicographically)
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for_each_block_meeting_ball(origin_, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
+        auto ins = map_.emplace(pack(b), std::uint32_t(block_coords_.size()));
+        if (ins.second) {
+          std::array<std::int32_t, m> bc;
+          for (int k = 0; k < m; ++k) bc[k] = std::int32_t(b[k]);
+          block_coords_.push_back(bc);
+        }
+      });
+    if (block_coords_.size() >= std::size_t(invalid / block_size))
+      throw std::length_error("the band has more than 2^32 vertex slots; increase --grid-spacing");
+    flags_.assign(number_of_slots(), 0);
+    // the union of balls
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const double r2 = radii[i] * radii[i];
+      const Vector<m>& p = points[i];
+      for_each_block_meeting_ball(origin_, dx, p, radii[i], [&](const std::array<std::int64_t, m>& b) {
+        const std::uint32_t blk = map_.find(pack(b))->second;
+        for (std::uint32_t l = 0; l < block_size; ++l) {
+          double d2 = 0.;
+          for (int k = 0; k < m; ++k) {
+            const double t = origin_[k] + dx * double(b[k] * block_side + ((l >> (2 * k)) & 3u)) - p[k];
+            d2 += t * t;
+          }
+          if (d2 <= r2) flags_[blk * block_size + l] = 1;
+        }
+      });
+    }
+    // the filter, block by block
+    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+      for (std::uint32_t l = 0; l < block_size; ++l) {
+        const std::uint32_t v = std::uint32_t(blk) * block_size + l;
+        if (flags_[v] && !keep(position(v))) flags_[v] = 0;
+      }
+    });
+    // drop the empty blocks
+    std::vector<std::array<std::int32_t, m>> coords;
+    std::vector<std::uint8_t> flags;
+    for (std::size_t blk = 0; blk < block_coords_.size(); ++blk) {
+      const auto first = flags_.begin() + std::ptrdiff_t(blk * block_size);
+      if (std::find(first, first + block_size, std::uint8_t(1)) == first + block_size) continue;
+      coords.push_back(block_coords_[blk]);
+      flags.insert(flags.end(), first, first + block_size);
+    }
+    block_coords_.swap(coords);
+    flags_.swap(flags);
+    map_.clear();
+    map_.reserve(block_coords_.size());
+    for (std::size_t blk = 0; blk < block_coords_.size(); ++blk) {
+      std::array<std::int64_t, m> b;
+      for (int k = 0; k < m; ++k) b[k] = block_coords_[blk][k];
+      map_.emplace(pack(b), std::uint32_t(blk));
+    }
+    neighbors_.assign(block_coords_.size() * 2 * m, invalid);
+    for (std::size_t blk = 0; blk < block_coords_.size(); ++blk)
+      for (int a = 0; a < m; ++a)
+        for (int s = 0; s < 2; ++s) {
+          std::array<std::int64_t, m> b;
+          for (int k = 0; k < m; ++k) b[k] = block_coords_[blk][k];
+          b[a] += s ? 1 : -1;
+          neighbors_[blk * 2 * m + 2 * a + s] = (b[a] < 0) ? invalid : find_block(b);
+        }
+    band_vertices_ = std::size_t(std::count(flags_.begin(), flags_.end(), std::uint8_t(1)));
+  }
+
+ private:
+  static constexpr int key_bits = 64 / m;
+
+  static std::uint64_t pack(const std::array<std::int64_t, m>& b) {
+    std::uint64_t k = 0;
+    for (int i = 0; i < m; ++i) k |= std::uint64_t(b[i]) << (key_bits * i);
+    return k;
+  }
+
+  std::uint32_t find_block(const std::array<std::int64_t, m>& b) const {
+    for (int i = 0; i < m; ++i)
+      if (b[i] >= (std::int64_t(1) << key_bits)) return invalid;
+    auto it = map_.find(pack(b));
+    return it == map_.end() ? invalid : it->second;
+  }
+
+  static Vector<m> make_origin(const Point_vector<m>& points, const std::vector<double>& radii, double dx) {
+    Vector<m> lo = Vector<m>::Constant(std::numeric_limits<double>::infinity());
+    Vector<m> hi = -lo;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      lo = lo.cwiseMin(points[i] - Vector<m>::Constant(radii[i]));
+      hi = hi.cwiseMax(points[i] + Vector<m>::Constant(radii[i]));
+    }
+    for (int k = 0; k < m; ++k) {
+      lo[k] = dx * std::floor(lo[k] / dx) - 2. * dx;  // a multiple of dx: the grid does not move with the data
+      if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
+        std::ostringstream os;
+        os << "the grid of spacing " << dx << " has more than " << (std::int64_t(1) << key_bits) * block_side
+           << " vertices along axis " << k << "; increase --grid-spacing";
+        throw std::length_error(os.str());
+      }
+    }
+    return lo;
+  }
+
+  template <class F>
+  static void for_each_block_meeting_ball(const Vector<m>& org, double dx, const Vector<m>& p, double r,
+                                          const F& f) {
+    const double side = dx * block_side;
+    std::array<std::int64_t, m> lo, hi, b;
+    for (int i = 0; i < m; ++i) {
+      lo[i] = std::max<std::int64_t>(0, std::int64_t(std::floor((p[i] - r - org[i]) / side)));
+      hi[i] = std::int64_t(std::floor((p[i] + r - org[i]) / side));
+    }
+    b = lo;
+    const double r2 = r * r;
+    for (;;) {
+      // the squared distance from p to the box of the block's vertices
+      double d2 = 0.;
+      for (int i = 0; i < m; ++i) {
+        const double a = org[i] + side * double(b[i]), e = a + dx * (block_side - 1);
+        const double t = p[i] < a ? a - p[i] : (p[i] > e ? p[i] - e : 0.);
+        d2 += t * t;
+      }
+      if (d2 <= r2) f(b);
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++b[i] <= hi[i]) break;
+        b[i] = lo[i];
+      }
+      if (i == m) return;
+    }
+  }
+
+  double dx_ = 1.;
+  Vector<m> origin_ = Vector<m>::Zero();
+  std::unordered_map<std::uint64_t, std::uint32_t> map_;
+  std::vector<std::array<std::int32_t, m>> block_coords_;
+  std::vector<std::uint32_t> neighbors_;
+  std::vector<std::uint8_t> flags_;
+  std::size_t band_vertices_ = 0;
+};
+
+}  // namespace internal
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_INTERNAL_SPARSE_BAND_GRID_H
