@@ -369,3 +369,35 @@ TEST(Concepts, EngineRunsOnMinimalStubs) {
   projector.reset(Point_vector<3>());
   EXPECT_EQ(projector.project(Vector<3>(1, 2, 3)), Vector<3>(1, 2, 0));
 }
+
+TEST(SphereEngine, MidpointMasksInsertMidpointsAndAverageTowardsFartherNeighbours) {
+  const Point_vector<3> base = regular_sphere_points<3>(300, 9);
+  Exact_sphere_oracle<3> oracle;
+  oracle.reset(base);
+  const auto pairs = neighbour_pairs(oracle);
+  Point_vector<3> refined = base;
+  ASSERT_TRUE(refine(refined, oracle, Midpoint_masks(), [](double) { return true; }));
+  ASSERT_EQ(refined.size(), base.size() + pairs.size());
+  for (std::size_t e = 0; e < pairs.size(); ++e) {
+    const Vector<3>& m = refined[base.size() + e];
+    const double dp = internal::great_circle_distance<3>(m, base[pairs[e][0]]);
+    const double dq = internal::great_circle_distance<3>(m, base[pairs[e][1]]);
+    ASSERT_NEAR(dp, dq, 1e-12);
+    ASSERT_NEAR(dp + dq, oracle.geodesic_distance(pairs[e][0], pairs[e][1]), 1e-12);
+  }
+  // averaging mask: 1 - alpha on p, the rest in proportion to d^2
+  std::vector<std::size_t> idx;
+  std::vector<double> w;
+  Midpoint_masks(0.4, 2.).averaging_mask(oracle, 0, idx, w);
+  ASSERT_EQ(idx.size(), oracle.natural_neighbors(0).size() + 1);
+  EXPECT_EQ(idx[0], 0u);
+  EXPECT_DOUBLE_EQ(w[0], 0.6);
+  double sum = 0;
+  for (double x : w) sum += x;
+  EXPECT_NEAR(sum, 1., 1e-15);
+  for (std::size_t k = 2; k < idx.size(); ++k) {
+    const double r = oracle.geodesic_distance(0, idx[k]) / oracle.geodesic_distance(0, idx[1]);
+    EXPECT_NEAR(w[k] / w[1], r * r, 1e-12);
+  }
+  EXPECT_THROW(Midpoint_masks(0.), std::invalid_argument);
+}

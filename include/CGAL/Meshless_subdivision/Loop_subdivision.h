@@ -6,7 +6,8 @@
 // two implementations (CGAL's Subdivision_method_3 and OpenMesh's LoopT).
 //
 // Both implementations use Loop's original masks, and give the same points
-// up to rounding (measured: 2e-16 on a 2144-point sphere hull, two steps):
+// up to rounding (measured: 3.4e-16 after one step, 3.8e-16 after two, on the
+// hull of 2144 points on the unit sphere):
 //  - edge point of an interior edge: 3/8 (a + b) + 1/8 (c + d);
 //  - vertex point of an interior vertex of valence n:
 //    (1 - n beta) v + beta sum(neighbours), with Loop's

@@ -7,6 +7,7 @@
 #define CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Masks.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 
@@ -67,24 +68,6 @@ struct Subdivision_options {
 
 namespace internal {
 
-template <class Oracle, class Weights>
-void neighbourhood_weights(const Oracle& oracle, const Weights& weights, const std::vector<std::size_t>& nb,
-                           std::size_t p, std::size_t q, std::vector<double>& w) {
-  w.resize(nb.size());
-  double sum = 0.;
-  for (std::size_t k = 0; k < nb.size(); ++k) {
-    if (Weights::needs_distances) {
-      double d = oracle.geodesic_distance(p, nb[k]);
-      if (q != p) d = 0.5 * (d + oracle.geodesic_distance(q, nb[k]));
-      w[k] = weights(d);
-    } else {
-      w[k] = weights(0.);
-    }
-    sum += w[k];
-  }
-  for (double& x : w) x /= sum;
-}
-
 /// removes from `points[first, end)` the points equal to an earlier point
 /// of `points`, keeping the order of the rest; returns how many it removed.
 template <int m>
@@ -126,30 +109,25 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
 }
 
 /// applies the refinement rule to the oracle's current point set: appends to
-/// `points` one point per unordered natural-neighbour pair {p, q}, the
-/// weighted geodesic centroid of N_p ∪ N_q (which holds p and q), in the
-/// order of `neighbour_pairs()`.  Returns false if `progress` cancelled
-/// (then `points` is unchanged).
+/// `points` one point per unordered natural-neighbour pair {p, q}, in the
+/// order of `neighbour_pairs()`: the weighted geodesic centroid of the
+/// masks' refinement neighbourhood (for the paper's masks N_p ∪ N_q, which
+/// holds p and q).  Returns false if `progress` cancelled (then `points` is
+/// unchanged).
 /// \pre `oracle.reset(points)` was called.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights, class ProgressFn>
-bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Weights& weights,
+/// \tparam Masks a model of `SubdivisionMasks` or of `SubdivisionWeights`
+/// (then the paper's masks with those weights).
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
+bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks_or_weights,
             const ProgressFn& progress) {
+  const auto& masks = internal::as_masks(masks_or_weights);
   const auto pairs = neighbour_pairs(oracle);
   Point_vector<Oracle::dimension> inserted(pairs.size());
   auto body = [&](std::size_t e) {
-    const std::size_t p = pairs[e][0], q = pairs[e][1];
-    const auto& np = oracle.natural_neighbors(p);
-    const auto& nq = oracle.natural_neighbors(q);
-    std::vector<std::size_t> joint;
-    joint.reserve(np.size() + nq.size() + 2);
-    std::set_union(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(joint));
-    for (std::size_t s : {p, q}) {  // already there when the relation is symmetric
-      auto it = std::lower_bound(joint.begin(), joint.end(), s);
-      if (it == joint.end() || *it != s) joint.insert(it, s);
-    }
+    std::vector<std::size_t> indices;
     std::vector<double> w;
-    internal::neighbourhood_weights(oracle, weights, joint, p, q, w);
-    inserted[e] = oracle.weighted_centroid(joint, w);
+    masks.refinement_mask(oracle, pairs[e][0], pairs[e][1], indices, w);
+    inserted[e] = oracle.weighted_centroid(indices, w);
   };
   if (!internal::parallel_for_with_progress<ConcurrencyTag>(pairs.size(), body, progress)) return false;
   points.insert(points.end(), inserted.begin(), inserted.end());
@@ -157,23 +135,24 @@ bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const
 }
 
 /// applies the averaging rule: every point p moves to the weighted geodesic
-/// centroid of its natural neighbourhood N_p (p excluded, as in the paper),
-/// all computed from the positions before the step.  Returns false if
-/// `progress` cancelled (then `points` is unchanged).
+/// centroid of the masks' averaging neighbourhood (for the paper's masks N_p,
+/// p excluded), all computed from the positions before the step.  Returns
+/// false if `progress` cancelled (then `points` is unchanged).
 /// \pre `oracle.reset(points)` was called.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights, class ProgressFn>
-bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Weights& weights,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
+bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks_or_weights,
              const ProgressFn& progress) {
+  const auto& masks = internal::as_masks(masks_or_weights);
   Point_vector<Oracle::dimension> moved(points.size());
   auto body = [&](std::size_t p) {
-    const auto& np = oracle.natural_neighbors(p);
-    if (np.empty()) {
-      moved[p] = points[p];  // an isolated point has nothing to average with
+    if (oracle.natural_neighbors(p).empty()) {
+      moved[p] = oracle.points()[p];  // an isolated point has nothing to average with
       return;
     }
+    std::vector<std::size_t> indices;
     std::vector<double> w;
-    internal::neighbourhood_weights(oracle, weights, np, p, p, w);
-    moved[p] = oracle.weighted_centroid(np, w);
+    masks.averaging_mask(oracle, p, indices, w);
+    moved[p] = oracle.weighted_centroid(indices, w);
   };
   if (!internal::parallel_for_with_progress<ConcurrencyTag>(points.size(), body, progress)) return false;
   points.swap(moved);
@@ -192,7 +171,8 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
 /// \tparam Oracle a model of `DistanceOracle`.
-/// \tparam Weights a model of `SubdivisionWeights`.
+/// \tparam Weights a model of `SubdivisionWeights` (the paper's masks with
+/// these weights) or of `SubdivisionMasks`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights = Uniform_weights>
 bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const Weights& weights = Weights(),
                const Subdivision_options& options = Subdivision_options()) {

@@ -199,13 +199,17 @@ class Sparse_band_grid {
   }
 
   /// builds the band: the grid vertices within `radii[i]` of some point
-  /// `points[i]` for which `keep(x)` is true (`keep` is called concurrently
-  /// on TBB threads when `Parallel_tag` is given; it must be thread-safe).
-  /// Throws `std::length_error` when the estimated memory exceeds
-  /// `budget_bytes`, before allocating.
-  template <class ConcurrencyTag, class Keep>
+  /// `points[i]` whose estimated distance `distance(x)` to the sampled
+  /// manifold is at most `max_distance` (`distance` is called concurrently on
+  /// TBB threads when `Parallel_tag` is given; it must be thread-safe).  A
+  /// whole block is dropped without visiting its vertices when the distance
+  /// at its centre exceeds `max_distance` by more than 1.5 times its
+  /// half-diagonal (`distance` is assumed 1.5-Lipschitz).  Throws
+  /// `std::length_error` when the estimated memory exceeds `budget_bytes`,
+  /// before allocating.
+  template <class ConcurrencyTag, class Distance>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
-             double band_fraction, const Keep& keep) {
+             double band_fraction, const Distance& distance, double max_distance) {
     if (!(dx > 0.) || !std::isfinite(dx)) throw std::invalid_argument("the grid spacing must be positive and finite");
     double rmax = 0.;
     for (double r : radii) {
@@ -256,10 +260,22 @@ class Sparse_band_grid {
       });
     }
     // the filter, block by block
+    const double half_diagonal = 0.5 * dx * (block_side - 1) * std::sqrt(double(m));
     parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+      const std::uint32_t first = std::uint32_t(blk) * block_size;
+      if (std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
+          flags_.begin() + first + block_size)
+        return;
+      Vector<m> centre;
+      for (int k = 0; k < m; ++k)
+        centre[k] = origin_[k] + dx * (double(block_coords_[blk][k]) * block_side + 0.5 * (block_side - 1));
+      if (distance(centre) > max_distance + 1.5 * half_diagonal) {
+        std::fill(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(0));
+        return;
+      }
       for (std::uint32_t l = 0; l < block_size; ++l) {
-        const std::uint32_t v = std::uint32_t(blk) * block_size + l;
-        if (flags_[v] && !keep(position(v))) flags_[v] = 0;
+        const std::uint32_t v = first + l;
+        if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
       }
     });
     // drop the empty blocks

@@ -140,11 +140,14 @@ inline void write_png(const std::string& path, const Rgb_image& img, const std::
     err = std::strerror(errno);
   }
   if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) {
-    // some systems do not rename onto an existing file
+#ifdef _WIN32
+    // Windows does not rename onto an existing file
     std::remove(path.c_str());
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+#endif
+    {
       ok = false;
-      err = std::string("cannot rename the temporary file: ") + std::strerror(errno);
+      err = std::string("cannot rename the temporary file onto it: ") + std::strerror(errno);
     }
   }
   if (!ok) {

@@ -1,0 +1,275 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The almost orthogonal projection of Alexa and Adamson onto the implicit
+// surface of a point cloud (paper Sec. 6.2.4, Algorithm 3), in any
+// dimension and codimension.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PROJECTOR_H
+#define CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PROJECTOR_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+
+#include <CGAL/Epick_d.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Search_traits_d.h>
+#include <CGAL/property_map.h>
+#include <Eigen/Eigenvalues>
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// The `k` nearest neighbours of every point of a set (itself excluded), by
+/// a CGAL kd-tree: `index[i*k + j]` and `distance[i*k + j]` for the j-th
+/// nearest neighbour of point i, in increasing distance.
+template <int m>
+struct K_nearest_neighbors {
+  std::size_t k = 0;
+  std::vector<std::size_t> index;
+  std::vector<double> distance;
+
+  /// computes the neighbours; `k` is clamped to the number of points minus one.
+  void compute(const Point_vector<m>& points, std::size_t kk) {
+    typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
+    typedef typename K::Point_d Point_d;
+    typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Base;
+    typedef typename CGAL::Pointer_property_map<Point_d>::const_type Pmap;
+    typedef CGAL::Search_traits_adapter<std::size_t, Pmap, Base> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    typedef typename Search::Tree Tree;
+    typedef typename Search::Distance Distance;
+    const std::size_t n = points.size();
+    k = std::min(kk, n > 0 ? n - 1 : 0);
+    index.assign(n * k, 0);
+    distance.assign(n * k, 0.);
+    if (k == 0) return;
+    std::vector<Point_d> pts;
+    pts.reserve(n);
+    for (const auto& p : points) pts.emplace_back(p.data(), p.data() + m);
+    Pmap pmap(pts.data());
+    Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
+              typename Tree::Splitter(), Traits(pmap));
+    Distance dist(pmap);
+    for (std::size_t i = 0; i < n; ++i) {
+      Search search(tree, pts[i], static_cast<unsigned int>(k + 1), 0, true, dist);
+      std::vector<std::pair<double, std::size_t>> found;
+      for (auto it = search.begin(); it != search.end(); ++it)
+        if (it->first != i) found.push_back({std::sqrt(CGAL::to_double(it->second)), it->first});
+      std::sort(found.begin(), found.end());
+      found.resize(std::min(found.size(), k));
+      for (std::size_t j = 0; j < found.size(); ++j) {
+        index[i * k + j] = found[j].second;
+        distance[i * k + j] = found[j].first;
+      }
+      for (std::size_t j = found.size(); j < k; ++j) {  // duplicates of i itself: report distance 0
+        index[i * k + j] = i;
+        distance[i * k + j] = 0.;
+      }
+    }
+  }
+};
+
+/// A uniform hash grid of points for fixed-radius queries; thread-safe const queries.
+template <int m>
+class Point_hash_grid {
+ public:
+  /// buckets (a copy of) `points` in cells of side `cell`.
+  void build(const Point_vector<m>& points, double cell) {
+    points_ = points;
+    cell_ = cell;
+    cells_.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(coords(points[i]))].push_back(i);
+  }
+  /// returns the cell side.
+  double cell() const { return cell_; }
+  /// returns the points.
+  const Point_vector<m>& points() const { return points_; }
+  /// calls `f(index, squared_distance)` for every point within `radius` of `x`.
+  template <class F>
+  void for_each_in_ball(const Vector<m>& x, double radius, const F& f) const {
+    const std::array<std::int64_t, m> c = coords(x);
+    const std::int64_t reach = std::int64_t(std::ceil(radius / cell_));
+    std::array<std::int64_t, m> d;
+    d.fill(-reach);
+    const double r2 = radius * radius;
+    for (;;) {
+      std::array<std::int64_t, m> q;
+      for (int i = 0; i < m; ++i) q[i] = c[i] + d[i];
+      auto it = cells_.find(key(q));
+      if (it != cells_.end())
+        for (std::size_t j : it->second) {
+          const double d2 = (points_[j] - x).squaredNorm();
+          if (d2 <= r2) f(j, d2);
+        }
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++d[i] <= reach) break;
+        d[i] = -reach;
+      }
+      if (i == m) return;
+    }
+  }
+
+ private:
+  std::array<std::int64_t, m> coords(const Vector<m>& x) const {
+    std::array<std::int64_t, m> c;
+    for (int i = 0; i < m; ++i) c[i] = std::int64_t(std::floor(x[i] / cell_));
+    return c;
+  }
+  static std::uint64_t key(const std::array<std::int64_t, m>& c) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int i = 0; i < m; ++i) h = (h ^ std::uint64_t(c[i])) * 1099511628211ull;
+    return h;
+  }
+  // a hash collision of two cells only merges their lists: the distance test sorts it out
+  Point_vector<m> points_;
+  double cell_ = 1.;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+};
+
+}  // namespace internal
+
+/// The settings of `Alexa_adamson_projector`.
+struct Alexa_adamson_parameters {
+  /// the Gaussian width h of theta(d) = exp(-d^2/h^2); 0 chooses
+  /// `bandwidth_factor` times the mean distance from a point to its nearest neighbour
+  double bandwidth = 0.;
+  /// h relative to the mean nearest-neighbour distance when `bandwidth` is 0
+  double bandwidth_factor = 1.5;
+  /// the points farther than `support` h from x are ignored (their weight is below exp(-9))
+  double support = 3.;
+  /// the dimension d of the sampled manifold: the normal space is spanned by
+  /// the m-d eigenvectors of smallest eigenvalue of the weighted covariance
+  int manifold_dimension = 2;
+  /// the iteration stops when |N^T (a(x') - x')| < tolerance * h
+  double tolerance = 1e-9;
+  /// the most iterations of Algorithm 3
+  int max_iterations = 100;
+};
+
+/// \ingroup PkgMeshlessSubdivisionProjectors
+/// Model of `Projector`: the almost orthogonal projection of Alexa and
+/// Adamson onto the implicit surface of a point cloud (paper Algorithm 3),
+/// generalised to a d-manifold in R^m.  With Gaussian weights
+/// theta(d) = exp(-d^2/h^2), the weighted average is a(x) and the normal
+/// space N(x) is spanned by the m-d eigenvectors of smallest eigenvalue of the
+/// weighted covariance of the points about a(x).  Starting at x' = a(x), the
+/// projection iterates x' = x - N N^T (x - a(x')), N taken at x', until
+/// |N^T (a(x') - x')| < tolerance * h: x' is then on the surface
+/// {y : N(y)^T (a(y) - y) = 0} and x' - x lies in the normal space at x'.
+///
+/// By default h = 1.5 times the mean nearest-neighbour distance of the
+/// points: wide enough that a(x) averages over a few rings of neighbours
+/// (a smooth surface, a stable covariance), narrow enough that a(x) stays
+/// within about h^2 / (2 R) of a surface of curvature radius R.
+/// `project()` is const and thread-safe.
+template <int m>
+class Alexa_adamson_projector {
+ public:
+  static constexpr int dimension = m;
+  typedef Meshless_subdivision::Vector<m> Vector;
+  typedef Eigen::Matrix<double, m, m> Matrix;
+
+  /// creates a projector with the settings `parameters`.
+  explicit Alexa_adamson_projector(const Alexa_adamson_parameters& parameters = Alexa_adamson_parameters())
+      : parameters_(parameters) {
+    if (parameters_.manifold_dimension < 1 || parameters_.manifold_dimension >= m)
+      throw std::invalid_argument("the manifold dimension must be in [1, " + std::to_string(m - 1) + "]");
+  }
+
+  /// rebuilds the neighbourhood search structure over `points` and chooses h.
+  void reset(const Point_vector<m>& points) {
+    if (points.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1))
+      throw std::invalid_argument("the Alexa-Adamson projector needs at least " +
+                                  std::to_string(parameters_.manifold_dimension + 1) + " points");
+    h_ = parameters_.bandwidth;
+    if (!(h_ > 0.)) {
+      internal::K_nearest_neighbors<m> knn;
+      knn.compute(points, 1);
+      double s = 0.;
+      for (double d : knn.distance) s += d;
+      h_ = parameters_.bandwidth_factor * s / double(points.size());
+      if (!(h_ > 0.)) throw std::invalid_argument("the points are all the same point");
+    }
+    grid_.build(points, parameters_.support * h_);
+  }
+
+  /// returns the Gaussian width h.
+  double bandwidth() const { return h_; }
+  /// returns the points of the last `reset()`.
+  const Point_vector<m>& points() const { return grid_.points(); }
+
+  /// computes a(x) and the orthonormal basis `normal` of the normal space
+  /// at x (its m-d columns); returns false when no point is within the support.
+  bool average_and_normal(const Vector& x, Vector& a, Eigen::Matrix<double, m, Eigen::Dynamic>& normal) const {
+    double wsum = 0.;
+    a.setZero();
+    const double inv_h2 = 1. / (h_ * h_);
+    std::vector<std::pair<std::size_t, double>> near;
+    grid_.for_each_in_ball(x, parameters_.support * h_, [&](std::size_t j, double d2) {
+      const double w = std::exp(-d2 * inv_h2);
+      near.push_back({j, w});
+      wsum += w;
+      a += w * grid_.points()[j];
+    });
+    if (near.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1) || !(wsum > 0.)) return false;
+    a /= wsum;
+    Matrix c = Matrix::Zero();
+    for (const auto& e : near) {
+      const Vector d = grid_.points()[e.first] - a;
+      c.noalias() += e.second * d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Matrix> es(c);
+    normal = es.eigenvectors().leftCols(m - parameters_.manifold_dimension);
+    return true;
+  }
+
+  /// returns the projection of `x` onto the implicit surface.
+  /// Throws `std::runtime_error` when `x` is farther than the support from every point.
+  Vector project(const Vector& x) const {
+    Eigen::Matrix<double, m, Eigen::Dynamic> n;
+    Vector a, y;
+    if (!average_and_normal(x, a, n)) throw_far(x);
+    y = a;  // Algorithm 3, line 1
+    for (int it = 0; it < parameters_.max_iterations; ++it) {
+      if (!average_and_normal(y, a, n)) throw_far(y);
+      const double residual = (n.transpose() * (a - y)).norm();
+      if (residual < parameters_.tolerance * h_) break;
+      y = x - n * (n.transpose() * (x - a));  // onto the support plane through a(y), normal space at y
+    }
+    return y;
+  }
+
+ private:
+  [[noreturn]] void throw_far(const Vector& x) const {
+    std::ostringstream os;
+    os << "cannot project (" << x.transpose() << "): it is farther than " << parameters_.support * h_
+       << " from the point cloud";
+    throw std::runtime_error(os.str());
+  }
+
+  Alexa_adamson_parameters parameters_;
+  double h_ = 0.;
+  internal::Point_hash_grid<m> grid_;
+};
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PROJECTOR_H

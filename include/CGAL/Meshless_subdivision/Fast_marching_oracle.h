@@ -1,0 +1,809 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The intrinsic geometry of a point cloud from the points alone (paper
+// Sec. 4, 5.3 and 6.2): fast marching in an offset band of the points,
+// natural neighbours from the discrete geodesic Voronoi diagram, geodesic
+// distances from local distance maps and weighted geodesic centroids by
+// descent (Algorithm 2) from the Alexa-Adamson projection of the Euclidean
+// centroid (Algorithm 3).
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_FAST_MARCHING_ORACLE_H
+#define CGAL_MESHLESS_SUBDIVISION_FAST_MARCHING_ORACLE_H
+
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
+
+#include <CGAL/tags.h>
+#include <Eigen/Eigenvalues>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/enumerable_thread_specific.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// The settings of `Fast_marching_oracle`.  A value 0 means "choose from the
+/// data" (see `Fast_marching_oracle::reset()`); the chosen values are read
+/// back with `grid_spacing()`, `band_radius()`, ...
+struct Fast_marching_oracle_parameters {
+  /// the grid spacing dx; 0: `grid_spacing_factor` times the mean
+  /// nearest-neighbour distance of the points
+  double grid_spacing = 0.;
+  /// dx relative to the mean nearest-neighbour distance when `grid_spacing` is 0
+  double grid_spacing_factor = 1. / 6.;
+  /// the radius r of the balls whose union is the offset band; 0: the
+  /// largest distance from a point to its third nearest neighbour, plus 2 dx
+  /// (a ball of that radius around every point covers the sampled surface
+  /// of a reasonably uniform sample, with room for the thin band)
+  double band_radius = 0.;
+  /// one ball radius per point (overrides `band_radius` when not empty)
+  std::vector<double> point_radii;
+  /// the half-width, in units of dx, of the thin band kept around the
+  /// implicit surface of the points inside the union of balls; 0 keeps the
+  /// whole union of balls (the paper's band, whose geodesics hug its inner
+  /// side and come out shorter by about r/R on a surface of curvature radius R)
+  double surface_band_width = 2.;
+  /// the Gaussian width of the implicit surface estimate of the thin band,
+  /// relative to the mean nearest-neighbour distance
+  double surface_bandwidth_factor = 1.;
+  /// the neighbours of a point (itself excluded) in the local PCA of its
+  /// normal space (used by the thin band and the descent's tangent steps)
+  int pca_neighbors = 8;
+  /// the radius, in units of dx, within which the band vertices around a
+  /// source get their exact Euclidean distance
+  double source_radius = 2.;
+  /// the budget for the grid, its workspaces and the local maps, in GiB
+  double memory_budget_gib = 8.;
+  /// the dimension of the sampled manifold (2 for a surface)
+  int manifold_dimension = 2;
+  /// whether the points sample one connected manifold: `reset()` then
+  /// refuses a band whose Voronoi graph falls apart
+  bool expect_connected = true;
+  /// a local distance map from point i reaches `map_extent_factor` times the
+  /// Euclidean extent of the 2-ring of i, plus `map_margin` dx
+  double map_extent_factor = 1.3;
+  /// see `map_extent_factor`
+  double map_margin = 4.;
+  /// the most descent steps of a weighted centroid
+  int max_descent_steps = 20;
+};
+
+namespace internal {
+
+/// A distance map restricted to the vertices it reached, stored by blocks of
+/// the grid: the sorted blocks touched, a bit mask of the vertices present
+/// per block and their values (float) packed in block order.
+template <int m>
+struct Compact_distance_map {
+  static constexpr std::uint32_t block_size = Sparse_band_grid<m>::block_size;
+  static constexpr std::uint32_t words = block_size / 64;
+  static_assert(block_size % 64 == 0, "blocks of at least 64 vertices");
+  std::vector<std::uint32_t> blocks;
+  std::vector<std::uint64_t> masks;
+  std::vector<std::uint32_t> offsets;
+  std::vector<float> values;
+
+  /// builds the map from the vertices `ids` (any order) and their values.
+  template <class ValueOf>
+  void assign(std::vector<std::uint32_t> ids, const ValueOf& value_of) {
+    std::sort(ids.begin(), ids.end());
+    blocks.clear();
+    masks.clear();
+    offsets.clear();
+    values.clear();
+    values.reserve(ids.size());
+    for (std::uint32_t v : ids) {
+      const std::uint32_t b = v / block_size, l = v % block_size;
+      if (blocks.empty() || blocks.back() != b) {
+        blocks.push_back(b);
+        offsets.push_back(std::uint32_t(values.size()));
+        masks.insert(masks.end(), words, 0);
+      }
+      masks[(blocks.size() - 1) * words + l / 64] |= std::uint64_t(1) << (l % 64);
+      values.push_back(float(value_of(v)));
+    }
+    blocks.shrink_to_fit();
+    masks.shrink_to_fit();
+    offsets.shrink_to_fit();
+    values.shrink_to_fit();
+  }
+
+  /// returns the value at slot `v`, or NaN when the map did not reach it.
+  double operator()(std::uint32_t v) const {
+    const std::uint32_t b = v / block_size, l = v % block_size;
+    auto it = std::lower_bound(blocks.begin(), blocks.end(), b);
+    if (it == blocks.end() || *it != b) return std::numeric_limits<double>::quiet_NaN();
+    const std::size_t k = std::size_t(it - blocks.begin());
+    const std::uint64_t* mk = &masks[k * words];
+    const std::uint64_t bit = std::uint64_t(1) << (l % 64);
+    if (!(mk[l / 64] & bit)) return std::numeric_limits<double>::quiet_NaN();
+    std::size_t idx = offsets[k];
+    for (std::uint32_t w = 0; w < l / 64; ++w) idx += std::size_t(__builtin_popcountll(mk[w]));
+    idx += std::size_t(__builtin_popcountll(mk[l / 64] & (bit - 1)));
+    return values[idx];
+  }
+
+  /// returns the bytes the map uses.
+  std::size_t bytes() const {
+    return blocks.capacity() * 4 + masks.capacity() * 8 + offsets.capacity() * 4 + values.capacity() * 4 +
+           sizeof(*this);
+  }
+};
+
+/// A union-find over indices.
+struct Union_find {
+  std::vector<std::size_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
+  std::size_t find(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  bool unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+};
+
+}  // namespace internal
+
+/// \ingroup PkgMeshlessSubdivisionOracles
+/// Model of `DistanceOracle` for a point cloud sampling a d-manifold of R^m,
+/// from the points alone (no mesh, no normals): the method of the paper,
+/// Sec. 4, 5.3 and 6.2.
+///
+/// - The offset band: the grid vertices within r_i of some point p_i (the
+///   paper's union of balls), of which, by default, only those within
+///   `surface_band_width` dx of the implicit surface of the points are kept
+///   (Memoli and Sapiro's implicit-surface variant).  The distance to the
+///   implicit surface is estimated as sqrt((x-a)^T P (x-a)), with a(x) the
+///   Gaussian-weighted average of the points near x and P(x) the
+///   Gaussian-weighted average of the normal-space projectors of the points,
+///   each from a local PCA of its neighbours (orientation-free, any codimension).
+///   The thin band makes geodesics hug the surface: in a band of half-width r
+///   around a surface of curvature radius R they come out shorter by about r/R.
+/// - Natural neighbours: one multi-source fast march from all the points; two
+///   points are natural neighbours where their labels meet across a grid
+///   edge of the band (the discrete geodesic Voronoi diagram, Sec. 6.2.2).
+///   Parts of the cloud whose bands do not touch never become neighbours.
+/// - Geodesic distances: one local distance map per point, computed by
+///   `reset()` (in parallel), reaching a little beyond the point's 2-ring;
+///   `geodesic_distance(i, j)` is the mean of map i interpolated
+///   (multilinearly) at p_j and map j at p_i.
+/// - Weighted geodesic centroids (Algorithm 2): g_0 is the projection by
+///   `Projector` of the weighted Euclidean centroid; then g descends along
+///   -V(g), V = sum_k w_k d_k(g) grad d_k(g) (eq. 9) from the interpolated
+///   maps, the step taken in the tangent space at g and re-projected.
+///
+/// All results are independent of the number of threads.
+/// \tparam m the ambient dimension.
+/// \tparam Projector a model of `Projector` onto the sampled manifold.
+template <int m, class Projector = Alexa_adamson_projector<m>>
+class Fast_marching_oracle {
+ public:
+  static constexpr int dimension = m;
+  typedef Meshless_subdivision::Vector<m> Vector;
+  typedef Eigen::Matrix<double, m, m> Matrix;
+  typedef internal::Sparse_band_grid<m> Grid;
+  typedef internal::Fast_marching<m> Marching;
+
+  /// creates an oracle with the settings `parameters` and the projector `projector`.
+  explicit Fast_marching_oracle(const Fast_marching_oracle_parameters& parameters = Fast_marching_oracle_parameters(),
+                                const Projector& projector = Projector())
+      : parameters_(parameters), projector_(projector) {
+    if (parameters_.manifold_dimension < 1 || parameters_.manifold_dimension >= m)
+      throw std::invalid_argument("the manifold dimension must be in [1, " + std::to_string(m - 1) + "]");
+  }
+
+  /// computes the band, the natural neighbours and the local distance maps
+  /// of `points`.
+  ///
+  /// Defaults from the data (s = the mean distance from a point to its
+  /// nearest neighbour): dx = s / 6; r = the largest distance from a point to
+  /// its third nearest neighbour, plus 2 dx; the thin band keeps the
+  /// vertices within 2 dx of the implicit surface.
+  ///
+  /// Throws `std::invalid_argument` for fewer than d+2 points, a NaN or
+  /// infinite coordinate, two equal points, a point farther from the band
+  /// than the source radius, or a band that does not connect the points
+  /// (a point without natural neighbour, or several components when
+  /// `expect_connected`): the message names a band radius that connects
+  /// them.  Throws `std::length_error` before allocating when the memory
+  /// estimate exceeds the budget.  Noise larger than the band is reported
+  /// in `warnings()`.
+  void reset(const Point_vector<m>& points) {
+    Phase_timer timer;
+    const int d = parameters_.manifold_dimension;
+    const std::size_t n = points.size();
+    warnings_.clear();
+    if (n < std::size_t(d + 2))
+      throw std::invalid_argument("the fast-marching oracle needs at least " + std::to_string(d + 2) +
+                                  " points, got " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i)
+      if (!points[i].allFinite())
+        throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
+    points_ = points;
+
+    // nearest neighbours: duplicates, the density, the local PCA
+    internal::K_nearest_neighbors<m> knn;
+    const std::size_t k = std::min<std::size_t>(std::max(parameters_.pca_neighbors, 3), n - 1);
+    knn.compute(points_, k);
+    double mean_nn = 0.;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (knn.distance[i * k] == 0.) {
+        std::size_t j = knn.index[i * k];
+        std::ostringstream os;
+        os << "points " << std::min(i, j) << " and " << std::max(i, j)
+           << " are the same point; remove duplicate points from the input";
+        throw std::invalid_argument(os.str());
+      }
+      mean_nn += knn.distance[i * k];
+    }
+    mean_nn /= double(n);
+    mean_nn_ = mean_nn;
+    dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : parameters_.grid_spacing_factor * mean_nn;
+    if (!(dx_ > 0.) || !std::isfinite(dx_)) throw std::invalid_argument("the grid spacing must be positive");
+    if (!parameters_.point_radii.empty()) {
+      if (parameters_.point_radii.size() != n)
+        throw std::invalid_argument("point_radii has " + std::to_string(parameters_.point_radii.size()) +
+                                    " radii for " + std::to_string(n) + " points");
+      radii_ = parameters_.point_radii;
+    } else {
+      double r = parameters_.band_radius;
+      if (!(r > 0.)) {
+        r = 0.;
+        for (std::size_t i = 0; i < n; ++i) r = std::max(r, knn.distance[i * k + std::min<std::size_t>(2, k - 1)]);
+        r += 2. * dx_;
+      }
+      radii_.assign(n, r);
+    }
+    r_ = *std::max_element(radii_.begin(), radii_.end());
+
+    // a band that cannot connect the points: the union of balls is connected
+    // iff every edge of the Euclidean minimum spanning tree is shorter than
+    // the sum of the radii of its ends
+    const double mst = longest_mst_edge(knn);
+    const double connecting_radius = 0.5 * mst * 1.1 + 2. * dx_;
+    if (parameters_.expect_connected) {
+      internal::Union_find uf(n);
+      std::size_t comps = n;
+      std::vector<std::array<std::size_t, 2>> candidates;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < k; ++j) {
+          const std::size_t q = knn.index[i * k + j];
+          if (knn.distance[i * k + j] < radii_[i] + radii_[q] && uf.unite(i, q)) --comps;
+        }
+      if (comps > 1 && !balls_connected(uf, comps)) throw_disconnected("the balls of the band", connecting_radius);
+    }
+
+    timer("knn");
+    // per-point normal-space projectors by local PCA
+    normal_projectors_.assign(n, Matrix::Zero());
+    internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
+      Vector c = points_[i];
+      for (std::size_t j = 0; j < k; ++j) c += points_[knn.index[i * k + j]];
+      c /= double(k + 1);
+      Matrix cov = (points_[i] - c) * (points_[i] - c).transpose();
+      for (std::size_t j = 0; j < k; ++j) {
+        const Vector e = points_[knn.index[i * k + j]] - c;
+        cov.noalias() += e * e.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Matrix> es(cov);
+      const auto nrm = es.eigenvectors().leftCols(m - d);
+      normal_projectors_[i] = nrm * nrm.transpose();
+    });
+    h_surface_ = parameters_.surface_bandwidth_factor * mean_nn;
+    surface_grid_.build(points_, 3. * h_surface_);
+
+    // the band
+    const double w = parameters_.surface_band_width * dx_;
+    const bool thin = parameters_.surface_band_width > 0.;
+    const double budget = parameters_.memory_budget_gib * 1073741824.;
+    const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
+    grid_ = Grid();
+    if (thin)
+      grid_.template build<CGAL::Parallel_tag>(points_, radii_, dx_, budget, fraction,
+                                               [&](const Vector& x) { return surface_distance(x); }, w);
+    else
+      grid_.template build<CGAL::Parallel_tag>(points_, radii_, dx_, budget, fraction,
+                                               [](const Vector&) { return 0.; }, 0.);
+
+    timer("band");
+    // noise larger than the band
+    double noise = 0.;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = surface_distance(points_[i]);
+      if (s > noise) {
+        noise = s;
+        worst = i;
+      }
+    }
+    noise_ = noise;
+    if (noise > r_ || (thin && noise > w)) {
+      std::ostringstream os;
+      os << "point " << worst << " is " << noise << " from the implicit surface of the points, more than the band "
+         << (thin ? "half-width " : "radius ") << (thin ? w : r_)
+         << ": the noise is larger than the band; increase --band-radius (or the surface band width)";
+      warnings_.push_back(os.str());
+    }
+
+    timer("noise");
+    // the discrete geodesic Voronoi diagram
+    const double source_radius = parameters_.source_radius * dx_;
+    {
+      Marching voronoi(grid_, true);
+      std::vector<std::size_t> missing;
+      voronoi.run(points_, source_radius, std::numeric_limits<double>::infinity(), &missing);
+      if (!missing.empty()) {
+        std::ostringstream os;
+        os << missing.size() << " point(s), the first point " << missing[0] << ", have no band vertex within "
+           << source_radius
+           << ": they are off the band (noise larger than the band?); increase --band-radius or the surface band "
+              "width, or decrease --grid-spacing";
+        throw std::invalid_argument(os.str());
+      }
+      std::vector<std::uint64_t> keys;
+      const std::size_t slots = grid_.number_of_slots();
+      for (std::size_t s = 0; s < slots; ++s) {
+        const std::uint32_t v = std::uint32_t(s);
+        if (!grid_.in_band(v) || !voronoi.is_finalised(v)) continue;
+        const std::uint32_t lv = voronoi.label(v);
+        for (int a = 0; a < m; ++a) {
+          const std::uint32_t u = grid_.neighbor(v, a, +1);
+          if (u == Grid::invalid || !grid_.in_band(u) || !voronoi.is_finalised(u)) continue;
+          const std::uint32_t lu = voronoi.label(u);
+          if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+        }
+      }
+      std::sort(keys.begin(), keys.end());
+      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      std::vector<std::array<std::size_t, 2>> edges;
+      edges.reserve(keys.size());
+      for (std::uint64_t key : keys) edges.push_back({std::size_t(key >> 32), std::size_t(key & 0xffffffffu)});
+      graph_.assign(n, edges);
+    }
+    timer("voronoi");
+    for (std::size_t i = 0; i < n; ++i)
+      if (graph_.neighbors(i).empty()) {
+        std::ostringstream os;
+        os << "point " << i << " has no natural neighbour: the band (radius " << r_ << ", grid spacing " << dx_
+           << ") does not connect it to the other points; a band radius of about " << connecting_radius
+           << " (half the longest edge of the Euclidean minimum spanning tree, plus a margin) would connect "
+              "them: increase --band-radius";
+        throw std::invalid_argument(os.str());
+      }
+    if (parameters_.expect_connected) {
+      internal::Union_find uf(n);
+      std::size_t comps = n;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j : graph_.neighbors(i))
+          if (uf.unite(i, j)) --comps;
+      if (comps > 1) throw_disconnected("the geodesic Voronoi graph of the band", connecting_radius, comps);
+    }
+
+    // the local distance maps
+    extents_.assign(n, 0.);
+    double estimate = 0.;
+    const double per_point = double(grid_.number_of_band_vertices()) / double(n);
+    const double cell = std::pow(mean_nn, d) * (d == 2 ? 0.866 : 1.);
+    const double ball = d == 1 ? 2. : (d == 2 ? 3.14159 : (d == 3 ? 4.18879 : std::pow(2., d)));
+    for (std::size_t i = 0; i < n; ++i) {
+      double e = 0.;
+      for (std::size_t j : graph_.neighbors(i)) {
+        e = std::max(e, (points_[j] - points_[i]).norm());
+        for (std::size_t q : graph_.neighbors(j)) e = std::max(e, (points_[q] - points_[i]).norm());
+      }
+      extents_[i] = parameters_.map_extent_factor * e + parameters_.map_margin * dx_;
+      estimate += 4.5 * per_point * std::max(1., ball * std::pow(extents_[i], d) / cell);
+    }
+    const double grid_bytes = grid_.bytes_per_band_vertex() * double(grid_.number_of_band_vertices());
+    if (estimate + grid_bytes > budget) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "the local distance maps of grid spacing " << dx_ << " need about " << estimate / 1073741824.
+         << " GiB besides the grid's " << grid_bytes / 1073741824. << " GiB, more than the budget "
+         << budget / 1073741824. << " GiB; increase --grid-spacing";
+      throw std::length_error(os.str());
+    }
+    maps_.assign(n, Map());
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::enumerable_thread_specific<std::unique_ptr<Marching>> solvers;
+#endif
+    std::unique_ptr<Marching> sequential;
+    internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
+#ifdef CGAL_LINKED_WITH_TBB
+      std::unique_ptr<Marching>& fm = solvers.local();
+#else
+      std::unique_ptr<Marching>& fm = sequential;
+#endif
+      if (!fm) fm.reset(new Marching(grid_, false));
+      Point_vector<m> src(1, points_[i]);
+      fm->run(src, source_radius, extents_[i]);
+      const Marching& f = *fm;
+      maps_[i].assign(f.finalised_vertices(), [&](std::uint32_t v) { return f.value(v); });
+    });
+    timer("maps");
+    map_bytes_ = 0;
+    for (const auto& mp : maps_) map_bytes_ += mp.bytes();
+    projector_.reset(points_);
+    descent_failures_ = 0;
+  }
+
+  /// returns the number of points of the current set.
+  std::size_t number_of_points() const { return points_.size(); }
+  /// returns the current points.
+  const Point_vector<m>& points() const { return points_; }
+  /// returns the natural neighbours of point `i`, sorted, without `i`.
+  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const { return graph_.neighbors(i); }
+
+  /// returns the geodesic distance between points `i` and `j`: the mean of
+  /// the local map of i at p_j and that of j at p_i (either alone when the
+  /// other does not reach).  Throws `std::out_of_range` when neither map
+  /// reaches, i.e. j is far beyond the 2-ring of i.
+  double geodesic_distance(std::size_t i, std::size_t j) const {
+    if (i == j) return 0.;
+    double a, b;
+    const bool ha = evaluate(maps_[i], points_[j], a, nullptr);
+    const bool hb = evaluate(maps_[j], points_[i], b, nullptr);
+    if (ha && hb) return 0.5 * (a + b);
+    if (ha) return a;
+    if (hb) return b;
+    throw std::out_of_range("points " + std::to_string(i) + " and " + std::to_string(j) +
+                            " are beyond each other's local distance map (farther than the 2-ring)");
+  }
+
+  /// returns the weighted geodesic centroid of the points `indices` with
+  /// weights `weights` (summing to 1), by Algorithm 2.  Thread-safe.
+  Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
+    Vector e = Vector::Zero();
+    for (std::size_t k = 0; k < indices.size(); ++k) e += weights[k] * points_[indices[k]];
+    Vector g = projector_.project(e);
+    double j0;
+    Vector v;
+    if (!energy(indices, weights, g, j0, v)) {
+      ++descent_failures_;
+      return g;
+    }
+    const double stop = 1e-6 * dx_;
+    for (int it = 0; it < parameters_.max_descent_steps; ++it) {
+      const Vector step = tangent(g, v);
+      if (step.norm() < stop) break;
+      bool moved = false;
+      for (double t = 1.; t > 1. / 64.; t *= 0.5) {
+        Vector g1;
+        try {
+          g1 = projector_.project(g - t * step);
+        } catch (const std::runtime_error&) {
+          continue;
+        }
+        double j1;
+        Vector v1;
+        if (energy(indices, weights, g1, j1, v1) && j1 < j0) {
+          g = g1;
+          j0 = j1;
+          v = v1;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) break;
+    }
+    return g;
+  }
+
+  /// returns the geodesic distances from point `i` to every point (infinity
+  /// beyond `max_distance`), by a fresh march: for tests and diagnostics.
+  std::vector<double> distances_from(std::size_t i,
+                                     double max_distance = std::numeric_limits<double>::infinity()) const {
+    Marching fm(grid_, false);
+    fm.run(Point_vector<m>(1, points_[i]), parameters_.source_radius * dx_, max_distance);
+    std::vector<double> out(points_.size(), std::numeric_limits<double>::infinity());
+    auto value = [&](std::uint32_t v) {
+      return fm.is_finalised(v) ? fm.value(v) : std::numeric_limits<double>::quiet_NaN();
+    };
+    for (std::size_t j = 0; j < points_.size(); ++j) {
+      double d;
+      if (evaluate(value, points_[j], d, nullptr)) out[j] = d;
+    }
+    out[i] = 0.;
+    return out;
+  }
+
+  /// returns the value of the local distance map of point `i` at `x` and, if
+  /// `gradient` is given, its gradient; false when the map does not reach x.
+  bool local_distance(std::size_t i, const Vector& x, double& value, Vector* gradient = nullptr) const {
+    return evaluate(maps_[i], x, value, gradient);
+  }
+
+  /// returns the estimated distance from `x` to the implicit surface of the
+  /// points, sqrt((x-a)^T P (x-a)) (infinity far from the points).
+  double surface_distance(const Vector& x) const {
+    Vector a;
+    Matrix p;
+    if (!surface_frame(x, a, p)) return std::numeric_limits<double>::infinity();
+    const Vector e = x - a;
+    return std::sqrt(std::max(0., e.dot(p * e)));
+  }
+
+  /// returns the grid spacing dx of the last `reset()`.
+  double grid_spacing() const { return dx_; }
+  /// returns the largest ball radius r of the band of the last `reset()`.
+  double band_radius() const { return r_; }
+  /// returns the half-width of the thin band around the implicit surface (0: none).
+  double surface_band_half_width() const { return parameters_.surface_band_width * dx_; }
+  /// returns the mean nearest-neighbour distance of the points.
+  double mean_nearest_neighbor_distance() const { return mean_nn_; }
+  /// returns the largest distance from a point to the implicit surface.
+  double noise_level() const { return noise_; }
+  /// returns the number of grid vertices in the band.
+  std::size_t number_of_band_vertices() const { return grid_.number_of_band_vertices(); }
+  /// returns the bytes per band vertex of the grid and one fast-marching workspace.
+  double bytes_per_band_vertex() const { return grid_.bytes_per_band_vertex(); }
+  /// returns the bytes of all the local distance maps.
+  std::size_t local_map_bytes() const { return map_bytes_; }
+  /// returns the number of grid vertices stored in all the local maps.
+  std::size_t number_of_local_map_vertices() const {
+    std::size_t s = 0;
+    for (const auto& mp : maps_) s += mp.values.size();
+    return s;
+  }
+  /// returns the extent (maximal distance) of the local map of point `i`.
+  double local_map_extent(std::size_t i) const { return extents_[i]; }
+  /// returns the warnings of the last `reset()`.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  /// returns how many centroids since `reset()` were left at g_0 because a
+  /// distance map did not reach it.
+  std::size_t number_of_descent_failures() const { return descent_failures_; }
+  /// returns the projector.
+  const Projector& projector() const { return projector_; }
+  /// returns the grid.
+  const Grid& grid() const { return grid_; }
+
+ private:
+  typedef internal::Compact_distance_map<m> Map;
+
+  // prints the time of each phase of reset() when CGAL_MESHLESS_SUBDIVISION_VERBOSE is defined
+  struct Phase_timer {
+    std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+    void operator()(const char* what) {
+#ifdef CGAL_MESHLESS_SUBDIVISION_VERBOSE
+      const auto now = std::chrono::steady_clock::now();
+      std::cerr << "[Fast_marching_oracle] " << what << ": " << std::chrono::duration<double>(now - t).count()
+                << " s\n";
+      t = now;
+#else
+      (void)what;
+#endif
+    }
+  };
+
+  // J = 1/2 sum w d^2 and V = sum w d grad d at g
+  bool energy(const std::vector<std::size_t>& indices, const std::vector<double>& weights, const Vector& g,
+              double& j, Vector& v) const {
+    j = 0.;
+    v.setZero();
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      double d;
+      Vector grad;
+      if (!evaluate(maps_[indices[k]], g, d, &grad)) return false;
+      j += 0.5 * weights[k] * d * d;
+      v += weights[k] * d * grad;
+    }
+    return true;
+  }
+
+  // the component of v in the tangent space at g (the m-d largest
+  // eigenvectors of the averaged normal projector span the normal space)
+  Vector tangent(const Vector& g, const Vector& v) const {
+    Vector a;
+    Matrix p;
+    if (!surface_frame(g, a, p)) return v;
+    Eigen::SelfAdjointEigenSolver<Matrix> es(p);
+    const auto nrm = es.eigenvectors().rightCols(m - parameters_.manifold_dimension);
+    return v - nrm * (nrm.transpose() * v);
+  }
+
+  bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
+    const double inv_h2 = 1. / (h_surface_ * h_surface_);
+    double ws = 0.;
+    a.setZero();
+    p.setZero();
+    surface_grid_.for_each_in_ball(x, 3. * h_surface_, [&](std::size_t j, double d2) {
+      const double w = std::exp(-d2 * inv_h2);
+      ws += w;
+      a += w * points_[j];
+      p += w * normal_projectors_[j];
+    });
+    if (!(ws > 0.)) return false;
+    a /= ws;
+    p /= ws;
+    return true;
+  }
+
+  // the value (and gradient) at x of a map given as slot -> value (NaN when
+  // absent): multilinear in the cell of x when its 2^m corners are known,
+  // else a weighted least-squares affine fit to the known vertices of the
+  // 4^m vertices around the cell
+  template <class ValueOf>
+  bool evaluate(const ValueOf& value_of, const Vector& x, double& value, Vector* gradient) const {
+    Vector f;
+    const typename Grid::Coordinates c = grid_.cell(x, f);
+    constexpr int corners = 1 << m;
+    double t[corners];
+    bool complete = true;
+    for (int q = 0; q < corners; ++q) {
+      typename Grid::Coordinates cc = c;
+      for (int i = 0; i < m; ++i) cc[i] += (q >> i) & 1;
+      const std::uint32_t v = grid_.vertex(cc);
+      t[q] = (v == Grid::invalid || !grid_.in_band(v)) ? std::numeric_limits<double>::quiet_NaN() : value_of(v);
+      if (std::isnan(t[q])) complete = false;
+    }
+    if (complete) {
+      value = 0.;
+      if (gradient) gradient->setZero();
+      for (int q = 0; q < corners; ++q) {
+        double wq = 1.;
+        for (int i = 0; i < m; ++i) wq *= ((q >> i) & 1) ? f[i] : 1. - f[i];
+        value += wq * t[q];
+        if (gradient)
+          for (int i = 0; i < m; ++i) {
+            double gi = ((q >> i) & 1) ? 1. : -1.;
+            for (int l = 0; l < m; ++l)
+              if (l != i) gi *= ((q >> l) & 1) ? f[l] : 1. - f[l];
+            (*gradient)[i] += gi * t[q] / dx_;
+          }
+      }
+      return true;
+    }
+    // the fallback fit: unknowns (c0, grad) of T(y) = c0 + grad . (y - x)
+    Eigen::Matrix<double, m + 1, m + 1> ata = Eigen::Matrix<double, m + 1, m + 1>::Zero();
+    Eigen::Matrix<double, m + 1, 1> atb = Eigen::Matrix<double, m + 1, 1>::Zero();
+    int count = 0;
+    std::array<int, m> o;
+    o.fill(-1);
+    const double inv = 1. / (dx_ * dx_);
+    for (;;) {
+      typename Grid::Coordinates cc = c;
+      for (int i = 0; i < m; ++i) cc[i] += o[i];
+      const std::uint32_t v = grid_.vertex(cc);
+      if (v != Grid::invalid && grid_.in_band(v)) {
+        const double tv = value_of(v);
+        if (!std::isnan(tv)) {
+          Eigen::Matrix<double, m + 1, 1> row;
+          row[0] = 1.;
+          for (int i = 0; i < m; ++i) row[i + 1] = (double(o[i]) - f[i]) * dx_;
+          const double wv = std::exp(-row.template tail<m>().squaredNorm() * inv);
+          ata.noalias() += wv * row * row.transpose();
+          atb += wv * tv * row;
+          ++count;
+        }
+      }
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++o[i] <= 2) break;
+        o[i] = -1;
+      }
+      if (i == m) break;
+    }
+    if (count < m + 1) return false;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, m + 1, m + 1>> es(ata);
+    if (!(es.eigenvalues()[0] > 1e-9 * es.eigenvalues()[m])) {
+      // degenerate: the known vertices lie in a hyperplane; no gradient
+      if (gradient) return false;
+      double s = 0., ws = 0.;
+      // the weighted mean of the known values, from the normal equations' first row
+      s = atb[0];
+      ws = ata(0, 0);
+      value = s / ws;
+      return ws > 0.;
+    }
+    const Eigen::Matrix<double, m + 1, 1> sol = ata.ldlt().solve(atb);
+    value = sol[0];
+    if (gradient) *gradient = sol.template tail<m>();
+    return true;
+  }
+
+  double longest_mst_edge(const internal::K_nearest_neighbors<m>& knn) const {
+    const std::size_t n = points_.size(), k = knn.k;
+    std::vector<std::pair<double, std::array<std::size_t, 2>>> edges;
+    edges.reserve(n * k);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < k; ++j) edges.push_back({knn.distance[i * k + j], {i, knn.index[i * k + j]}});
+    std::sort(edges.begin(), edges.end());
+    internal::Union_find uf(n);
+    std::size_t comps = n;
+    double longest = 0.;
+    for (const auto& e : edges)
+      if (uf.unite(e.second[0], e.second[1])) {
+        longest = std::max(longest, e.first);
+        --comps;
+      }
+    if (comps == 1) return longest;
+    // the k-nearest-neighbour graph falls apart: Prim's algorithm on all pairs
+    std::vector<double> best(n, std::numeric_limits<double>::infinity());
+    std::vector<bool> in(n, false);
+    best[0] = 0.;
+    longest = 0.;
+    for (std::size_t it = 0; it < n; ++it) {
+      std::size_t u = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!in[i] && (u == n || best[i] < best[u])) u = i;
+      in[u] = true;
+      longest = std::max(longest, best[u]);
+      for (std::size_t i = 0; i < n; ++i)
+        if (!in[i]) best[i] = std::min(best[i], (points_[i] - points_[u]).norm());
+    }
+    return longest;
+  }
+
+  // whether the union of balls is connected, given the components of the
+  // k-nearest-neighbour pairs whose balls meet (exact, by all pairs between components)
+  bool balls_connected(internal::Union_find& uf, std::size_t comps) const {
+    const std::size_t n = points_.size();
+    for (std::size_t i = 0; i < n && comps > 1; ++i)
+      for (std::size_t j = i + 1; j < n && comps > 1; ++j)
+        if (uf.find(i) != uf.find(j) && (points_[i] - points_[j]).norm() < radii_[i] + radii_[j] && uf.unite(i, j))
+          --comps;
+    return comps == 1;
+  }
+
+  [[noreturn]] void throw_disconnected(const char* what, double radius, std::size_t comps = 0) const {
+    std::ostringstream os;
+    os << what << " (radius " << r_ << ", grid spacing " << dx_ << ") does not connect the points";
+    if (comps) os << ": it has " << comps << " components";
+    os << "; a band radius of about " << radius
+       << " (half the longest edge of the Euclidean minimum spanning tree, plus a margin) would connect them: "
+          "increase --band-radius, or set expect_connected to false if the points sample several separate parts";
+    throw std::invalid_argument(os.str());
+  }
+
+  Fast_marching_oracle_parameters parameters_;
+  Projector projector_;
+  Point_vector<m> points_;
+  std::vector<double> radii_;
+  std::vector<Matrix, Eigen::aligned_allocator<Matrix>> normal_projectors_;
+  internal::Point_hash_grid<m> surface_grid_;
+  double h_surface_ = 0.;
+  double mean_nn_ = 0.;
+  double dx_ = 0.;
+  double r_ = 0.;
+  double noise_ = 0.;
+  Grid grid_;
+  internal::Neighbor_graph graph_;
+  std::vector<Map> maps_;
+  std::vector<double> extents_;
+  std::size_t map_bytes_ = 0;
+  std::vector<std::string> warnings_;
+  mutable std::atomic<std::size_t> descent_failures_{0};
+};
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_FAST_MARCHING_ORACLE_H

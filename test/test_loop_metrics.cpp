@@ -1,0 +1,495 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Loop subdivision (CGAL and OpenMesh), the Sec. 6.1 metrics, and the PNG pictures.
+
+#include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Loop_subdivision.h>
+#include <CGAL/Meshless_subdivision/metrics.h>
+#include <CGAL/Meshless_subdivision/pictures.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace MS = CGAL::Meshless_subdivision;
+using MS::Point_vector;
+using MS::Vector;
+typedef std::vector<std::array<std::size_t, 3>> Triangles;
+
+namespace {
+
+Vector<3> v3(double x, double y, double z) { return Vector<3>(x, y, z); }
+
+/// a (possibly irregular) octahedron: vertex 0 = +x, 1 = -x, 2 = +y, 3 = -y, 4 = +z, 5 = -z
+Triangles octahedron_triangles() {
+  return {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+}
+
+/// returns the index of the point of `pts` nearest to `p`, and its distance
+std::pair<std::size_t, double> nearest(const Point_vector<3>& pts, const Vector<3>& p) {
+  std::size_t best = 0;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if ((pts[i] - p).norm() < d) d = (pts[i] - p).norm(), best = i;
+  return {best, d};
+}
+
+/// the 12 vertices of the regular icosahedron on the unit sphere
+Point_vector<3> icosahedron() {
+  const double t = (1. + std::sqrt(5.)) / 2.;
+  Point_vector<3> p;
+  for (double a : {-1., 1.})
+    for (double b : {-t, t}) {
+      p.push_back(v3(0, a, b));
+      p.push_back(v3(a, b, 0));
+      p.push_back(v3(b, 0, a));
+    }
+  for (auto& x : p) x.normalize();
+  return p;
+}
+
+std::string temp_dir() {
+  const char* t = std::getenv("TMPDIR");
+  return t ? t : "/tmp";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
+
+/// returns the names in directory `dir`, without . and .., sorted
+std::vector<std::string> entries(const std::string& dir) {
+  std::vector<std::string> out;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (dirent* e = ::readdir(d)) {
+      const std::string n = e->d_name;
+      if (n != "." && n != "..") out.push_back(n);
+    }
+    ::closedir(d);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- Loop
+
+TEST(Loop, CgalAndOpenMeshAgreeOnTheSphereHull) {
+  const Point_vector<3> pts = MS::regular_sphere_points<3>(2144, 1);
+  MS::Exact_sphere_oracle<3> oracle;
+  oracle.reset(pts);
+  const Triangles& tri = oracle.hull_triangles();
+  ASSERT_EQ(tri.size(), 2 * 2144u - 4);  // a closed triangulated sphere: F = 2V - 4
+
+  const std::size_t expected[] = {2144, 8570, 34274};
+  for (int it = 1; it <= 2; ++it) {
+    const MS::Triangle_mesh_data a = MS::loop_subdivide(pts, tri, it, MS::Loop_implementation::cgal);
+    const MS::Triangle_mesh_data b = MS::loop_subdivide(pts, tri, it, MS::Loop_implementation::openmesh);
+    EXPECT_EQ(a.points.size(), expected[it]);
+    EXPECT_EQ(b.points.size(), expected[it]);
+    EXPECT_EQ(a.triangles.size(), 2 * expected[it] - 4);
+    EXPECT_EQ(b.triangles.size(), 2 * expected[it] - 4);
+    const double d = MS::point_set_distance<3>(a.points, b.points);
+    std::printf("Loop, %d iteration(s): CGAL vs OpenMesh point-set distance %.3g\n", it, d);
+    EXPECT_LT(d, 1e-9);
+    // no two refined points coincide, so the nearest-neighbour matching is a bijection
+    EXPECT_FALSE(MS::has_duplicate_points<3>(a.points, 1e-6));
+    // the refined triangles are oriented outwards as the input was
+    std::size_t inward = 0;
+    for (const auto& t : a.triangles) {
+      const Vector<3>& p = a.points[t[0]];
+      if ((a.points[t[1]] - p).cross(a.points[t[2]] - p).dot(p) < 0) ++inward;
+    }
+    EXPECT_EQ(inward, 0u);
+  }
+}
+
+TEST(Loop, OctahedronMatchesTheHandComputedMasks) {
+  // an irregular octahedron: every vertex has valence 4
+  Point_vector<3> p = {v3(1.5, 0.1, 0), v3(-1, 0, 0.2), v3(0, 1, 0), v3(0, -1.2, 0), v3(0, 0, 0.8), v3(0.1, 0, -1)};
+  const double beta = 31. / 256.;  // (5/8 - (3/8 + 1/4 cos(pi/2))^2) / 4; Warren's 3/(8n) would be 3/32
+  EXPECT_NEAR(MS::loop_beta(4), beta, 1e-15);
+  EXPECT_NEAR(MS::loop_beta(6), 1. / 16., 1e-15);
+  // vertex point of +x: neighbours +y, -y, +z, -z
+  const Vector<3> vx = (1 - 4 * beta) * p[0] + beta * (p[2] + p[3] + p[4] + p[5]);
+  // edge point of (+x, +y): opposite vertices +z and -z
+  const Vector<3> exy = 3. / 8. * (p[0] + p[2]) + 1. / 8. * (p[4] + p[5]);
+  // a second-generation check on the regular octahedron: (1,0,0) -> (33/64, 0, 0)
+  Point_vector<3> reg = {v3(1, 0, 0), v3(-1, 0, 0), v3(0, 1, 0), v3(0, -1, 0), v3(0, 0, 1), v3(0, 0, -1)};
+  for (auto impl : {MS::Loop_implementation::cgal, MS::Loop_implementation::openmesh}) {
+    const auto r = MS::loop_subdivide(p, octahedron_triangles(), 1, impl);
+    ASSERT_EQ(r.points.size(), 6u + 12u);
+    ASSERT_EQ(r.triangles.size(), 32u);
+    EXPECT_LT(nearest(r.points, vx).second, 1e-14);
+    EXPECT_LT(nearest(r.points, exy).second, 1e-14);
+    const auto s = MS::loop_subdivide(reg, octahedron_triangles(), 1, impl);
+    EXPECT_LT(nearest(s.points, v3(33. / 64., 0, 0)).second, 1e-15);
+    EXPECT_LT(nearest(s.points, v3(3. / 8., 3. / 8., 0)).second, 1e-15);
+    // the vertex point must not be Warren's (1 - 4 * 3/32) = 0.625
+    EXPECT_GT(nearest(s.points, v3(0.625, 0, 0)).second, 0.1);
+  }
+}
+
+TEST(Loop, TetrahedronAndZeroIterations) {
+  Point_vector<3> p = {v3(1, 1, 1), v3(1, -1, -1), v3(-1, 1, -1), v3(-1, -1, 1)};
+  const Triangles t = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {1, 3, 2}};
+  // valence 3: beta = 3/16, vertex point of p0 = (1 - 9/16) p0 + 3/16 (p1 + p2 + p3) = 7/16 p0 - 3/16 p0
+  const Vector<3> v0 = (1 - 3 * 3. / 16.) * p[0] + 3. / 16. * (p[1] + p[2] + p[3]);
+  EXPECT_NEAR((v0 - 0.25 * p[0]).norm(), 0., 1e-15);
+  for (auto impl : {MS::Loop_implementation::cgal, MS::Loop_implementation::openmesh}) {
+    const auto r = MS::loop_subdivide(p, t, 1, impl);
+    EXPECT_EQ(r.points.size(), 10u);
+    EXPECT_LT(nearest(r.points, v0).second, 1e-15);
+    const auto z = MS::loop_subdivide(p, t, 0, impl);
+    EXPECT_EQ(z.points.size(), 4u);
+    EXPECT_EQ(z.triangles.size(), 4u);
+    EXPECT_LT(MS::point_set_distance<3>(z.points, p), 1e-15);
+  }
+}
+
+TEST(Loop, BorderRulesAgree) {
+  // the octahedron without its face (0, 2, 4): a disc with a triangular border
+  Point_vector<3> p = {v3(1.5, 0.1, 0), v3(-1, 0, 0.2), v3(0, 1, 0), v3(0, -1.2, 0), v3(0, 0, 0.8), v3(0.1, 0, -1)};
+  Triangles t = octahedron_triangles();
+  t.erase(t.begin());
+  // border vertex 0 with border neighbours 2 and 4: (p2 + 6 p0 + p4) / 8; border edge (0, 2): midpoint
+  const Vector<3> v0 = (p[2] + 6 * p[0] + p[4]) / 8.;
+  const Vector<3> e02 = (p[0] + p[2]) / 2.;
+  // interior vertex 5 (neighbours 0, 1, 2, 3)
+  const double beta = MS::loop_beta(4);
+  const Vector<3> v5 = (1 - 4 * beta) * p[5] + beta * (p[0] + p[1] + p[2] + p[3]);
+  MS::Triangle_mesh_data r[2];
+  int i = 0;
+  for (auto impl : {MS::Loop_implementation::cgal, MS::Loop_implementation::openmesh}) {
+    r[i] = MS::loop_subdivide(p, t, 1, impl);
+    EXPECT_EQ(r[i].points.size(), 6u + 12u);
+    EXPECT_EQ(r[i].triangles.size(), 28u);
+    EXPECT_LT(nearest(r[i].points, v0).second, 1e-15);
+    EXPECT_LT(nearest(r[i].points, e02).second, 1e-15);
+    EXPECT_LT(nearest(r[i].points, v5).second, 1e-15);
+    ++i;
+  }
+  const auto a = MS::loop_subdivide(p, t, 3, MS::Loop_implementation::cgal);
+  const auto b = MS::loop_subdivide(p, t, 3, MS::Loop_implementation::openmesh);
+  EXPECT_EQ(a.points.size(), b.points.size());
+  EXPECT_LT(MS::point_set_distance<3>(a.points, b.points), 1e-12);
+}
+
+TEST(Loop, HighValenceVertices) {
+  // a bipyramid over a 64-gon: the two apices have valence 64, beyond the 50
+  // valences that OpenMesh's LoopT tabulates by default
+  const int N = 64;
+  Point_vector<3> p = {v3(0, 0, 1.3), v3(0.05, 0, -0.9)};
+  Triangles t;
+  for (int i = 0; i < N; ++i) {
+    const double a = 2 * M_PI * i / N;
+    p.push_back(v3(std::cos(a), std::sin(a) * 1.1, 0.02 * (i % 3)));
+    const std::size_t u = 2 + std::size_t(i), w = 2 + std::size_t((i + 1) % N);
+    t.push_back({0, u, w});
+    t.push_back({1, w, u});
+  }
+  const double beta = MS::loop_beta(N);
+  Vector<3> sum = Vector<3>::Zero();
+  for (int i = 0; i < N; ++i) sum += p[2 + std::size_t(i)];
+  const Vector<3> top = (1 - N * beta) * p[0] + beta * sum;
+  const auto a = MS::loop_subdivide(p, t, 1, MS::Loop_implementation::cgal);
+  const auto b = MS::loop_subdivide(p, t, 1, MS::Loop_implementation::openmesh);
+  EXPECT_LT(nearest(a.points, top).second, 1e-14);
+  EXPECT_LT(nearest(b.points, top).second, 1e-14);
+  EXPECT_LT(MS::point_set_distance<3>(a.points, b.points), 1e-14);
+  const auto a2 = MS::loop_subdivide(p, t, 2, MS::Loop_implementation::cgal);
+  const auto b2 = MS::loop_subdivide(p, t, 2, MS::Loop_implementation::openmesh);
+  EXPECT_LT(MS::point_set_distance<3>(a2.points, b2.points), 1e-13);
+}
+
+TEST(Loop, RejectsInvalidMeshes) {
+  Point_vector<3> p = {v3(1.5, 0.1, 0), v3(-1, 0, 0.2), v3(0, 1, 0), v3(0, -1.2, 0), v3(0, 0, 0.8), v3(0.1, 0, -1)};
+  const auto expect_message = [&p](const Triangles& t, const std::string& part) {
+    for (auto impl : {MS::Loop_implementation::cgal, MS::Loop_implementation::openmesh}) {
+      try {
+        MS::loop_subdivide(p, t, 1, impl);
+        ADD_FAILURE() << "no exception, expected one mentioning '" << part << "'";
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+      }
+    }
+  };
+  Triangles t = octahedron_triangles();
+  t[3] = {0, 3, 4};  // flipped: inconsistent orientation
+  expect_message(t, "consistently oriented");
+  t = octahedron_triangles();
+  t.push_back({0, 2, 3});  // a third triangle on edge (0, 2)
+  expect_message(t, "more than two triangles");
+  t = octahedron_triangles();
+  t[0] = {0, 2, 7};
+  expect_message(t, "refers to point 7");
+  t = octahedron_triangles();
+  t[0] = {0, 2, 2};
+  expect_message(t, "degenerate");
+}
+
+TEST(Loop, RejectsNonManifoldVertexAndUnusedPoint) {
+  // two tetrahedra sharing only vertex 0: a non-manifold vertex
+  Point_vector<3> p = {v3(0, 0, 0), v3(1, 0, 0), v3(0, 1, 0), v3(0, 0, 1), v3(-1, 0, 0), v3(0, -1, 0), v3(0, 0, -1)};
+  const Triangles bowtie = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
+                            {0, 4, 5}, {0, 6, 4}, {0, 5, 6}, {4, 6, 5}};
+  for (auto impl : {MS::Loop_implementation::cgal, MS::Loop_implementation::openmesh}) {
+    try {
+      MS::loop_subdivide(p, bowtie, 1, impl);
+      ADD_FAILURE() << "a non-manifold vertex was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("around point 0"), std::string::npos) << e.what();
+    }
+    Point_vector<3> q = p;
+    q.push_back(v3(5, 5, 5));
+    const Triangles one = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    try {
+      MS::loop_subdivide(q, one, 1, impl);
+      ADD_FAILURE() << "unused points were accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("point 4 is not a corner"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(MS::loop_subdivide(p, bowtie, -1, impl), std::invalid_argument);
+    EXPECT_THROW(MS::loop_subdivide(p, {}, 1, impl), std::invalid_argument);
+  }
+}
+
+// ---------------------------------------------------------------- metrics
+
+TEST(Metrics, RhoHatOfTheIcosahedronIsOne) {
+  const Point_vector<3> p = icosahedron();
+  for (bool spherical : {true, false}) {
+    const auto r = MS::rho_hat<3>(p, spherical);
+    for (int k = 0; k < 5; ++k) EXPECT_NEAR(r[std::size_t(k)], 1., 1e-12) << "k = " << k + 1;
+    for (int k = 5; k < 10; ++k) EXPECT_NEAR(r[std::size_t(k)], 1., 1e-12) << "k = " << k + 1;  // next 5 also equal
+  }
+  // sd_1 is the edge length: chord 1/sin(2 pi / 5), arc atan(2)
+  const auto sd = MS::kth_neighbor_distances<3>(p, 1, true);
+  for (double d : sd) EXPECT_NEAR(d, std::atan(2.), 1e-12);
+  const auto ch = MS::kth_neighbor_distances<3>(p, 5, false);
+  for (double d : ch) EXPECT_NEAR(d, 1. / std::sin(2. * M_PI / 5.), 1e-12);
+  // sd_6: the second ring, at arc pi - atan(2)
+  const auto sd6 = MS::kth_neighbor_distances<3>(p, 6, true);
+  for (double d : sd6) EXPECT_NEAR(d, M_PI - std::atan(2.), 1e-12);
+}
+
+TEST(Metrics, RhoHatOfAKnownSet) {
+  // points on a line at 0, 1, 3, 6: nearest distances 1, 1, 2, 3 -> mean 7/4,
+  // population variance (9/16 + 9/16 + 1/16 + 25/16) / 4 = 11/16, std sqrt(11)/4
+  Point_vector<2> p = {Vector<2>(0, 0), Vector<2>(1, 0), Vector<2>(3, 0), Vector<2>(6, 0)};
+  const auto sd = MS::kth_neighbor_distances<2>(p, 1, false);
+  ASSERT_EQ(sd.size(), 4u);
+  EXPECT_DOUBLE_EQ(sd[0], 1.);
+  EXPECT_DOUBLE_EQ(sd[1], 1.);
+  EXPECT_DOUBLE_EQ(sd[2], 2.);
+  EXPECT_DOUBLE_EQ(sd[3], 3.);
+  const MS::Mean_std s = MS::mean_std(sd);
+  EXPECT_NEAR(s.mean, 1.75, 1e-15);
+  EXPECT_NEAR(s.std, std::sqrt(11.) / 4., 1e-15);
+  const double expected = (1.75 - std::sqrt(11.) / 4.) / (1.75 + std::sqrt(11.) / 4.);
+  EXPECT_NEAR(MS::rho_hat_up_to<2>(p, 1, false)[0], expected, 1e-15);
+  // k = 2: 3, 2, 3, 5 -> mean 13/4, variance (1/16 + 25/16 + 1/16 + 49/16) / 4 = 19/16
+  const auto r = MS::rho_hat_up_to<2>(p, 3, false);
+  EXPECT_NEAR(r[1], (3.25 - std::sqrt(19.) / 4.) / (3.25 + std::sqrt(19.) / 4.), 1e-15);
+  EXPECT_THROW(MS::rho_hat<2>(p, false), std::invalid_argument);  // needs 11 points
+  EXPECT_THROW(MS::kth_neighbor_distances<2>(p, 4, false), std::invalid_argument);
+  EXPECT_THROW(MS::kth_neighbor_distances<2>(p, 0, false), std::invalid_argument);
+}
+
+TEST(Metrics, KthDistancesMatchBruteForce) {
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  Point_vector<3> p(500);
+  for (auto& x : p) x = v3(u(gen), u(gen), u(gen));
+  Point_vector<4> p4(300);
+  for (auto& x : p4) x = Vector<4>(u(gen), u(gen), u(gen), u(gen));
+  const int K = 12;
+  for (bool spherical : {false, true}) {
+    const auto all = MS::kth_neighbor_distances_up_to<3>(p, K, spherical);
+    const auto all4 = MS::kth_neighbor_distances_up_to<4>(p4, K, spherical);
+    double worst = 0.;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      std::vector<double> d;
+      for (std::size_t j = 0; j < p.size(); ++j) {
+        if (j == i) continue;
+        const Vector<3> a = p[i].normalized(), b = p[j].normalized();
+        d.push_back(spherical ? 2. * std::atan2((a - b).norm(), (a + b).norm()) : (p[i] - p[j]).norm());
+      }
+      std::sort(d.begin(), d.end());
+      for (int k = 0; k < K; ++k) worst = std::max(worst, std::abs(all[std::size_t(k)][i] - d[std::size_t(k)]));
+    }
+    EXPECT_LT(worst, 1e-12) << (spherical ? "spherical" : "Euclidean");
+    worst = 0.;
+    for (std::size_t i = 0; i < p4.size(); ++i) {
+      std::vector<double> d;
+      for (std::size_t j = 0; j < p4.size(); ++j) {
+        if (j == i) continue;
+        const Vector<4> a = p4[i].normalized(), b = p4[j].normalized();
+        d.push_back(spherical ? 2. * std::atan2((a - b).norm(), (a + b).norm()) : (p4[i] - p4[j]).norm());
+      }
+      std::sort(d.begin(), d.end());
+      for (int k = 0; k < K; ++k) worst = std::max(worst, std::abs(all4[std::size_t(k)][i] - d[std::size_t(k)]));
+    }
+    EXPECT_LT(worst, 1e-12) << "m = 4, " << (spherical ? "spherical" : "Euclidean");
+    // the single-k function is the same column
+    const auto five = MS::kth_neighbor_distances<3>(p, 5, spherical);
+    EXPECT_EQ(five, all[4]);
+  }
+}
+
+TEST(Metrics, HeightStatistics) {
+  // radii 1, 2, 2, 3 (in several directions): mean 2, std sqrt(1/2)
+  Point_vector<3> p = {v3(1, 0, 0), v3(0, -2, 0), v3(0, 1.2, 1.6), v3(-3, 0, 0)};
+  const auto h = MS::height_values<3>(p);
+  EXPECT_NEAR(h[2], 2., 1e-15);
+  const auto s = MS::height_statistics<3>(p);
+  EXPECT_NEAR(s.mean, 2., 1e-15);
+  EXPECT_NEAR(s.std, std::sqrt(0.5), 1e-15);
+}
+
+TEST(Metrics, GradientNormOfTheHeight) {
+  // on the unit sphere h = 1 everywhere: ||Dh|| = 0
+  const Point_vector<3> s = MS::random_sphere_points<3>(400, 3);
+  const auto g = MS::gradient_norm_statistics<3>(s, 10);
+  EXPECT_LT(g.mean, 1e-14);
+  EXPECT_LT(g.std, 1e-14);
+  // points on a ray at radii 1, 2, 4, 8: each nearest neighbour lies on the ray,
+  // so |h(x) - h(y)| / |x - y| = 1 for every pair
+  const Vector<3> d = v3(1, 2, 2) / 3.;
+  Point_vector<3> ray = {1 * d, 2 * d, 4 * d, 8 * d};
+  for (double v : MS::gradient_norm_values<3>(ray, 3)) EXPECT_NEAR(v, 1., 1e-14);
+  // a hand-built case: x = (1,0,0) with neighbours (1,1,0) [h = sqrt 2, dist 1]
+  // and (0,0,1) [h = 1, dist sqrt 2]: ||Dh(x)|| over k = 2 is sqrt(2) - 1
+  Point_vector<3> q = {v3(1, 0, 0), v3(1, 1, 0), v3(0, 0, 1)};
+  const auto gv = MS::gradient_norm_values<3>(q, 2);
+  EXPECT_NEAR(gv[0], std::sqrt(2.) - 1., 1e-15);
+  // for (0,0,1): neighbours (1,0,0) [0 / sqrt 2] and (1,1,0) [(sqrt 2 - 1) / sqrt 3]
+  EXPECT_NEAR(gv[2], (std::sqrt(2.) - 1.) / std::sqrt(3.), 1e-15);
+  // with k = 1, x's nearest is (1,1,0) at distance 1
+  EXPECT_NEAR(MS::gradient_norm_values<3>(q, 1)[0], std::sqrt(2.) - 1., 1e-15);
+  EXPECT_NEAR(MS::gradient_norm_values<3>(q, 1)[2], 0., 1e-15);
+}
+
+TEST(Metrics, DuplicatesAreFoundExactly) {
+  Point_vector<3> p = MS::random_sphere_points<3>(1000, 11);
+  const std::size_t n = p.size();
+  // exact duplicates: a copy of 900, two of 5 (a triple), a copy of 0
+  p.push_back(p[900]);
+  p.push_back(p[5]);
+  p.push_back(p[5]);
+  p.push_back(p[0]);
+  EXPECT_FALSE(MS::has_duplicate_points<3>(MS::random_sphere_points<3>(1000, 11)));
+  EXPECT_TRUE(MS::has_duplicate_points<3>(p));
+  EXPECT_EQ(MS::count_duplicate_points<3>(p), 4u);
+  const std::vector<std::size_t> expected = {n, n + 1, n + 2, n + 3};
+  EXPECT_EQ(MS::duplicate_point_indices<3>(p), expected);
+  // a near duplicate: found with a tolerance, not without
+  p.push_back(p[100] + v3(1e-9, 0, 0));
+  EXPECT_EQ(MS::count_duplicate_points<3>(p), 4u);
+  EXPECT_EQ(MS::count_duplicate_points<3>(p, 1e-8), 5u);
+  const std::vector<std::size_t> expected_tol = {n, n + 1, n + 2, n + 3, n + 4};
+  EXPECT_EQ(MS::duplicate_point_indices<3>(p, 1e-8), expected_tol);
+  // m = 4
+  Point_vector<4> q = MS::random_sphere_points<4>(200, 2);
+  EXPECT_EQ(MS::count_duplicate_points<4>(q), 0u);
+  EXPECT_EQ(MS::count_duplicate_points<4>(q, 1e-9), 0u);
+  q.push_back(q[17]);
+  EXPECT_EQ(MS::duplicate_point_indices<4>(q), std::vector<std::size_t>{200});
+  EXPECT_EQ(MS::duplicate_point_indices<4>(q, 1e-12), std::vector<std::size_t>{200});
+}
+
+TEST(Metrics, HistogramBins) {
+  const std::vector<double> v = {-5., 0., 0.05, 0.1, 0.25, 0.5, 0.999, 1., 7., 0.3};
+  const MS::Histogram h = MS::histogram(v, 4, 0., 1.);
+  ASSERT_EQ(h.counts.size(), 4u);
+  std::size_t total = 0;
+  for (auto c : h.counts) total += c;
+  EXPECT_EQ(total, v.size());
+  // [0, .25): -5 (clamped), 0, 0.05, 0.1; [.25, .5): 0.25, 0.3; [.5, .75): 0.5; [.75, 1]: 0.999, 1, 7 (clamped)
+  EXPECT_EQ(h.counts, (std::vector<std::size_t>{4, 2, 1, 3}));
+  EXPECT_THROW(MS::histogram(v, 0, 0., 1.), std::invalid_argument);
+  EXPECT_THROW(MS::histogram(v, 4, 1., 1.), std::invalid_argument);
+  const std::string text = MS::histogram_text(h, "test");
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);
+  EXPECT_NE(text.find(std::string(50, '#')), std::string::npos);  // the fullest bin
+  // automatic range
+  const MS::Histogram a = MS::histogram(v, 3);
+  EXPECT_EQ(a.lo, -5.);
+  EXPECT_EQ(a.hi, 7.);
+  EXPECT_EQ(a.counts, (std::vector<std::size_t>{1, 8, 1}));
+}
+
+// ---------------------------------------------------------------- pictures
+
+TEST(Pictures, PngFilesAreWrittenAtomically) {
+  const std::string dir = temp_dir();
+  const std::string base = dir + "/meshless_test_" + std::to_string(::getpid());
+  const std::string signature("\x89PNG\r\n\x1a\n", 8);
+
+  const Point_vector<3> s = MS::regular_sphere_points<3>(600, 4, 4);
+  const auto hist = MS::histogram(MS::kth_neighbor_distances<3>(s, 1, true), 20);
+  const std::string hp = base + "_hist.png", rp = base + "_render.png", cp = base + "_colour.png";
+  MS::write_histogram_png(hp, hist, "sd_1", 320, 200);
+  MS::render_points_png(rp, s, nullptr, 200, 200, MS::view_rotation(30, 20));
+  std::vector<double> z;
+  for (const auto& p : s) z.push_back(p.z());
+  MS::render_points_png(cp, s, &z, 240, 200);
+  for (const std::string& path : {hp, rp, cp}) {
+    const std::string data = read_file(path);
+    EXPECT_GT(data.size(), 100u) << path;
+    EXPECT_EQ(data.substr(0, 8), signature) << path;
+    // IHDR: the width and height as written
+    ASSERT_GT(data.size(), 24u);
+    const auto be32 = [&data](std::size_t o) {
+      return (std::uint32_t(std::uint8_t(data[o])) << 24) | (std::uint32_t(std::uint8_t(data[o + 1])) << 16) |
+             (std::uint32_t(std::uint8_t(data[o + 2])) << 8) | std::uint32_t(std::uint8_t(data[o + 3]));
+    };
+    EXPECT_EQ(data.substr(12, 4), "IHDR");
+    EXPECT_EQ(be32(16), path == hp ? 320u : (path == rp ? 200u : 240u));
+    EXPECT_EQ(be32(20), 200u);
+    std::remove(path.c_str());
+  }
+
+  const std::string missing = base + "_no_such_dir/out.png";
+  EXPECT_THROW(MS::write_histogram_png(missing, hist), std::runtime_error);
+  EXPECT_THROW(MS::render_points_png(missing, s), std::runtime_error);
+  EXPECT_FALSE(file_exists(missing));
+  try {
+    MS::write_histogram_png(missing, hist);
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
+  }
+  // the final rename fails (the target is a directory): throws, and no
+  // temporary file is left next to the target
+  const std::string sub = base + "_dir";
+  ASSERT_EQ(::mkdir(sub.c_str(), 0700), 0);
+  const std::string target = sub + "/target.png";
+  ASSERT_EQ(::mkdir(target.c_str(), 0700), 0);
+  EXPECT_THROW(MS::write_histogram_png(target, hist), std::runtime_error);
+  EXPECT_EQ(entries(sub), std::vector<std::string>{"target.png"});
+  ::rmdir(target.c_str());
+  EXPECT_THROW(MS::render_points_png(target, s, &z, 0, 100), std::invalid_argument);
+  EXPECT_TRUE(entries(sub).empty());
+  MS::render_points_png(target, s, &z, 64, 64);
+  EXPECT_EQ(entries(sub), std::vector<std::string>{"target.png"});
+  std::remove(target.c_str());
+  ::rmdir(sub.c_str());
+  EXPECT_FALSE(file_exists(hp));
+  EXPECT_FALSE(file_exists(rp));
+}
