@@ -111,8 +111,8 @@ std::string format_bytes(double b) {
     b /= 1024;
     ++u;
   }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", b, unit[u]);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : (b < 1e4 ? "%.1f %s" : "%.3g %s"), b, unit[u]);
   return buf;
 }
 

@@ -13,6 +13,7 @@
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   if (size < 10) return usage("--size must be at least 10");
 
   try {
+    std::filesystem::create_directories(out_dir);
     auto t0 = std::chrono::steady_clock::now();
     const Point_vector<3> base = regular_sphere_points<3>(size, seed);
     std::printf("# Sphere experiment\n\nBase set P0: %zu points, farthest point sampling of %zu seeded random "

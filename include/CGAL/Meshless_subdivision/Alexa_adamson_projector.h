@@ -157,10 +157,17 @@ struct Alexa_adamson_parameters {
   /// the dimension d of the sampled manifold: the normal space is spanned by
   /// the m-d eigenvectors of smallest eigenvalue of the weighted covariance
   int manifold_dimension = 2;
-  /// the iteration stops when |N^T (a(x') - x')| < tolerance * h
+  /// the iteration stops when |N^T (a(x') - x')| (or, with the quadric, the
+  /// step) is below tolerance * h
   double tolerance = 1e-9;
   /// the most iterations of Algorithm 3
   int max_iterations = 100;
+  /// whether each step lands on a weighted least-squares quadric fitted to
+  /// the points in the frame at a(x') (an MLS step), rather than on the
+  /// plane through a(x') as in Algorithm 3: the plane's surface lies about
+  /// h^2 / (2R) inside a surface of curvature radius R (a(x) averages points
+  /// that curve away), the quadric's has no such bias
+  bool quadratic_fit = true;
 };
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
@@ -173,6 +180,12 @@ struct Alexa_adamson_parameters {
 /// projection iterates x' = x - N N^T (x - a(x')), N taken at x', until
 /// |N^T (a(x') - x')| < tolerance * h: x' is then on the surface
 /// {y : N(y)^T (a(y) - y) = 0} and x' - x lies in the normal space at x'.
+///
+/// With `quadratic_fit` (the default) each iteration goes instead to the
+/// quadric fitted to the normal coordinates of the points in the frame at
+/// a(x'), above the tangent coordinates of x, until x' moves less than
+/// tolerance * h: the same frame, without the h^2/(2R) inward bias of
+/// the plane through a(x').
 ///
 /// By default h = 1.5 times the mean nearest-neighbour distance of the
 /// points: wide enough that a(x) averages over a few rings of neighbours
@@ -216,47 +229,107 @@ class Alexa_adamson_projector {
   const Point_vector<m>& points() const { return grid_.points(); }
 
   /// computes a(x) and the orthonormal basis `normal` of the normal space
-  /// at x (its m-d columns); returns false when no point is within the support.
+  /// at x (its m-d columns); returns false when fewer than d+1 points are
+  /// within the support.
   bool average_and_normal(const Vector& x, Vector& a, Eigen::Matrix<double, m, Eigen::Dynamic>& normal) const {
-    double wsum = 0.;
-    a.setZero();
-    const double inv_h2 = 1. / (h_ * h_);
-    std::vector<std::pair<std::size_t, double>> near;
-    grid_.for_each_in_ball(x, parameters_.support * h_, [&](std::size_t j, double d2) {
-      const double w = std::exp(-d2 * inv_h2);
-      near.push_back({j, w});
-      wsum += w;
-      a += w * grid_.points()[j];
-    });
-    if (near.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1) || !(wsum > 0.)) return false;
-    a /= wsum;
-    Matrix c = Matrix::Zero();
-    for (const auto& e : near) {
-      const Vector d = grid_.points()[e.first] - a;
-      c.noalias() += e.second * d * d.transpose();
-    }
-    Eigen::SelfAdjointEigenSolver<Matrix> es(c);
-    normal = es.eigenvectors().leftCols(m - parameters_.manifold_dimension);
+    Frame f;
+    if (!frame(x, f)) return false;
+    a = f.a;
+    normal = f.basis.leftCols(m - parameters_.manifold_dimension);
     return true;
   }
 
   /// returns the projection of `x` onto the implicit surface.
-  /// Throws `std::runtime_error` when `x` is farther than the support from every point.
+  /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {
-    Eigen::Matrix<double, m, Eigen::Dynamic> n;
-    Vector a, y;
-    if (!average_and_normal(x, a, n)) throw_far(x);
-    y = a;  // Algorithm 3, line 1
+    const int d = parameters_.manifold_dimension, c = m - d;
+    Frame f;
+    if (!frame(x, f)) throw_far(x);
+    Vector y = f.a;  // Algorithm 3, line 1
+    const double eps = parameters_.tolerance * h_;
     for (int it = 0; it < parameters_.max_iterations; ++it) {
-      if (!average_and_normal(y, a, n)) throw_far(y);
-      const double residual = (n.transpose() * (a - y)).norm();
-      if (residual < parameters_.tolerance * h_) break;
-      y = x - n * (n.transpose() * (x - a));  // onto the support plane through a(y), normal space at y
+      if (!frame(y, f)) throw_far(y);
+      const auto n = f.basis.leftCols(c);
+      if (!parameters_.quadratic_fit) {
+        if ((n.transpose() * (f.a - y)).norm() < eps) break;
+        y = x - n * (n.transpose() * (x - f.a));  // onto the support plane through a(y), normal space at y
+        continue;
+      }
+      Vector s;
+      if (!fit_height(f, x, s)) {  // too few points for the quadric: the plane
+        s = x - n * (n.transpose() * (x - f.a));
+      }
+      const double moved = (s - y).norm();
+      y = s;
+      if (moved < eps) break;
     }
     return y;
   }
 
  private:
+  struct Frame {
+    Vector a;
+    Matrix basis;  // the eigenvectors, by increasing eigenvalue: the normal space first
+    std::vector<std::pair<std::size_t, double>> near;
+  };
+
+  bool frame(const Vector& x, Frame& f) const {
+    double wsum = 0.;
+    f.a.setZero();
+    f.near.clear();
+    const double inv_h2 = 1. / (h_ * h_);
+    grid_.for_each_in_ball(x, parameters_.support * h_, [&](std::size_t j, double d2) {
+      const double w = std::exp(-d2 * inv_h2);
+      f.near.push_back({j, w});
+      wsum += w;
+      f.a += w * grid_.points()[j];
+    });
+    if (f.near.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1) || !(wsum > 0.)) return false;
+    f.a /= wsum;
+    Matrix cov = Matrix::Zero();
+    for (const auto& e : f.near) {
+      const Vector dd = grid_.points()[e.first] - f.a;
+      cov.noalias() += e.second * dd * dd.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Matrix> es(cov);
+    f.basis = es.eigenvectors();
+    return true;
+  }
+
+  // the weighted least-squares fit, in the frame at a(y), of the normal
+  // coordinates of the points as a quadratic function of their tangent
+  // coordinates; `s` receives the fitted surface point above the tangent
+  // coordinates of x
+  bool fit_height(const Frame& f, const Vector& x, Vector& s) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    const int q = 1 + d + d * (d + 1) / 2;
+    if (f.near.size() < static_cast<std::size_t>(2 * q)) return false;
+    const auto n = f.basis.leftCols(c);
+    const auto t = f.basis.rightCols(d);
+    Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(q, q), atb = Eigen::MatrixXd::Zero(q, c);
+    Eigen::VectorXd row(q);
+    auto monomials = [&](const Eigen::VectorXd& u) {
+      row[0] = 1.;
+      int k = 1;
+      for (int i = 0; i < d; ++i) row[k++] = u[i] / h_;
+      for (int i = 0; i < d; ++i)
+        for (int l = i; l < d; ++l) row[k++] = u[i] * u[l] / (h_ * h_);
+    };
+    for (const auto& e : f.near) {
+      const Vector dd = grid_.points()[e.first] - f.a;
+      monomials(t.transpose() * dd);
+      ata.noalias() += e.second * row * row.transpose();
+      atb.noalias() += e.second * row * (n.transpose() * dd).transpose();
+    }
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+    if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-10)) return false;
+    const Eigen::MatrixXd coef = ldlt.solve(atb);
+    const Eigen::VectorXd ux = t.transpose() * (x - f.a);
+    monomials(ux);
+    s = f.a + t * ux + n * (coef.transpose() * row);
+    return s.allFinite();
+  }
+
   [[noreturn]] void throw_far(const Vector& x) const {
     std::ostringstream os;
     os << "cannot project (" << x.transpose() << "): it is farther than " << parameters_.support * h_

@@ -10,13 +10,17 @@
 #include <CGAL/Meshless_subdivision/Sphere_projector.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
 
-#include <CGAL/Delaunay_triangulation.h>
-#include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Epick_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Triangulation.h>
+#include <CGAL/convex_hull_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
+#include <CGAL/Spatial_sort_traits_adapter_d.h>
 
+#include <algorithm>
 #include <array>
+#include <map>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -61,93 +65,129 @@ Vector<m> sphere_exp(const Vector<m>& g, const Vector<m>& u) {
   return x / x.norm();
 }
 
-/// Edges (and, for m = 3, triangles) of the convex hull of points on a sphere
-/// around the origin, by Delaunay triangulation: the hull facets are the
-/// finite facets of the infinite cells.
+/// throws if two points are equal, naming both.
+template <int m>
+void check_distinct(const Point_vector<m>& points) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto less = [&](std::size_t a, std::size_t b) {
+    for (int c = 0; c < m; ++c)
+      if (points[a][c] != points[b][c]) return points[a][c] < points[b][c];
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (points[order[k]] == points[order[k - 1]]) {
+      std::ostringstream os;
+      os << "points " << order[k - 1] << " and " << order[k]
+         << " are the same point; remove duplicate points from the input";
+      throw std::invalid_argument(os.str());
+    }
+}
+
+inline std::invalid_argument flat_points_error(int m) {
+  return std::invalid_argument("the points lie in a hyperplane of R^" + std::to_string(m) +
+                               ": the natural neighbours of points on the sphere need points all around it");
+}
+
+inline std::invalid_argument interior_point_error(std::size_t i) {
+  return std::invalid_argument("point " + std::to_string(i) +
+                               " is not a vertex of the convex hull of the points: after normalisation it is "
+                               "indistinguishable from the plane of its neighbours; remove near-duplicates");
+}
+
+/// Edges (and, for m = 3, triangles) of the convex hull of distinct points
+/// on a sphere around the origin: the spherical Delaunay triangulation.
+/// For m > 3, the hull facets are the finite facets of the infinite cells of
+/// a dD triangulation (orientation predicates only: a Delaunay triangulation
+/// would spend its time on the degenerate in-sphere tests of cospherical
+/// points).
 template <int m>
 struct Sphere_hull {
   static void compute(const Point_vector<m>& points, std::vector<std::array<std::size_t, 2>>& edges,
-                      std::vector<std::array<std::size_t, 3>>& triangles) {
+                      std::vector<std::array<std::size_t, 3>>&) {
     typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
     typedef CGAL::Triangulation_vertex<K, std::size_t> Vb;
     typedef CGAL::Triangulation_full_cell<K> Cb;
     typedef CGAL::Triangulation_data_structure<CGAL::Dimension_tag<m>, Vb, Cb> Tds;
-    typedef CGAL::Delaunay_triangulation<K, Tds> DT;
+    typedef CGAL::Triangulation<K, Tds> T;
     typedef typename K::Point_d Point_d;
-    DT dt(m);
     const std::size_t none = static_cast<std::size_t>(-1);
-    typename DT::Vertex_handle hint;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      Point_d p(points[i].data(), points[i].data() + m);
-      std::size_t before = dt.number_of_vertices();
-      hint = (hint == typename DT::Vertex_handle()) ? dt.insert(p) : dt.insert(p, hint);
-      if (dt.number_of_vertices() == before) {
-        std::ostringstream os;
-        os << "points " << hint->data() << " and " << i
-           << " are the same point; remove duplicate points from the input";
-        throw std::invalid_argument(os.str());
-      }
-      hint->data() = i;
+    T tr(m);
+    std::vector<Point_d> pts;
+    pts.reserve(points.size());
+    for (const auto& v : points) pts.emplace_back(v.data(), v.data() + m);
+    std::vector<std::size_t> order(points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto pmap = CGAL::make_property_map(pts);
+    CGAL::spatial_sort(order.begin(), order.end(), CGAL::Spatial_sort_traits_adapter_d<K, decltype(pmap)>(pmap));
+    typename T::Full_cell_handle hint;
+    for (std::size_t i : order) {
+      typename T::Vertex_handle v = tr.insert(pts[i], hint);
+      v->data() = i;
+      hint = v->full_cell();
     }
-    if (dt.current_dimension() < m) {
-      throw std::invalid_argument(
-          "the points lie in a hyperplane of R^" + std::to_string(m) +
-          ": the natural neighbours of points on S^" + std::to_string(m - 1) +
-          " need points all around the sphere");
-    }
-    (void)none;
-    for (auto c = dt.full_cells_begin(); c != dt.full_cells_end(); ++c) {
-      if (!dt.is_infinite(c)) continue;
+    if (tr.current_dimension() < m) throw flat_points_error(m);
+    std::vector<char> on_hull(points.size(), 0);
+    for (auto c = tr.full_cells_begin(); c != tr.full_cells_end(); ++c) {
+      if (!tr.is_infinite(c)) continue;
       std::array<std::size_t, m> f;
+      f.fill(none);
       int k = 0;
       for (int i = 0; i <= m; ++i)
-        if (!dt.is_infinite(c->vertex(i))) f[static_cast<std::size_t>(k++)] = c->vertex(i)->data();
-      for (int a = 0; a < m; ++a)
+        if (!tr.is_infinite(c->vertex(i))) f[static_cast<std::size_t>(k++)] = c->vertex(i)->data();
+      for (int a = 0; a < m; ++a) {
+        on_hull[f[a]] = 1;
         for (int b = a + 1; b < m; ++b) edges.push_back({f[a], f[b]});
+      }
     }
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!on_hull[i]) throw interior_point_error(i);
   }
 };
 
+/// For m = 3, CGAL's convex_hull_3 (quickhull); its faces come oriented outwards.
 template <>
 struct Sphere_hull<3> {
   static void compute(const Point_vector<3>& points, std::vector<std::array<std::size_t, 2>>& edges,
                       std::vector<std::array<std::size_t, 3>>& triangles) {
     typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-    typedef CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K> Vb;
-    typedef CGAL::Triangulation_data_structure_3<Vb> Tds;
-    typedef CGAL::Delaunay_triangulation_3<K, Tds> DT;
-    DT dt;
-    typename DT::Vertex_handle hint;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const auto& v = points[i];
-      std::size_t before = dt.number_of_vertices();
-      hint = dt.insert(K::Point_3(v[0], v[1], v[2]), hint);
-      if (dt.number_of_vertices() == before) {
-        std::ostringstream os;
-        os << "points " << hint->info() << " and " << i
-           << " are the same point; remove duplicate points from the input";
-        throw std::invalid_argument(os.str());
-      }
-      hint->info() = i;
+    std::vector<K::Point_3> pts;
+    pts.reserve(points.size());
+    for (const auto& v : points) pts.emplace_back(v[0], v[1], v[2]);
+    // all in a plane? (convex_hull_3 would return a flat polygon)
+    std::size_t b = 0, c = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (CGAL::squared_distance(pts[0], pts[i]) > CGAL::squared_distance(pts[0], pts[b])) b = i;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (CGAL::squared_area(pts[0], pts[b], pts[i]) > CGAL::squared_area(pts[0], pts[b], pts[c])) c = i;
+    bool solid = false;
+    for (std::size_t i = 1; i < pts.size() && !solid; ++i)
+      solid = CGAL::orientation(pts[0], pts[b], pts[c], pts[i]) != CGAL::COPLANAR;
+    if (!solid) throw flat_points_error(3);
+    std::vector<K::Point_3> hull_points;
+    std::vector<std::array<std::size_t, 3>> hull_faces;
+    CGAL::convex_hull_3(pts.begin(), pts.end(), hull_points, hull_faces);
+    // back from the hull's vertex numbering to the input's: the hull copies
+    // the input coordinates exactly
+    std::map<std::array<double, 3>, std::size_t> index;
+    for (std::size_t i = 0; i < pts.size(); ++i) index.emplace(std::array<double, 3>{pts[i].x(), pts[i].y(), pts[i].z()}, i);
+    std::vector<std::size_t> to_input(hull_points.size());
+    for (std::size_t h = 0; h < hull_points.size(); ++h)
+      to_input[h] = index.at({hull_points[h].x(), hull_points[h].y(), hull_points[h].z()});
+    if (hull_points.size() < points.size()) {
+      std::vector<char> on_hull(points.size(), 0);
+      for (std::size_t i : to_input) on_hull[i] = 1;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (!on_hull[i]) throw interior_point_error(i);
     }
-    if (dt.dimension() < 3)
-      throw std::invalid_argument(
-          "the points lie in a plane of R^3: the natural neighbours of points on S^2 need "
-          "points all around the sphere");
-    std::vector<typename DT::Cell_handle> cells;
-    dt.incident_cells(dt.infinite_vertex(), std::back_inserter(cells));
-    for (auto c : cells) {
-      int inf = c->index(dt.infinite_vertex());
-      std::array<std::size_t, 3> t;
-      // orient so that the triangle normal points away from the origin
-      for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = c->vertex((inf + 1 + k) & 3)->info();
-      const Vector<3>& a = points[t[0]];
-      const Vector<3>& b = points[t[1]];
-      const Vector<3>& d = points[t[2]];
-      if ((b - a).cross(d - a).dot(a + b + d) < 0) std::swap(t[1], t[2]);
+    triangles.reserve(hull_faces.size());
+    edges.reserve(3 * hull_faces.size() / 2);
+    for (const auto& f : hull_faces) {
+      const std::array<std::size_t, 3> t{to_input[f[0]], to_input[f[1]], to_input[f[2]]};
       triangles.push_back(t);
       for (int k = 0; k < 3; ++k) {
-        std::size_t u = t[static_cast<std::size_t>(k)], w = t[static_cast<std::size_t>((k + 1) % 3)];
+        const std::size_t u = t[static_cast<std::size_t>(k)], w = t[static_cast<std::size_t>((k + 1) % 3)];
         if (u < w) edges.push_back({u, w});  // every hull edge is in two triangles: keep it once
       }
     }
@@ -200,6 +240,7 @@ class Exact_sphere_oracle {
       }
       points_[i] /= r;
     }
+    internal::check_distinct<m>(points_);
     std::vector<std::array<std::size_t, 2>> edges;
     triangles_.clear();
     internal::Sphere_hull<m>::compute(points_, edges, triangles_);
@@ -247,10 +288,14 @@ class Exact_sphere_oracle {
  private:
   Vector karcher_mean(const std::vector<std::size_t>& indices, const std::vector<double>& weights,
                       Vector g) const {
+    // The fixed-point iteration g <- exp_g(sum w log_g p) converges linearly
+    // with a rate that falls with the spread of the points; a step of 1e-13
+    // leaves a gradient far below it.  Rounding keeps |u| near 1e-16, so a
+    // tighter threshold would only spin.
     for (int it = 0; it < 100; ++it) {
       Vector u = -karcher_gradient(indices, weights, g);
       g = internal::sphere_exp<m>(g, u);
-      if (u.norm() < 1e-15) break;
+      if (u.norm() < 1e-13) break;
     }
     return g;
   }

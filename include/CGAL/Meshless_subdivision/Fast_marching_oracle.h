@@ -53,7 +53,7 @@ struct Fast_marching_oracle_parameters {
   /// nearest-neighbour distance of the points
   double grid_spacing = 0.;
   /// dx relative to the mean nearest-neighbour distance when `grid_spacing` is 0
-  double grid_spacing_factor = 1. / 6.;
+  double grid_spacing_factor = 0.25;
   /// the radius r of the balls whose union is the offset band; 0: the
   /// largest distance from a point to its third nearest neighbour, plus 2 dx
   /// (a ball of that radius around every point covers the sampled surface
@@ -84,9 +84,9 @@ struct Fast_marching_oracle_parameters {
   bool expect_connected = true;
   /// a local distance map from point i reaches `map_extent_factor` times the
   /// Euclidean extent of the 2-ring of i, plus `map_margin` dx
-  double map_extent_factor = 1.3;
+  double map_extent_factor = 1.1;
   /// see `map_extent_factor`
-  double map_margin = 4.;
+  double map_margin = 3.;
   /// the most descent steps of a weighted centroid
   int max_descent_steps = 20;
 };
@@ -224,7 +224,7 @@ class Fast_marching_oracle {
   /// of `points`.
   ///
   /// Defaults from the data (s = the mean distance from a point to its
-  /// nearest neighbour): dx = s / 6; r = the largest distance from a point to
+  /// nearest neighbour): dx = s / 4; r = the largest distance from a point to
   /// its third nearest neighbour, plus 2 dx; the thin band keeps the
   /// vertices within 2 dx of the implicit surface.
   ///
@@ -327,11 +327,20 @@ class Fast_marching_oracle {
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
     grid_ = Grid();
     if (thin)
-      grid_.template build<CGAL::Parallel_tag>(points_, radii_, dx_, budget, fraction,
-                                               [&](const Vector& x) { return surface_distance(x); }, w);
+      grid_.template build<CGAL::Parallel_tag>(
+          points_, radii_, dx_, budget, fraction,
+          [&](const Vector& centre, double reach) {
+            // the points that can matter anywhere within reach of the centre
+            std::vector<std::size_t> near;
+            surface_grid_.for_each_in_ball(centre, 3. * h_surface_ + reach,
+                                           [&](std::size_t j, double) { near.push_back(j); });
+            return [this, near](const Vector& x) { return surface_distance(x, near); };
+          },
+          w);
     else
-      grid_.template build<CGAL::Parallel_tag>(points_, radii_, dx_, budget, fraction,
-                                               [](const Vector&) { return 0.; }, 0.);
+      grid_.template build<CGAL::Parallel_tag>(
+          points_, radii_, dx_, budget, fraction,
+          [](const Vector&, double) { return [](const Vector&) { return 0.; }; }, 0.);
 
     timer("band");
     // noise larger than the band
@@ -646,6 +655,27 @@ class Fast_marching_oracle {
     return true;
   }
 
+  // surface_distance(x) over the candidate points `near` (a superset of
+  // the points within the support of x)
+  double surface_distance(const Vector& x, const std::vector<std::size_t>& near) const {
+    const double inv_h2 = 1. / (h_surface_ * h_surface_);
+    const double r2 = 9. * h_surface_ * h_surface_;
+    double ws = 0.;
+    Vector a = Vector::Zero();
+    Matrix p = Matrix::Zero();
+    for (std::size_t j : near) {
+      const double d2 = (points_[j] - x).squaredNorm();
+      if (d2 > r2) continue;
+      const double w = std::exp(-d2 * inv_h2);
+      ws += w;
+      a += w * points_[j];
+      p += w * normal_projectors_[j];
+    }
+    if (!(ws > 0.)) return std::numeric_limits<double>::infinity();
+    const Vector e = x - a * (1. / ws);
+    return std::sqrt(std::max(0., e.dot(p * e) / ws));
+  }
+
   // the value (and gradient) at x of a map given as slot -> value (NaN when
   // absent): multilinear in the cell of x when its 2^m corners are known,
   // else a weighted least-squares affine fit to the known vertices of the
@@ -800,7 +830,23 @@ class Fast_marching_oracle {
   std::vector<double> extents_;
   std::size_t map_bytes_ = 0;
   std::vector<std::string> warnings_;
-  mutable std::atomic<std::size_t> descent_failures_{0};
+  // a copyable atomic counter
+  struct Counter {
+    std::atomic<std::size_t> value{0};
+    Counter() = default;
+    Counter(const Counter& o) : value(o.value.load()) {}
+    Counter& operator=(const Counter& o) {
+      value = o.value.load();
+      return *this;
+    }
+    Counter& operator=(std::size_t v) {
+      value = v;
+      return *this;
+    }
+    void operator++() { ++value; }
+    operator std::size_t() const { return value.load(); }
+  };
+  mutable Counter descent_failures_;
 };
 
 }  // namespace Meshless_subdivision

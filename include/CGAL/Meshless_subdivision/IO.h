@@ -35,6 +35,7 @@
 // text that is not numbers, too few points, an unsupported extension, ...),
 // `std::runtime_error` for input/output that fails (a directory that does not
 // exist or is not writable, a full disk, ...).  Every message names the file.
+// Writing uses POSIX (mkstemp, fsync, rename).
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_IO_H
 #define CGAL_MESHLESS_SUBDIVISION_IO_H
@@ -577,7 +578,8 @@ struct Write_failure : std::runtime_error {
 /// writes a file by `body(stream)` into a temporary file next to `path`,
 /// flushes it to the disk and renames it over `path`.  On any failure the
 /// temporary file is removed, `path` is left as it was, and
-/// `std::runtime_error` is thrown with the path and the reason.
+/// `std::runtime_error` is thrown with the path and the reason (an exception
+/// of `body` is passed on, after the temporary file is removed).
 inline void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& body) {
   check_writable_location(path);
   std::string temp = path + ".tmp-XXXXXX";
@@ -798,6 +800,9 @@ std::size_t merge_duplicate_points(Point_vector<m>& points) {
 /// does not exist or is not writable.
 template <int m>
 void check_output_path(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw std::invalid_argument("cannot write " + internal::file_name(path) + ": it is a directory; give a file name");
   const std::string ext = internal::lower_extension(path);
   if (ext != ".ply" && ext != ".xyz" && ext != ".txt")
     throw std::invalid_argument("cannot write " + internal::file_name(path) + ": the output extension '" + ext +

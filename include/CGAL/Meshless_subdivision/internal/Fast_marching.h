@@ -51,11 +51,13 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
   return t;
 }
 
-/// Fast marching on the band vertices of a `Sparse_band_grid`: first-order
-/// Godunov updates from finalised neighbours only, a binary min-heap with
-/// lazy deletion (a vertex is pushed again when its value decreases; stale
-/// entries are skipped when popped; an indexed heap with decrease-key would
-/// cost a 4-byte position per slot and a random write per swap).
+/// Fast marching on the band vertices of a `Sparse_band_grid`: Godunov
+/// upwind updates from finalised neighbours only (second order along the
+/// axes with two finalised upwind neighbours, else first order), a 4-ary
+/// min-heap with lazy deletion (a vertex is pushed again when its value
+/// decreases; stale entries are skipped when popped; an indexed heap with
+/// decrease-key would cost a 4-byte position per slot and a random write per
+/// swap).
 ///
 /// Sources need not be grid vertices: every band vertex within
 /// `source_radius` of a source gets its exact Euclidean distance to the
@@ -79,9 +81,10 @@ class Fast_marching {
   /// upwind neighbours are finalised.
   explicit Fast_marching(const Grid& grid, bool with_labels = false, bool second_order = true)
       : grid_(&grid), with_labels_(with_labels), second_order_(second_order) {
-    value_.assign(grid.number_of_slots(), std::numeric_limits<double>::infinity());
-    state_.assign(grid.number_of_slots(), far);
-    if (with_labels_) label_.assign(grid.number_of_slots(), invalid);
+    value_.assign(grid.number_of_allocated_slots(), std::numeric_limits<double>::infinity());
+    known_.assign(grid.number_of_allocated_slots(), std::numeric_limits<double>::infinity());
+    state_.assign(grid.number_of_allocated_slots(), far);
+    if (with_labels_) label_.assign(grid.number_of_allocated_slots(), invalid);
   }
 
   /// runs the march from the sources `sources` (a source's label is its
@@ -111,8 +114,7 @@ class Fast_marching {
         if (missing) missing->push_back(s);
       }
     }
-    for (std::uint32_t v : touched_) heap_.push_back({value_[v], v});
-    std::make_heap(heap_.begin(), heap_.end(), Greater());
+    for (std::uint32_t v : touched_) heap_.push({value_[v], v});
     march(max_distance);
     return lost;
   }
@@ -132,15 +134,54 @@ class Fast_marching {
 
  private:
   enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3 };
-  struct Greater {
-    bool operator()(const std::pair<double, std::uint32_t>& a, const std::pair<double, std::uint32_t>& b) const {
-      return a.first > b.first || (a.first == b.first && a.second > b.second);
+  struct Entry {
+    double key;
+    std::uint32_t id;
+    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && id < o.id); }
+  };
+  // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per pop)
+  struct Heap {
+    std::vector<Entry> e;
+    bool empty() const { return e.empty(); }
+    void clear() { e.clear(); }
+    void push(const Entry& x) {
+      std::size_t i = e.size();
+      e.push_back(x);
+      while (i > 0) {
+        const std::size_t p = (i - 1) >> 2;
+        if (!(x < e[p])) break;
+        e[i] = e[p];
+        i = p;
+      }
+      e[i] = x;
+    }
+    Entry pop() {
+      const Entry top = e[0];
+      const Entry x = e.back();
+      e.pop_back();
+      const std::size_t n = e.size();
+      if (n == 0) return top;
+      std::size_t i = 0;
+      for (;;) {
+        const std::size_t c = 4 * i + 1;
+        if (c >= n) break;
+        std::size_t b = c;
+        const std::size_t end = std::min(c + 4, n);
+        for (std::size_t j = c + 1; j < end; ++j)
+          if (e[j] < e[b]) b = j;
+        if (!(e[b] < x)) break;
+        e[i] = e[b];
+        i = b;
+      }
+      e[i] = x;
+      return top;
     }
   };
 
   void clear() {
     for (std::uint32_t v : touched_) {
       value_[v] = std::numeric_limits<double>::infinity();
+      known_[v] = std::numeric_limits<double>::infinity();
       state_[v] = far;
       if (with_labels_) label_[v] = invalid;
     }
@@ -153,18 +194,17 @@ class Fast_marching {
     const Grid& g = *grid_;
     const double h2 = g.spacing() * g.spacing();
     while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), Greater());
-      const auto top = heap_.back();
-      heap_.pop_back();
-      const std::uint32_t v = top.second;
-      if (state_[v] == finalised || top.first != value_[v]) continue;  // stale
-      if (top.first > max_distance) break;
+      const Entry top = heap_.pop();
+      const std::uint32_t v = top.id;
+      if (state_[v] == finalised || top.key != value_[v]) continue;  // stale
+      if (top.key > max_distance) break;
       state_[v] = finalised;
+      known_[v] = top.key;
       accepted_.push_back(v);
       for (int axis = 0; axis < m; ++axis)
         for (int dir = -1; dir <= 1; dir += 2) {
           const std::uint32_t u = g.neighbor(v, axis, dir);
-          if (u == invalid || !g.in_band(u) || state_[u] >= frozen) continue;
+          if (state_[u] >= frozen || !g.in_band(u)) continue;
           update(u, h2);
         }
     }
@@ -177,18 +217,12 @@ class Fast_marching {
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t best_v = invalid;
     for (int axis = 0; axis < m; ++axis) {
-      double am = std::numeric_limits<double>::infinity();
-      std::uint32_t wm = invalid;
-      int dm = 0;
-      for (int dir = -1; dir <= 1; dir += 2) {
-        const std::uint32_t w = g.neighbor(u, axis, dir);
-        if (w != invalid && state_[w] == finalised && value_[w] < am) {
-          am = value_[w];
-          wm = w;
-          dm = dir;
-        }
-      }
-      if (wm == invalid) continue;
+      const std::uint32_t w0 = g.neighbor(u, axis, -1), w1 = g.neighbor(u, axis, +1);
+      const double t0 = known_[w0], t1 = known_[w1];  // infinity unless finalised (and on the ghost block)
+      const bool first = t0 <= t1;
+      const double am = first ? t0 : t1;
+      if (!(am < std::numeric_limits<double>::infinity())) continue;
+      const std::uint32_t wm = first ? w0 : w1;
       if (am < best) {
         best = am;
         best_v = wm;
@@ -197,9 +231,9 @@ class Fast_marching {
       a[n] = am;
       c[n] = 1.;
       if (second_order_) {
-        const std::uint32_t w2 = g.neighbor(wm, axis, dm);
-        if (w2 != invalid && state_[w2] == finalised && value_[w2] <= am) {
-          a[n] = (4. * am - value_[w2]) / 3.;
+        const double t2 = known_[g.neighbor(wm, axis, first ? -1 : +1)];
+        if (t2 <= am) {
+          a[n] = (4. * am - t2) / 3.;
           c[n] = 9. / 4.;
         }
       }
@@ -218,8 +252,7 @@ class Fast_marching {
       value_[u] = t;
       state_[u] = trial;
       if (with_labels_) label_[u] = label_[best_v];  // the front that arrived first
-      heap_.push_back({t, u});
-      std::push_heap(heap_.begin(), heap_.end(), Greater());
+      heap_.push({t, u});
     }
   }
 
@@ -227,11 +260,12 @@ class Fast_marching {
   bool with_labels_;
   bool second_order_;
   std::vector<double> value_;
+  std::vector<double> known_;
   std::vector<std::uint8_t> state_;
   std::vector<std::uint32_t> label_;
   std::vector<std::uint32_t> touched_;
   std::vector<std::uint32_t> accepted_;
-  std::vector<std::pair<double, std::uint32_t>> heap_;
+  Heap heap_;
 };
 
 }  // namespace internal

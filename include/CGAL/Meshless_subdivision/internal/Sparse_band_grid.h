@@ -30,8 +30,9 @@ namespace internal {
 
 /// The memory a sparse band grid and its fast-marching workspace need per
 /// vertex slot (allocated vertex of a block), in bytes: the band flag (1),
-/// the distance (8), the state (1) and the label (4).
-constexpr double fast_marching_bytes_per_slot = 14.;
+/// the tentative and the finalised distance (8 + 8), the state (1) and the
+/// label (4).
+constexpr double fast_marching_bytes_per_slot = 22.;
 
 /// A sparse Cartesian grid of spacing `dx` in R^m restricted to a band.
 ///
@@ -84,21 +85,24 @@ class Sparse_band_grid {
            double(band_vertices_);
   }
 
+  /// returns the number of slots of a per-vertex array indexed by the
+  /// results of `neighbor()`: the slots and one ghost block, outside the
+  /// band, that stands for every block not stored.
+  std::size_t number_of_allocated_slots() const { return number_of_slots() + block_size; }
+
   /// returns the neighbour of vertex slot `v` along `axis` in direction
-  /// `dir` (+1 or -1), or `invalid` when its block is not stored (the caller
-  /// checks `in_band()`).
+  /// `dir` (+1 or -1); a vertex of the ghost block when its block is not
+  /// stored (the caller checks `in_band()`, false on the ghost block).
   std::uint32_t neighbor(std::uint32_t v, int axis, int dir) const {
     const std::uint32_t local = v & (block_size - 1);
     const int shift = 2 * axis;
     const std::uint32_t c = (local >> shift) & 3u;
     if (dir > 0) {
       if (c < 3u) return v + (1u << shift);
-      const std::uint32_t nb = neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis + 1];
-      return nb == invalid ? invalid : nb * block_size + (local - (3u << shift));
+      return neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis + 1] * block_size + (local - (3u << shift));
     }
     if (c > 0u) return v - (1u << shift);
-    const std::uint32_t nb = neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis];
-    return nb == invalid ? invalid : nb * block_size + (local + (3u << shift));
+    return neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis] * block_size + (local + (3u << shift));
   }
 
   /// returns the integer coordinates of slot `v`.
@@ -199,17 +203,19 @@ class Sparse_band_grid {
   }
 
   /// builds the band: the grid vertices within `radii[i]` of some point
-  /// `points[i]` whose estimated distance `distance(x)` to the sampled
-  /// manifold is at most `max_distance` (`distance` is called concurrently on
-  /// TBB threads when `Parallel_tag` is given; it must be thread-safe).  A
-  /// whole block is dropped without visiting its vertices when the distance
-  /// at its centre exceeds `max_distance` by more than 1.5 times its
-  /// half-diagonal (`distance` is assumed 1.5-Lipschitz).  Throws
-  /// `std::length_error` when the estimated memory exceeds `budget_bytes`,
-  /// before allocating.
-  template <class ConcurrencyTag, class Distance>
+  /// `points[i]` whose estimated distance to the sampled manifold is at most
+  /// `max_distance`.  For every block, `distance_near(centre, reach)` returns
+  /// a callable `f` with `f(x)` the estimated distance at any x within
+  /// `reach` of `centre` (so that the estimator gathers its data once per
+  /// block); it is called concurrently on TBB threads when `Parallel_tag` is
+  /// given and must be thread-safe.  A whole block is dropped without
+  /// visiting its vertices when the distance at its centre exceeds
+  /// `max_distance` by more than 1.5 times its half-diagonal (the estimate
+  /// is assumed 1.5-Lipschitz).  Throws `std::length_error` when the
+  /// estimated memory exceeds `budget_bytes`, before allocating.
+  template <class ConcurrencyTag, class DistanceNear>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
-             double band_fraction, const Distance& distance, double max_distance) {
+             double band_fraction, const DistanceNear& distance_near, double max_distance) {
     if (!(dx > 0.) || !std::isfinite(dx)) throw std::invalid_argument("the grid spacing must be positive and finite");
     double rmax = 0.;
     for (double r : radii) {
@@ -269,6 +275,7 @@ class Sparse_band_grid {
       Vector<m> centre;
       for (int k = 0; k < m; ++k)
         centre[k] = origin_[k] + dx * (double(block_coords_[blk][k]) * block_side + 0.5 * (block_side - 1));
+      const auto distance = distance_near(centre, half_diagonal);
       if (distance(centre) > max_distance + 1.5 * half_diagonal) {
         std::fill(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(0));
         return;
@@ -296,15 +303,18 @@ class Sparse_band_grid {
       for (int k = 0; k < m; ++k) b[k] = block_coords_[blk][k];
       map_.emplace(pack(b), std::uint32_t(blk));
     }
-    neighbors_.assign(block_coords_.size() * 2 * m, invalid);
+    const std::uint32_t ghost = std::uint32_t(block_coords_.size());
+    neighbors_.assign((block_coords_.size() + 1) * 2 * m, ghost);
     for (std::size_t blk = 0; blk < block_coords_.size(); ++blk)
       for (int a = 0; a < m; ++a)
         for (int s = 0; s < 2; ++s) {
           std::array<std::int64_t, m> b;
           for (int k = 0; k < m; ++k) b[k] = block_coords_[blk][k];
           b[a] += s ? 1 : -1;
-          neighbors_[blk * 2 * m + 2 * a + s] = (b[a] < 0) ? invalid : find_block(b);
+          const std::uint32_t nb = (b[a] < 0) ? invalid : find_block(b);
+          neighbors_[blk * 2 * m + 2 * a + s] = nb == invalid ? ghost : nb;
         }
+    flags_.resize(flags_.size() + block_size, 0);  // the ghost block
     band_vertices_ = std::size_t(std::count(flags_.begin(), flags_.end(), std::uint8_t(1)));
   }
 

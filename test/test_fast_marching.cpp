@@ -1,0 +1,354 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Tests of the fast-marching oracle: geodesic distances against closed forms
+// (sphere in R^3, flat torus in R^4), natural neighbours against the exact
+// spherical Delaunay triangulation, intrinsic separation of close sheets,
+// weighted geodesic centroids against the exact Karcher mean, the
+// Alexa-Adamson projection, and the errors on bad input.
+
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
+#include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+using namespace CGAL::Meshless_subdivision;
+
+namespace {
+
+struct Error_stats {
+  double mean = 0., max = 0., bias = 0.;
+  int count = 0;
+};
+
+template <class Exact>
+Error_stats relative_errors(const std::vector<double>& computed, std::size_t n, double min_distance,
+                            const Exact& exact) {
+  Error_stats s;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double g = exact(j);
+    if (g < min_distance) continue;
+    const double e = (computed[j] - g) / g;
+    s.mean += std::abs(e);
+    s.bias += e;
+    s.max = std::max(s.max, std::abs(e));
+    ++s.count;
+  }
+  s.mean /= s.count;
+  s.bias /= s.count;
+  return s;
+}
+
+// the points of a square lattice of `k` x `k` points of spacing `s` at height `z`
+Point_vector<3> sheet(int k, double s, double z) {
+  Point_vector<3> p;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) p.push_back(Vector<3>(s * i, s * j, z));
+  return p;
+}
+
+const Point_vector<3>& sphere_2144() {
+  static const Point_vector<3> p = regular_sphere_points<3>(2144, 1);
+  return p;
+}
+
+// one oracle on the 2144-point sphere, with default parameters, shared by the tests
+const Fast_marching_oracle<3>& oracle_2144() {
+  static Fast_marching_oracle<3> o = [] {
+    Fast_marching_oracle<3> x;
+    x.reset(sphere_2144());
+    return x;
+  }();
+  return o;
+}
+
+}  // namespace
+
+// The Godunov update solves sum (T - a_i)^2 = dx^2 dropping the axes above the solution.
+TEST(Fast_marching, GodunovUpdate) {
+  double a[3] = {0., 0., 0.}, c[3] = {1., 1., 1.}, k[3] = {0., 0., 0.};
+  EXPECT_NEAR(internal::godunov_update<3>(a, c, k, 3, 1.), 1. / std::sqrt(3.), 1e-15);
+  double a1[3] = {0., 5., 7.}, k1[3] = {0., 5., 7.};
+  EXPECT_NEAR(internal::godunov_update<3>(a1, c, k1, 3, 1.), 1., 1e-15);  // one axis only
+  double a2[2] = {1., 0.}, c2[2] = {1., 1.}, k2[2] = {1., 0.};
+  EXPECT_NEAR(internal::godunov_update<3>(a2, c2, k2, 2, 1.), (1. + std::sqrt(1.)) / 2., 1e-15);
+}
+
+// A plane wave is exact for the first-order scheme; the band stores only
+// the blocks near the points, whatever the bounding box.
+TEST(Sparse_band_grid, StorageFollowsTheBand) {
+  Point_vector<3> pts;
+  pts.push_back(Vector<3>(0., 0., 0.));
+  pts.push_back(Vector<3>(100., 100., 100.));  // a huge bounding box
+  std::vector<double> radii(2, 0.1);
+  internal::Sparse_band_grid<3> g;
+  g.build<CGAL::Sequential_tag>(pts, radii, 0.01, 1e9, 1., [](const Vector<3>&, double) {
+    return [](const Vector<3>&) { return 0.; };
+  }, 0.);
+  // two balls of 4/3 pi 10^3 = 4189 vertices each
+  EXPECT_NEAR(double(g.number_of_band_vertices()), 2 * 4189., 2 * 4189. * 0.02);
+  EXPECT_LT(g.number_of_slots(), 6 * g.number_of_band_vertices());
+  EXPECT_GT(g.bytes_per_band_vertex(), 20.);
+  EXPECT_LT(g.bytes_per_band_vertex(), 140.);
+  // neighbours across blocks agree with the coordinates
+  for (std::uint32_t v = 0; v < g.number_of_slots(); v += 7)
+    for (int a = 0; a < 3; ++a) {
+      const std::uint32_t u = g.neighbor(v, a, +1);
+      if (!g.in_band(u)) continue;
+      auto cu = g.coordinates(u), cv = g.coordinates(v);
+      cv[a] += 1;
+      EXPECT_EQ(cu, cv);
+    }
+}
+
+// Tolerances: mean relative error <= 2%, max <= 5% (measured: about 0.3% / 0.7%).
+TEST(Fast_marching_oracle, SphereGeodesicDistances) {
+  const std::size_t n = 8570;
+  const Point_vector<3> pts = regular_sphere_points<3>(n, 7);
+  Fast_marching_oracle_parameters prm;
+  prm.map_extent_factor = 0.;  // this test uses fresh full maps only
+  prm.map_margin = 1.;
+  Fast_marching_oracle<3> o(prm);
+  o.reset(pts);
+  for (std::size_t src : {std::size_t(0), std::size_t(4321)}) {
+    const std::vector<double> d = o.distances_from(src);
+    const Error_stats s = relative_errors(d, n, 0.3, [&](std::size_t j) {
+      return internal::great_circle_distance<3>(pts[src], pts[j]);
+    });
+    std::cout << "sphere 8570: dx " << o.grid_spacing() << " r " << o.band_radius() << " band vertices "
+              << o.number_of_band_vertices() << ": mean relative error " << s.mean << ", max " << s.max
+              << ", bias " << s.bias << " over " << s.count << " points\n";
+    EXPECT_GT(s.count, 7000);
+    EXPECT_LE(s.mean, 0.02);
+    EXPECT_LE(s.max, 0.05);
+  }
+}
+
+// The flat torus S^1 x S^1 in R^4: mean relative error <= 3%.
+TEST(Fast_marching_oracle, FlatTorusInR4) {
+  const int k = 40;
+  const double scale = 1.;
+  Point_vector<4> pts;
+  std::vector<std::pair<double, double>> angles;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const double a = 2. * M_PI * (i + 0.5 * (j % 2)) / k, b = 2. * M_PI * j / k;  // a triangular lattice
+      pts.push_back(Vector<4>(std::cos(a), std::sin(a), std::cos(b), std::sin(b)) * (scale / std::sqrt(2.)));
+      angles.push_back({a, b});
+    }
+  Fast_marching_oracle<4> o;
+  o.reset(pts);
+  auto wrap = [](double t) {
+    t = std::fmod(std::abs(t), 2. * M_PI);
+    return std::min(t, 2. * M_PI - t);
+  };
+  const std::vector<double> d = o.distances_from(0);
+  const Error_stats s = relative_errors(d, pts.size(), 0.3, [&](std::size_t j) {
+    const double da = wrap(angles[j].first - angles[0].first), db = wrap(angles[j].second - angles[0].second);
+    return scale * std::sqrt(da * da + db * db) / std::sqrt(2.);
+  });
+  std::cout << "flat torus in R^4 (" << pts.size() << " points): dx " << o.grid_spacing() << " band vertices "
+            << o.number_of_band_vertices() << ", " << o.bytes_per_band_vertex()
+            << " bytes/vertex: mean relative error " << s.mean << ", max " << s.max << ", bias " << s.bias << "\n";
+  EXPECT_LE(s.mean, 0.03);
+  // every point has neighbours; the lattice has 6 each
+  double degree = 0.;
+  for (std::size_t i = 0; i < pts.size(); ++i) degree += double(o.natural_neighbors(i).size());
+  EXPECT_NEAR(degree / double(pts.size()), 6., 0.3);
+}
+
+// Recall >= 97% of the exact spherical Delaunay edges, <= 5% extra pairs.
+TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
+  const Point_vector<3>& pts = sphere_2144();
+  const auto& o = oracle_2144();
+  Exact_sphere_oracle<3> exact;
+  exact.reset(pts);
+  std::size_t common = 0, found = 0, truth = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& a = o.natural_neighbors(i);
+    const auto& b = exact.natural_neighbors(i);
+    EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+    for (std::size_t j : a) {
+      const auto& back = o.natural_neighbors(j);
+      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), i));  // symmetric
+      EXPECT_NE(j, i);
+    }
+    std::vector<std::size_t> both;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+    common += both.size();
+    found += a.size();
+    truth += b.size();
+  }
+  const double recall = double(common) / double(truth), extra = double(found - common) / double(truth);
+  std::cout << "sphere 2144: dx " << o.grid_spacing() << " r " << o.band_radius() << " band vertices "
+            << o.number_of_band_vertices() << ": Delaunay edges found " << recall * 100. << "%, extra pairs "
+            << extra * 100. << "%\n";
+  EXPECT_GE(recall, 0.97);
+  EXPECT_LE(extra, 0.05);
+  EXPECT_TRUE(o.warnings().empty());
+}
+
+// Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood
+// (the lattice's 10th neighbour is 0.2 away), farther than the band of
+// radius 0.09: no natural neighbour across them.
+TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
+  Point_vector<3> pts = sheet(20, 0.1, 0.);
+  const std::size_t half = pts.size();
+  for (const auto& p : sheet(20, 0.1, 0.19)) pts.push_back(p);
+  // the setting is meaningful: Euclidean 10-nearest neighbourhoods cross the gap
+  internal::K_nearest_neighbors<3> knn;
+  knn.compute(pts, 10);
+  std::size_t crossing = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j = 0; j < 10; ++j)
+      if ((i < half) != (knn.index[i * 10 + j] < half)) ++crossing;
+  EXPECT_GT(crossing, pts.size() / 2);
+  Fast_marching_oracle_parameters prm;
+  prm.band_radius = 0.09;
+  prm.expect_connected = false;
+  Fast_marching_oracle<3> o(prm);
+  o.reset(pts);
+  std::size_t across = 0, pairs = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (std::size_t j : o.natural_neighbors(i)) {
+      ++pairs;
+      if ((i < half) != (j < half)) ++across;
+    }
+  EXPECT_EQ(across, 0u);
+  EXPECT_GT(pairs, 4 * pts.size());  // each sheet is triangulated
+  // with expect_connected, the two sheets are refused, naming a radius
+  Fast_marching_oracle_parameters one = prm;
+  one.expect_connected = true;
+  Fast_marching_oracle<3> o1(one);
+  try {
+    o1.reset(pts);
+    ADD_FAILURE() << "two separate sheets accepted as one manifold";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("band radius of about"), std::string::npos) << e.what();
+  }
+}
+
+// The centroid of natural neighbourhoods (averaging and refinement sets) is
+// within 1e-3 of the exact weighted Karcher mean.
+TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
+  const Point_vector<3>& pts = sphere_2144();
+  const auto& o = oracle_2144();
+  Exact_sphere_oracle<3> exact;
+  exact.reset(pts);
+  double worst = 0., worst_g0 = 0., mean = 0.;
+  int count = 0;
+  for (std::size_t p = 0; p < pts.size(); p += 97) {
+    const auto& np = o.natural_neighbors(p);
+    const std::size_t q = np.front();
+    const auto& nq = o.natural_neighbors(q);
+    std::vector<std::size_t> joint;
+    std::set_union(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(joint));
+    for (const std::vector<std::size_t>* set : {&np, static_cast<const std::vector<std::size_t>*>(&joint)}) {
+      std::vector<double> w(set->size());
+      double sum = 0.;
+      for (std::size_t k = 0; k < w.size(); ++k) sum += w[k] = 1. + 0.5 * double(k % 3);  // non-uniform
+      for (double& x : w) x /= sum;
+      const Vector<3> g = o.weighted_centroid(*set, w);
+      const Vector<3> karcher = exact.weighted_centroid(*set, w);
+      Vector<3> e = Vector<3>::Zero();
+      for (std::size_t k = 0; k < w.size(); ++k) e += w[k] * pts[(*set)[k]];
+      worst = std::max(worst, (g - karcher).norm());
+      worst_g0 = std::max(worst_g0, (e / e.norm() - karcher).norm());
+      mean += (g - karcher).norm();
+      ++count;
+    }
+  }
+  std::cout << "centroids on sphere 2144: max distance to the Karcher mean " << worst << " (mean " << mean / count
+            << "); projected Euclidean centroid: " << worst_g0 << "; descent failures "
+            << o.number_of_descent_failures() << "\n";
+  EXPECT_LE(worst, 1e-3);
+}
+
+// The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.
+TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
+  const Point_vector<3>& pts = sphere_2144();
+  Alexa_adamson_projector<3> proj;
+  proj.reset(pts);
+  const Point_vector<3> dirs = random_sphere_points<3>(500, 11);
+  double worst = 0., worst_angle = 0.;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const Vector<3> x = dirs[i] * (1. + 0.03 * (double(i % 7) / 3. - 1.));  // within 0.03 of the sphere
+    const Vector<3> y = proj.project(x);
+    worst = std::max(worst, std::abs(y.norm() - 1.));
+    worst_angle = std::max(worst_angle, (y / y.norm() - dirs[i]).norm());  // almost orthogonal
+  }
+  std::cout << "Alexa-Adamson on sphere 2144 (h " << proj.bandwidth() << "): max distance to the sphere " << worst
+            << ", max tangential drift " << worst_angle << "\n";
+  EXPECT_LE(worst, 1e-3);
+  EXPECT_LE(worst_angle, 1e-2);
+}
+
+TEST(Fast_marching_oracle, BadInput) {
+  const Point_vector<3>& pts = sphere_2144();
+  {  // a band too thin to connect the points names a radius
+    Fast_marching_oracle_parameters prm;
+    prm.band_radius = 0.01;
+    Fast_marching_oracle<3> o(prm);
+    try {
+      o.reset(pts);
+      ADD_FAILURE() << "a band of radius 0.01 accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("band radius of about"), std::string::npos) << msg;
+    }
+  }
+  {  // a too-fine grid is refused before allocating, with the estimate
+    Fast_marching_oracle_parameters prm;
+    prm.grid_spacing = 1e-4;
+    Fast_marching_oracle<3> o(prm);
+    try {
+      o.reset(pts);
+      ADD_FAILURE() << "a grid of spacing 1e-4 accepted";
+    } catch (const std::length_error& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("GiB, more than the budget"), std::string::npos) << msg;
+    }
+  }
+  Fast_marching_oracle<3> o;
+  Point_vector<3> few(pts.begin(), pts.begin() + 3);
+  EXPECT_THROW(o.reset(few), std::invalid_argument);
+  Point_vector<3> nan(pts.begin(), pts.begin() + 100);
+  nan[17][1] = std::nan("");
+  EXPECT_THROW(o.reset(nan), std::invalid_argument);
+  Point_vector<3> dup(pts.begin(), pts.begin() + 100);
+  dup[50] = dup[3];
+  try {
+    o.reset(dup);
+    ADD_FAILURE() << "duplicates accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("points 3 and 50"), std::string::npos) << e.what();
+  }
+}
+
+// Noise larger than the thin band is reported.
+TEST(Fast_marching_oracle, NoiseWarning) {
+  Point_vector<3> pts = regular_sphere_points<3>(1000, 3);
+  internal::Portable_normal normal(5);
+  for (auto& p : pts) p *= 1. + 0.03 * normal();
+  Fast_marching_oracle_parameters prm;
+  Fast_marching_oracle<3> o(prm);
+  try {
+    o.reset(pts);
+  } catch (const std::invalid_argument&) {  // refusing noisy points outright is acceptable as well
+    return;
+  }
+  EXPECT_FALSE(o.warnings().empty());
+}
