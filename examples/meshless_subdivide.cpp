@@ -86,6 +86,7 @@ struct Options {
   int iterations = 1;
   std::string oracle = default_oracle;
   std::string weights = "uniform";
+  std::string rule = "paper";
   int averaging_steps = 1;
   int dimension = 3;
   bool ascii = false;
@@ -238,6 +239,9 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       ("oracle", po::value<std::string>()->value_name("NAME"),
        (std::string("distance oracle: sphere, fast-marching or extrinsic (default ") + default_oracle + ")").c_str())
       ("weights", po::value<std::string>()->value_name("W"), "weights of the rules: uniform or reciprocal (default uniform)")
+      ("rule", po::value<std::string>()->value_name("R"),
+       "subdivision rule: paper (centroids of natural neighbourhoods, the paper's Sec. 5.2) or midpoint "
+       "(geodesic midpoints, then a partial averaging; beyond the paper, more regular) (default paper)")
       ("averaging-steps", po::value<std::string>()->value_name("K"), "averaging steps after each refinement, K >= 0 (default 1)")
       ("dimension", po::value<std::string>()->value_name("m"), "ambient dimension of the points, 3 to 6 (default 3)")
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
@@ -291,6 +295,13 @@ bool parse_command_line(int argc, char** argv, Options& o) {
     o.weights = vm["weights"].as<std::string>();
     if (o.weights != "uniform" && o.weights != "reciprocal")
       throw Bad_input("unknown weights '" + o.weights + "'; choose --weights uniform or --weights reciprocal");
+  }
+  if (vm.count("rule")) {
+    o.rule = vm["rule"].as<std::string>();
+    if (o.rule != "paper" && o.rule != "midpoint")
+      throw Bad_input("unknown rule '" + o.rule + "'; choose --rule paper or --rule midpoint");
+    if (o.rule == "midpoint" && vm.count("weights"))
+      throw Bad_input("--weights applies to --rule paper only; the midpoint rule has its own weights");
   }
   if (vm.count("oracle")) o.oracle = vm["oracle"].as<std::string>();
   const Oracle_entry* chosen = nullptr;
@@ -373,7 +384,7 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
   so.callback = [&report](const MS::Progress& p) { return report.progress(p); };
   const std::size_t n = points.size();
   const auto start = Clock::now();
-  report.say("subdividing: " + std::to_string(o.iterations) + " iteration(s), " + o.weights + " weights, " +
+  report.say("subdividing: " + std::to_string(o.iterations) + " iteration(s), " + (o.rule == "midpoint" ? std::string("midpoint rule") : o.weights + " weights") + ", " +
              std::to_string(o.averaging_steps) + " averaging step(s), " + o.oracle + " oracle");
   try {
 #ifdef CGAL_LINKED_WITH_TBB
@@ -405,7 +416,9 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
 
 template <int m, class Oracle>
 void subdivide_with_weights(const Options& o, Reporter& report, MS::Point_vector<m>& points, Oracle& oracle) {
-  if (o.weights == "reciprocal")
+  if (o.rule == "midpoint")
+    subdivide_points<m>(o, report, points, oracle, MS::Midpoint_masks());
+  else if (o.weights == "reciprocal")
     subdivide_points<m>(o, report, points, oracle, MS::Reciprocal_distance_weights());
   else
     subdivide_points<m>(o, report, points, oracle, MS::Uniform_weights());

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <string>
 
 using namespace CGAL::Meshless_subdivision;
@@ -73,25 +74,32 @@ int main(int argc, char** argv) {
                 "points on the unit sphere (seed %llu), %.2f s.\n\n",
                 base.size(), 20 * size, (unsigned long long)seed, seconds_since(t0));
 
-    // Meshless subdivision, level by level so that every level is kept.
+    // Meshless subdivision, level by level so that every level is kept: the
+    // paper's rule (the default) and the midpoint rule (beyond the paper).
     Exact_sphere_oracle<3> oracle;
-    std::vector<Point_vector<3>> meshless{base};
-    std::vector<double> meshless_time;
-    std::size_t merged = 0;
-    for (int level = 1; level <= 2; ++level) {
-      Point_vector<3> p = meshless.back();
-      Subdivision_report report;
-      Subdivision_options options;
-      options.report = &report;
-      t0 = std::chrono::steady_clock::now();
-      if (weights_name == "uniform")
-        subdivide<CGAL::Parallel_tag>(p, oracle, Uniform_weights(), options);
-      else
-        subdivide<CGAL::Parallel_tag>(p, oracle, Reciprocal_distance_weights(), options);
-      meshless_time.push_back(seconds_since(t0));
-      merged += report.merged[0];
-      meshless.push_back(std::move(p));
-    }
+    auto run = [&](auto masks, std::vector<Point_vector<3>>& levels, std::vector<double>& times,
+                   std::size_t& merged) {
+      levels.assign(1, base);
+      for (int level = 1; level <= 2; ++level) {
+        Point_vector<3> p = levels.back();
+        Subdivision_report report;
+        Subdivision_options options;
+        options.report = &report;
+        const auto start = std::chrono::steady_clock::now();
+        subdivide<CGAL::Parallel_tag>(p, oracle, masks, options);
+        times.push_back(seconds_since(start));
+        merged += report.merged[0];
+        levels.push_back(std::move(p));
+      }
+    };
+    std::vector<Point_vector<3>> meshless, midpoint;
+    std::vector<double> meshless_time, midpoint_time;
+    std::size_t merged = 0, midpoint_merged = 0;
+    if (weights_name == "uniform")
+      run(Uniform_weights(), meshless, meshless_time, merged);
+    else
+      run(Reciprocal_distance_weights(), meshless, meshless_time, merged);
+    run(Midpoint_masks(), midpoint, midpoint_time, midpoint_merged);
 
     // Loop subdivision of the convex hull of the base set (its points keep their positions).
     oracle.reset(base);
@@ -106,14 +114,16 @@ int main(int argc, char** argv) {
     }
 
     std::printf("## Sizes and times (%s weights, exact sphere oracle; CGAL Loop)\n\n", weights_name.c_str());
-    std::printf("| level | meshless points | meshless time (s) | Loop points | Loop time (s) |\n");
-    std::printf("|---|---|---|---|---|\n");
+    std::printf("| level | meshless points | meshless time (s) | midpoint rule points | midpoint time (s) | Loop points | Loop time (s) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    auto t = [](const std::vector<double>& v, int l) { return l ? std::to_string(v[l - 1]) : std::string("-"); };
     for (int l = 0; l <= 2; ++l)
-      std::printf("| P%d | %zu | %s | %zu | %s |\n", l, meshless[l].size(),
-                  l ? std::to_string(meshless_time[l - 1]).c_str() : "-", loop[l].size(),
-                  l ? std::to_string(loop_time[l - 1]).c_str() : "-");
+      std::printf("| P%d | %zu | %s | %zu | %s | %zu | %s |\n", l, meshless[l].size(), t(meshless_time, l).c_str(),
+                  midpoint[l].size(), t(midpoint_time, l).c_str(), loop[l].size(), t(loop_time, l).c_str());
     double off = 0;
     for (const auto& p : meshless[2]) off = std::max(off, std::abs(p.norm() - 1.));
+    std::printf("\nThe midpoint rule (beyond the paper): geodesic midpoints, then averaging with 1 - alpha = 0.6 on "
+                "the point and the rest over its natural neighbours in proportion to d^2.\n");
     std::printf("\nmeshless P2: max | |p| - 1 | = %.2e, duplicate points: %zu, coinciding refinement points "
                 "merged: %zu\n\n",
                 off, count_duplicate_points<3>(meshless[2]), merged);
@@ -125,10 +135,11 @@ int main(int argc, char** argv) {
     for (int k = 1; k <= 10; ++k) std::printf("---|");
     std::printf("\n");
     print_rho_row("P0 (base)", rho_hat<3>(base, true));
-    const char* names[2][3] = {{"P1 meshless", "P1 Loop", "P1 paper (meshless)"},
-                               {"P2 meshless", "P2 Loop", "P2 paper (meshless)"}};
+    const char* names[2][4] = {{"P1 meshless", "P1 Loop", "P1 paper (meshless)", "P1 meshless, midpoint"},
+                               {"P2 meshless", "P2 Loop", "P2 paper (meshless)", "P2 meshless, midpoint"}};
     for (int l = 1; l <= 2; ++l) {
       print_rho_row(names[l - 1][0], rho_hat<3>(meshless[l], true));
+      print_rho_row(names[l - 1][3], rho_hat<3>(midpoint[l], true));
       print_rho_row(names[l - 1][1], rho_hat<3>(loop[l], true));
       std::array<double, 10> paper;
       std::copy(paper_table1[l - 1], paper_table1[l - 1] + 10, paper.begin());
@@ -150,9 +161,20 @@ int main(int argc, char** argv) {
     for (int l = 0; l <= 2; ++l) {
       write_points<3>(out_dir + "/meshless_P" + std::to_string(l) + ".ply", meshless[l]);
       if (l > 0) write_points<3>(out_dir + "/loop_P" + std::to_string(l) + ".ply", loop[l]);
+      if (l > 0) write_points<3>(out_dir + "/midpoint_P" + std::to_string(l) + ".ply", midpoint[l]);
     }
-    render_points_png(out_dir + "/meshless_P2.png", meshless[2], nullptr, 600, 600);
-    render_points_png(out_dir + "/loop_P2.png", loop[2], nullptr, 600, 600);
+    // Figs. 5-7: the point distributions, a close view of the front.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    auto picture = [&](const std::string& name, const Point_vector<3>& pts, double scale) {
+      render_points_png(out_dir + "/" + name + ".png", pts, nullptr, 600, 600, Eigen::Matrix3d::Identity(), nan,
+                        nan, "", scale);
+    };
+    picture("base_P0", base, 0.3);
+    for (int l = 1; l <= 2; ++l) {
+      picture("meshless_P" + std::to_string(l), meshless[l], 0.3);
+      picture("midpoint_P" + std::to_string(l), midpoint[l], 0.3);
+      picture("loop_P" + std::to_string(l), loop[l], 0.3);
+    }
     std::printf("Point sets (PLY) and pictures (PNG) written to %s/\n", out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphere_experiment: %s\n", e.what());

@@ -304,6 +304,7 @@ class Fast_marching_oracle {
     timer("knn");
     // per-point normal-space projectors by local PCA
     normal_projectors_.assign(n, Matrix::Zero());
+    std::vector<double> pca_residuals(n, 0.);
     internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
       Vector c = points_[i];
       for (std::size_t j = 0; j < k; ++j) c += points_[knn.index[i * k + j]];
@@ -316,6 +317,8 @@ class Fast_marching_oracle {
       Eigen::SelfAdjointEigenSolver<Matrix> es(cov);
       const auto nrm = es.eigenvectors().leftCols(m - d);
       normal_projectors_[i] = nrm * nrm.transpose();
+      // the RMS distance of the neighbourhood to its tangent plane: noise (and curvature)
+      pca_residuals[i] = std::sqrt(std::max(0., es.eigenvalues().head(m - d).sum()) / double(k + 1));
     });
     h_surface_ = parameters_.surface_bandwidth_factor * mean_nn;
     surface_grid_.build(points_, 3. * h_surface_);
@@ -353,10 +356,17 @@ class Fast_marching_oracle {
         worst = i;
       }
     }
+    const double pca_noise =
+        std::accumulate(pca_residuals.begin(), pca_residuals.end(), 0.) / double(n);  // the mean over the points
+    if (pca_noise > noise) {
+      noise = pca_noise;
+      worst = std::size_t(std::max_element(pca_residuals.begin(), pca_residuals.end()) - pca_residuals.begin());
+    }
     noise_ = noise;
     if (noise > r_ || (thin && noise > w)) {
       std::ostringstream os;
-      os << "point " << worst << " is " << noise << " from the implicit surface of the points, more than the band "
+      os << "the points (around point " << worst << ") are " << noise
+         << " from the implicit surface of the points or their local tangent planes, more than the band "
          << (thin ? "half-width " : "radius ") << (thin ? w : r_)
          << ": the noise is larger than the band; increase --band-radius (or the surface band width)";
       warnings_.push_back(os.str());
@@ -568,7 +578,9 @@ class Fast_marching_oracle {
   double surface_band_half_width() const { return parameters_.surface_band_width * dx_; }
   /// returns the mean nearest-neighbour distance of the points.
   double mean_nearest_neighbor_distance() const { return mean_nn_; }
-  /// returns the largest distance from a point to the implicit surface.
+  /// returns the noise estimate: the larger of the largest distance from a
+  /// point to the implicit surface and the mean RMS distance of the PCA
+  /// neighbourhoods to their tangent planes.
   double noise_level() const { return noise_; }
   /// returns the number of grid vertices in the band.
   std::size_t number_of_band_vertices() const { return grid_.number_of_band_vertices(); }

@@ -111,8 +111,9 @@ inline Point_vector<3> pca_normals(const Point_vector<3>& pts, int k = 10) {
 /// `path`, `width` x `height` pixels, looking along -z after applying
 /// `rotation` (see `view_rotation()`).  Each point is a depth-buffered disc
 /// in its tangent plane (normal by PCA of its 10 nearest neighbours, oriented
-/// away from the centroid), of radius 0.7 times the mean distance to its 6
-/// nearest neighbours, Lambert shaded.  With `colour_values` (one per point)
+/// away from the centroid), of radius `splat_scale` (default 0.7: a closed
+/// surface; about 0.3 shows the individual points) times the mean distance to
+/// its 6 nearest neighbours, Lambert shaded.  With `colour_values` (one per point)
 /// the discs are coloured blue-white-red over [`lo`, `hi`] (by default the
 /// range of the values) and a colour bar is drawn at the right; otherwise
 /// they are grey.  The file appears complete or not at all; throws
@@ -123,7 +124,8 @@ inline void render_points_png(const std::string& path, const Point_vector<3>& pt
                               int height = 800, const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity(),
                               double lo = std::numeric_limits<double>::quiet_NaN(),
                               double hi = std::numeric_limits<double>::quiet_NaN(),
-                              const std::string& label = std::string()) {
+                              const std::string& label = std::string(), double splat_scale = 0.7) {
+  if (!(splat_scale > 0.)) throw std::invalid_argument("render_points_png: splat_scale must be positive");
   if (colour_values && colour_values->size() != pts.size())
     throw std::invalid_argument("render_points_png: " + std::to_string(colour_values->size()) +
                                 " colour values for " + std::to_string(pts.size()) + " points");
@@ -166,7 +168,7 @@ inline void render_points_png(const std::string& path, const Point_vector<3>& pt
     for (std::size_t i = 0; i < pts.size(); ++i) {
       double r = 0.;
       for (std::size_t k = 0; k < kr; ++k) r += sd[k][i];
-      r = 0.7 * r / double(kr);
+      r = splat_scale * r / double(kr);
       const Eigen::Vector3d n = rotation * normals[i];
       const double nz = std::abs(n.z()) < 0.15 ? (n.z() < 0 ? -0.15 : 0.15) : n.z();
       const double rp = r * scale;  // radius in pixels

@@ -192,12 +192,22 @@ class Sparse_band_grid {
     const double per_candidate = double(block_size) * 1. + 64.;
     const double per_block = double(block_size) * fast_marching_bytes_per_slot + 48. + 8. * m;
     auto bytes = [&](double blocks) { return blocks * per_candidate + blocks * band_fraction * per_block; };
+    // one ball alone may already exceed the budget: count its blocks without storing them
+    const double side = dx * block_side;
     for (std::size_t i = 0; i < points.size(); ++i) {
+      double in_box = 1.;
+      for (int k = 0; k < m; ++k) in_box *= std::floor(2. * radii[i] / side) + 2.;
+      if (bytes(in_box * 0.5) > stop_bytes)  // a ball fills about half its box of blocks, or more
+        return bytes(in_box * 0.5) * std::max(1., double(points.size()) / 8.);
+    }
+    const std::size_t stop_blocks = std::size_t(stop_bytes / (per_candidate + band_fraction * per_block)) + 1;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      bool over = false;
       for_each_block_meeting_ball(org, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
-        keys.insert(pack(b));
+        if (!over) keys.insert(pack(b));
+        over = keys.size() > stop_blocks;
       });
-      if ((i & 63) == 63 && bytes(double(keys.size())) > stop_bytes)
-        return bytes(double(keys.size())) * double(points.size()) / double(i + 1);
+      if (over) return bytes(double(keys.size())) * double(points.size()) / double(i + 1);
     }
     return bytes(double(keys.size()));
   }

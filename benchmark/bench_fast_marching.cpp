@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Fast-marching throughput (band vertices finalised per second, one thread,
+// the thin band of the unit sphere in R^3), bytes per band vertex, and the
+// reset time of the fast-marching oracle on the 2144- and 8570-point spheres.
+
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace CGAL::Meshless_subdivision;
+
+namespace {
+
+// the vertices within 2 dx of the unit sphere, in the union of balls of
+// radius 0.05 around 20000 random points
+const internal::Sparse_band_grid<3>& sphere_band(double dx) {
+  static std::vector<std::pair<double, internal::Sparse_band_grid<3>>> cache;
+  for (auto& c : cache)
+    if (c.first == dx) return c.second;
+  const Point_vector<3> pts = random_sphere_points<3>(20000, 3);
+  std::vector<double> radii(pts.size(), 0.05);
+  internal::Sparse_band_grid<3> g;
+  g.build<CGAL::Sequential_tag>(
+      pts, radii, dx, 8e9, 1.,
+      [](const Vector<3>&, double) { return [](const Vector<3>& x) { return std::abs(x.norm() - 1.); }; },
+      2. * dx);
+  cache.push_back({dx, std::move(g)});
+  return cache.back().second;
+}
+
+void BM_fast_marching_single_source(benchmark::State& state) {
+  const double dx = 1. / double(state.range(0));
+  const auto& g = sphere_band(dx);
+  internal::Fast_marching<3> fm(g, false, state.range(1) != 0);
+  const Point_vector<3> src(1, Vector<3>(0., 0., 1.));
+  std::size_t done = 0;
+  for (auto _ : state) {
+    fm.run(src, 2. * dx);
+    done += fm.finalised_vertices().size();
+  }
+  state.counters["band_vertices"] = double(g.number_of_band_vertices());
+  state.counters["vertices_per_second"] = benchmark::Counter(double(done), benchmark::Counter::kIsRate);
+  state.counters["bytes_per_band_vertex"] = g.bytes_per_band_vertex();
+}
+// dx = 1/120 and 1/240; second order on and off
+BENCHMARK(BM_fast_marching_single_source)->Args({120, 1})->Args({120, 0})->Args({240, 1})->Unit(benchmark::kMillisecond);
+
+void BM_fast_marching_voronoi(benchmark::State& state) {
+  const double dx = 1. / 120.;
+  const auto& g = sphere_band(dx);
+  const Point_vector<3> src = regular_sphere_points<3>(2144, 1);
+  internal::Fast_marching<3> fm(g, true);
+  std::size_t done = 0;
+  for (auto _ : state) {
+    fm.run(src, 2. * dx);
+    done += fm.finalised_vertices().size();
+  }
+  state.counters["vertices_per_second"] = benchmark::Counter(double(done), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_fast_marching_voronoi)->Unit(benchmark::kMillisecond);
+
+void BM_oracle_reset(benchmark::State& state) {
+  const Point_vector<3> pts = regular_sphere_points<3>(std::size_t(state.range(0)), 1);
+  Fast_marching_oracle<3> o;
+  for (auto _ : state) o.reset(pts);
+  state.counters["band_vertices"] = double(o.number_of_band_vertices());
+  state.counters["grid_spacing"] = o.grid_spacing();
+  state.counters["bytes_per_band_vertex"] = o.bytes_per_band_vertex();
+  state.counters["local_map_MiB"] = double(o.local_map_bytes()) / 1048576.;
+}
+BENCHMARK(BM_oracle_reset)->Arg(2144)->Arg(8570)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
