@@ -8,3 +8,4 @@ endfunction()
 
 meshless_benchmark(bench_sphere_iteration Meshless_subdivision_loop)
 meshless_benchmark(bench_fast_marching Meshless_subdivision)
+meshless_benchmark(bench_point_cloud_iteration Meshless_subdivision)

@@ -3,8 +3,11 @@
 // iterations of meshless subdivision on the exact sphere oracle and two of Loop
 // subdivision of the base set's convex hull, side by side.
 //
-//   sphere_experiment [--output DIR] [--weights uniform|reciprocal] [--seed S] [--size N]
+//   sphere_experiment [--output DIR] [--weights uniform|reciprocal] [--seed S] [--size N] [--no-noise]
+//
+// then the noise experiment (Tables 2 and 3, Fig. 8) on the fast-marching oracle.
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/Loop_subdivision.h>
 #include <CGAL/Meshless_subdivision/metrics.h>
@@ -39,10 +42,108 @@ void print_rho_row(const char* name, const std::array<double, 10>& r) {
   std::printf("\n");
 }
 
+// Tables 2 and 3 (Sec. 6.1, Fig. 8): the base set with Gaussian radial noise,
+// one meshless iteration (fast-marching oracle: the noisy cloud is not on the
+// sphere) and one Loop iteration of the convex hull of its directions (the
+// points keep their noisy positions), side by side.
+void noise_experiment(const Point_vector<3>& base, const std::string& out_dir, std::uint64_t seed) {
+  const double sigmas[3] = {0.007, 0.011, 0.022};
+  const char* level_names[3] = {"L", "M", "H"};
+  const double paper_h[3][6] = {{1.001, 0.007, 0.983, 0.005, 1, 0.002},
+                                {0.985, 0.011, 0.983, 0.007, 1, 0.002},
+                                {1.002, 0.022, 0.996, 0.013, 0.99, 0.006}};
+  const double paper_dh[3][6] = {{0.044, 0.018, 0.065, 0.024, 0.014, 0.006},
+                                 {0.063, 0.026, 0.113, 0.043, 0.015, 0.006},
+                                 {0.14, 0.058, 0.199, 0.079, 0.051, 0.029}};
+  struct Row {
+    Mean_std h[4], dh[4];
+    std::size_t n[4];
+    double seconds[4];
+  };
+  std::vector<Row> rows(3);
+  for (int l = 0; l < 3; ++l) {
+    internal::Portable_normal normal(seed * 1000 + std::uint64_t(l) + 1);
+    Point_vector<3> noisy = base;
+    for (auto& p : noisy) p *= 1. + sigmas[l] * normal();
+    Point_vector<3> sets[4];
+    sets[0] = noisy;
+    // Loop: the hull of the directions, the noisy positions.
+    auto t0 = std::chrono::steady_clock::now();
+    Exact_sphere_oracle<3> directions(Off_sphere_policy::project, 0.);
+    directions.reset(noisy);
+    sets[1] = loop_subdivide(noisy, directions.hull_triangles(), 1).points;
+    rows[l].seconds[1] = seconds_since(t0);
+    // Meshless, the paper's rule, uniform weights, and the midpoint rule.
+    t0 = std::chrono::steady_clock::now();
+    Fast_marching_oracle<3> oracle;
+    sets[2] = noisy;
+    subdivide<CGAL::Parallel_tag>(sets[2], oracle);
+    rows[l].seconds[2] = seconds_since(t0);
+    for (const auto& w : oracle.warnings()) std::fprintf(stderr, "noise level %s: %s\n", level_names[l], w.c_str());
+    t0 = std::chrono::steady_clock::now();
+    sets[3] = noisy;
+    subdivide<CGAL::Parallel_tag>(sets[3], oracle, Midpoint_masks());
+    rows[l].seconds[3] = seconds_since(t0);
+    rows[l].seconds[0] = 0.;
+    for (int k = 0; k < 4; ++k) {
+      rows[l].h[k] = height_statistics<3>(sets[k]);
+      rows[l].dh[k] = gradient_norm_statistics<3>(sets[k], 10);
+      rows[l].n[k] = sets[k].size();
+    }
+    const std::string tag = std::string("_noise_") + level_names[l];
+    write_points<3>(out_dir + "/input" + tag + ".ply", sets[0]);
+    write_points<3>(out_dir + "/loop" + tag + ".ply", sets[1]);
+    write_points<3>(out_dir + "/meshless" + tag + ".ply", sets[2]);
+    write_points<3>(out_dir + "/midpoint" + tag + ".ply", sets[3]);
+    // Fig. 8: coloured by h over the input's +-2 sigma, and by ||Dh||.
+    const char* names[4] = {"input", "loop", "meshless", "midpoint"};
+    for (int k = 0; k < 4; ++k) {
+      const auto h = height_values<3>(sets[k]);
+      const auto dh = gradient_norm_values<3>(sets[k], 10);
+      render_points_png(out_dir + "/" + names[k] + tag + "_h.png", sets[k], &h, 500, 500, Eigen::Matrix3d::Identity(),
+                        1. - 2 * sigmas[l], 1. + 2 * sigmas[l], "h");
+      render_points_png(out_dir + "/" + names[k] + tag + "_dh.png", sets[k], &dh, 500, 500,
+                        Eigen::Matrix3d::Identity(), 0., 4 * rows[l].dh[0].mean, "||Dh||");
+      write_histogram_png(out_dir + "/" + names[k] + tag + "_h_histogram.png",
+                          histogram(h, 40, 1. - 4 * sigmas[l], 1. + 4 * sigmas[l]), "h");
+      write_histogram_png(out_dir + "/" + names[k] + tag + "_dh_histogram.png",
+                          histogram(dh, 40, 0., 4 * rows[l].dh[0].mean), "||Dh||");
+    }
+  }
+  auto table = [&](const char* title, bool dh, const double (&paper)[3][6]) {
+    std::printf("\n## %s\n\n| noise | input mean | input std | Loop mean | Loop std | meshless mean | meshless std | "
+                "midpoint mean | midpoint std | paper: input | paper: Loop | paper: meshless |\n",
+                title);
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int l = 0; l < 3; ++l) {
+      std::printf("| %s (sigma %.3f) |", level_names[l], sigmas[l]);
+      for (int k = 0; k < 4; ++k) {
+        const Mean_std& v = dh ? rows[l].dh[k] : rows[l].h[k];
+        std::printf(" %.4f | %.4f |", v.mean, v.std);
+      }
+      std::printf(" %.3f / %.3f | %.3f / %.3f | %.3f / %.3f |\n", paper[l][0], paper[l][1], paper[l][2], paper[l][3],
+                  paper[l][4], paper[l][5]);
+    }
+  };
+  std::printf("\n# Noise experiment (Fig. 8): 2144 points with Gaussian radial noise, one iteration\n");
+  std::printf("\nMeshless: fast-marching oracle, default parameters; the paper's rule with uniform weights, and the "
+              "midpoint rule.  Loop: CGAL, the convex hull of the directions.\n");
+  table("Table 2: h = |x|, mean and standard deviation", false, paper_h);
+  table("Table 3: ||Dh|| (k = 10), mean and standard deviation", true, paper_dh);
+  std::printf("\n| noise | meshless h std / input's | meshless ||Dh|| mean / Loop's | midpoint h std / input's | "
+              "midpoint ||Dh|| mean / Loop's | paper: h std / input's | paper: ||Dh|| / Loop's | meshless time (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  for (int l = 0; l < 3; ++l)
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |\n", level_names[l],
+                rows[l].h[2].std / rows[l].h[0].std, rows[l].dh[2].mean / rows[l].dh[1].mean,
+                rows[l].h[3].std / rows[l].h[0].std, rows[l].dh[3].mean / rows[l].dh[1].mean,
+                paper_h[l][5] / paper_h[l][1], paper_dh[l][4] / paper_dh[l][2], rows[l].seconds[2]);
+}
+
 int usage(const char* msg) {
   std::fprintf(stderr,
                "sphere_experiment: %s\nusage: sphere_experiment [--output DIR] [--weights uniform|reciprocal] "
-               "[--seed S] [--size N]\n",
+               "[--seed S] [--size N] [--no-noise]\n",
                msg);
   return 2;
 }
@@ -53,8 +154,13 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/sphere", weights_name = "uniform";
   std::uint64_t seed = 2;
   std::size_t size = 2144;
+  bool noise = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--no-noise") {
+      noise = false;
+      continue;
+    }
     if (i + 1 >= argc) return usage(("missing value after " + a).c_str());
     if (a == "--output") out_dir = argv[++i];
     else if (a == "--weights") weights_name = argv[++i];
@@ -175,7 +281,8 @@ int main(int argc, char** argv) {
       picture("midpoint_P" + std::to_string(l), midpoint[l], 0.3);
       picture("loop_P" + std::to_string(l), loop[l], 0.3);
     }
-    std::printf("Point sets (PLY) and pictures (PNG) written to %s/\n", out_dir.c_str());
+    if (noise) noise_experiment(base, out_dir, seed);
+    std::printf("\nPoint sets (PLY) and pictures (PNG) written to %s/\n", out_dir.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sphere_experiment: %s\n", e.what());
     return 3;

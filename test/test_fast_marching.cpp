@@ -346,13 +346,16 @@ TEST(Fast_marching_oracle, BadInput) {
 TEST(Fast_marching_oracle, NoiseWarning) {
   Point_vector<3> pts = regular_sphere_points<3>(1000, 3);
   internal::Portable_normal normal(5);
-  for (auto& p : pts) p *= 1. + 0.08 * normal();  // the thin band is 2 dx = 0.05 wide
+  for (auto& p : pts) p *= 1. + 0.08 * normal();
   Fast_marching_oracle_parameters prm;
+  prm.grid_spacing = 0.015;  // a thin band of half-width 0.03 < the noise
   Fast_marching_oracle<3> o(prm);
   try {
     o.reset(pts);
   } catch (const std::invalid_argument&) {  // refusing noisy points outright is acceptable as well
     return;
   }
+  std::cout << "noisy sphere: noise estimate " << o.noise_level() << ", band half-width " << o.surface_band_half_width()
+            << "\n";
   EXPECT_FALSE(o.warnings().empty());
 }

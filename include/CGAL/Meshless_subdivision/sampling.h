@@ -9,6 +9,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -98,6 +99,38 @@ Point_vector<m> regular_sphere_points(std::size_t n, std::uint64_t seed, std::si
   Point_vector<m> out;
   out.reserve(n);
   for (std::size_t i : euclidean_farthest_point_sampling<m>(dense, n)) out.push_back(dense[i]);
+  return out;
+}
+
+/// returns about `n` points spread evenly over the torus of radii `R`
+/// (centre circle, in the plane z = 0) and `r` (tube), with the exact
+/// normals in `normals` if given: rows of constant v, spaced for equal area
+/// (inverse CDF of R + r cos v), staggered by half a step, each row's points
+/// evenly in u.  Deterministic; for benchmarks and tests of general surfaces.
+inline Point_vector<3> torus_points(std::size_t n, double R, double r, Point_vector<3>* normals = nullptr) {
+  if (!(R > r && r > 0.)) throw std::invalid_argument("torus_points: need R > r > 0");
+  const double pi = 3.141592653589793;
+  const std::size_t rows = std::max<std::size_t>(3, std::size_t(std::llround(std::sqrt(double(n) * r / R))));
+  Point_vector<3> out;
+  if (normals) normals->clear();
+  double v = -pi;
+  for (std::size_t k = 0; k < rows; ++k) {
+    // (the mean ring radius under the area density is R + r^2 / 2R)
+    // v_k with F(v_k) = (k + 1/2) / rows, F the normalised area from -pi; Newton on F
+    const double target = (double(k) + 0.5) / double(rows) * 2. * pi * R;
+    for (int it = 0; it < 50; ++it) {
+      const double F = R * (v + pi) + r * std::sin(v);
+      v -= (F - target) / (R + r * std::cos(v));
+    }
+    const double ring = R + r * std::cos(v);
+    const std::size_t cols =
+        std::max<std::size_t>(3, std::size_t(std::llround(double(n) * ring / ((R + r * r / (2. * R)) * double(rows)))));
+    for (std::size_t j = 0; j < cols; ++j) {
+      const double u = 2. * pi * (double(j) + 0.5 * double(k % 2)) / double(cols);
+      out.push_back(Vector<3>(ring * std::cos(u), ring * std::sin(u), r * std::sin(v)));
+      if (normals) normals->push_back(Vector<3>(std::cos(v) * std::cos(u), std::cos(v) * std::sin(u), std::sin(v)));
+    }
+  }
   return out;
 }
 

@@ -1,0 +1,122 @@
+// Times one full meshless iteration with the fast-marching oracle (the
+// default, intrinsic path) beside CGAL's edge_aware_upsample_point_set
+// asked for the same output size, in the same run: the 2144-point sphere and
+// a 20K-point torus.  Then the peak memory of the oracle on a 200K-point
+// torus.  The upsampling gets the exact normals it needs (the meshless
+// iteration needs none).
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/edge_aware_upsample_point_set.h>
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <utility>
+
+using namespace CGAL::Meshless_subdivision;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
+
+namespace {
+
+struct Cloud {
+  Point_vector<3> points, normals;
+};
+
+const Cloud& cloud(int which) {
+  static std::map<int, Cloud> clouds;
+  auto it = clouds.find(which);
+  if (it != clouds.end()) return it->second;
+  Cloud c;
+  if (which == 0) {
+    c.points = regular_sphere_points<3>(2144, 2);
+    c.normals = c.points;
+  } else {
+    c.points = torus_points(20000, 1., 0.4, &c.normals);
+  }
+  return clouds[which] = c;
+}
+
+void BM_meshless_iteration(benchmark::State& state) {
+  const Cloud& c = cloud(int(state.range(0)));
+  std::size_t out = 0;
+  for (auto _ : state) {
+    Point_vector<3> p = c.points;
+    Fast_marching_oracle<3> oracle;
+    subdivide<CGAL::Parallel_tag>(p, oracle);
+    out = p.size();
+  }
+  state.counters["input"] = double(c.points.size());
+  state.counters["output"] = double(out);
+}
+
+void BM_edge_aware_upsample(benchmark::State& state) {
+  const Cloud& c = cloud(int(state.range(0)));
+  std::vector<Point_with_normal> in;
+  for (std::size_t i = 0; i < c.points.size(); ++i)
+    in.emplace_back(K::Point_3(c.points[i][0], c.points[i][1], c.points[i][2]),
+                    K::Vector_3(c.normals[i][0], c.normals[i][1], c.normals[i][2]));
+  const std::size_t target = 4 * c.points.size() - 6;
+  std::size_t out = 0;
+  for (auto _ : state) {
+    std::vector<Point_with_normal> result;
+    CGAL::edge_aware_upsample_point_set<CGAL::Parallel_tag>(
+        in, std::back_inserter(result),
+        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
+            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
+            .number_of_output_points(target));
+    out = result.size();
+  }
+  state.counters["input"] = double(c.points.size());
+  state.counters["output"] = double(out);
+}
+
+class Ratio_reporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> seconds;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
+        seconds[r.run_name.str()] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+double peak_rss_gib() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / (1024. * 1024.);  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace
+
+BENCHMARK(BM_meshless_iteration)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_edge_aware_upsample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  Ratio_reporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\n| cloud | meshless iteration (s) | edge_aware_upsample_point_set (s) | ratio |\n|---|---|---|---|\n");
+  const char* names[2] = {"sphere, 2144 points", "torus, 20001 points"};
+  for (int c = 0; c < 2; ++c) {
+    const double a = reporter.seconds["BM_meshless_iteration/" + std::to_string(c)];
+    const double b = reporter.seconds["BM_edge_aware_upsample/" + std::to_string(c)];
+    std::printf("| %s | %.3f | %.3f | %.2f |\n", names[c], a, b, b > 0 ? a / b : 0.);
+  }
+  // Memory: one reset of the oracle on a 200K-point torus.
+  const Point_vector<3> big = torus_points(200000, 1., 0.4);
+  const double before = peak_rss_gib();
+  Fast_marching_oracle<3> oracle;
+  oracle.reset(big);
+  std::printf("\n200K-point torus (%zu points): oracle reset, peak resident memory %.2f GiB (%.2f GiB before), "
+              "%zu band vertices, %.1f bytes per band vertex, local maps %.2f GiB\n",
+              big.size(), peak_rss_gib(), before, oracle.number_of_band_vertices(), oracle.bytes_per_band_vertex(),
+              double(oracle.local_map_bytes()) / (1024. * 1024. * 1024.));
+  return 0;
+}
