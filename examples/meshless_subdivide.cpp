@@ -8,17 +8,21 @@
 // Exit codes:
 //   0  success
 //   2  bad usage or bad input: an unknown option, missing arguments, a bad
-//      value, an oracle that is not available, an input that cannot be read
-//      or is refused (missing, empty, not numbers, NaN, truncated, too few
-//      points, off the sphere, duplicates, ...), an output that cannot be
-//      created (unsupported extension, missing or read-only directory, the
-//      same file as the input)
+//      value, an option that does not apply to the oracle, an input that
+//      cannot be read or is refused (missing, empty, not numbers, NaN,
+//      truncated, too few points, off the sphere, duplicates, a band that
+//      does not connect the points, ...), a grid beyond the memory budget,
+//      an output that cannot be created (unsupported extension, missing or
+//      read-only directory, the same file as the input)
 //   3  a failure while computing (an exception of the engine or the oracle,
 //      running out of memory) or while writing the result
 // Every non-zero exit prints on stderr what is wrong and what to change.  The
 // tool never writes over its input and never leaves a partial output file.
 
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
@@ -57,8 +61,8 @@ constexpr int exit_success = 0;
 constexpr int exit_bad_input = 2;
 constexpr int exit_failure = 3;
 
-// The default oracle.  Switch it to "fast-marching" once that oracle is available.
-const char* const default_oracle = "sphere";
+// The default oracle.
+const char* const default_oracle = "fast-marching";
 
 /// The distance oracles the tool knows, available in this build or not.
 struct Oracle_entry {
@@ -68,8 +72,12 @@ struct Oracle_entry {
 };
 const Oracle_entry oracle_table[] = {
     {"sphere", true, "the exact geometry of the unit sphere S^{m-1} of R^m (the points must lie on it)"},
-    {"fast-marching", false, "geodesics of a general point cloud by fast marching"},
-    {"extrinsic", false, "Euclidean distances and natural neighbours of R^m"},
+    {"fast-marching", true,
+     "any point cloud sampling a d-manifold of R^m (d = --manifold-dimension): natural neighbours and geodesic "
+     "centroids by fast marching in an offset band of the points (the paper's method)"},
+    {"extrinsic", true,
+     "the natural neighbours of fast-marching, but each centroid is the projected weighted Euclidean centroid, "
+     "without the descent to the geodesic one (the paper's Isis run): faster, close on dense samples, a baseline"},
 };
 
 /// Bad usage or bad input: exit 2.
@@ -94,6 +102,11 @@ struct Options {
   bool project_to_sphere = false;
   bool merge_duplicates = false;
   bool quiet = false;
+  // the fast-marching and extrinsic oracles (0: chosen from the data of each level)
+  int manifold_dimension = 2;
+  double grid_spacing = 0.;
+  double band_radius = 0.;
+  double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -103,6 +116,13 @@ std::string format_seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, s < 10 ? "%.2f s" : "%.1f s", s);
   return buf;
+}
+
+std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
 }
 
 std::string format_bytes(double b) {
@@ -191,7 +211,13 @@ void print_help(std::ostream& os, const po::options_description& visible) {
   for (const Oracle_entry& o : oracle_table)
     os << "  " << o.name << (std::string(o.name) == default_oracle ? " (default)" : "") << ": " << o.description
        << (o.available ? "" : " [not available in this build yet]") << "\n";
-  os << "\nExit codes: 0 success; 2 bad usage or bad input; 3 a failure while computing or writing.\n";
+  os << "\nThe fast-marching and extrinsic oracles choose, on the points of each level, the grid spacing\n"
+     << "dx = a quarter of the mean nearest-neighbour distance and the band radius r = the largest\n"
+     << "distance to a third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them for\n"
+     << "every level instead.  The chosen values are reported on stderr, and the oracle's warnings (such\n"
+     << "as noise larger than the band) always.  A band that does not connect the points is refused with\n"
+     << "a radius that would; a grid beyond --memory-budget is refused before it is allocated.\n"
+     << "\nExit codes: 0 success; 2 bad usage or bad input; 3 a failure while computing or writing.\n";
 }
 
 /// returns `text` as an int in [lo, hi], or throws Bad_input naming the option.
@@ -211,10 +237,19 @@ int parse_int(const std::string& option, const std::string& text, int lo, int hi
   return static_cast<int>(v);
 }
 
+/// returns `text` as a finite number > 0, or throws Bad_input naming the option.
+double parse_positive(const std::string& option, const std::string& text, const std::string& what) {
+  double v = 0.;
+  if (MS::internal::parse_double(text, v) != MS::internal::Number_status::ok || !(v > 0.))
+    throw Bad_input("--" + option + " must be " + what + " > 0; got '" + text + "'");
+  return v;
+}
+
 /// joins "--option -1" into "--option=-1", so that a negative value reaches
 /// the value check instead of being taken for an option.
 std::vector<std::string> join_negative_values(int argc, char** argv) {
-  const char* valued[] = {"--iterations", "--averaging-steps", "--dimension", "--threads"};
+  const char* valued[] = {"--iterations",   "--averaging-steps", "--dimension",     "--threads",
+                          "--grid-spacing", "--band-radius",     "--memory-budget", "--manifold-dimension"};
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -244,9 +279,20 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "(geodesic midpoints, then a partial averaging; beyond the paper, more regular) (default paper)")
       ("averaging-steps", po::value<std::string>()->value_name("K"), "averaging steps after each refinement, K >= 0 (default 1)")
       ("dimension", po::value<std::string>()->value_name("m"), "ambient dimension of the points, 3 to 6 (default 3)")
+      ("manifold-dimension", po::value<std::string>()->value_name("d"),
+       "fast-marching, extrinsic: dimension of the sampled manifold, 1 to m-1 (default 2, a surface; "
+       "3 for S^3 in R^4)")
+      ("grid-spacing", po::value<std::string>()->value_name("DX"),
+       "fast-marching, extrinsic: grid spacing of the band, > 0 (default: from the data, see below)")
+      ("band-radius", po::value<std::string>()->value_name("R"),
+       "fast-marching, extrinsic: radius of the balls around the points that make the band, > 0 "
+       "(default: from the data, see below)")
+      ("memory-budget", po::value<std::string>()->value_name("GIB"),
+       (std::string("fast-marching, extrinsic: memory for the band grid and distance maps, in GiB, > 0 "
+                    "(default ") + format_number(MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")").c_str())
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
       ("threads", po::value<std::string>()->value_name("T"), "use at most T threads, T >= 1; 1 runs sequentially (default: all)")
-      ("project-to-sphere", "project points off the unit sphere onto it (with a warning) instead of refusing them")
+      ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
       ("quiet,q", "do not report the phases on stderr")
       ("help,h", "print this help and exit");
@@ -287,7 +333,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
         parse_int("averaging-steps", vm["averaging-steps"].as<std::string>(), 0, 1000000, "a whole number >= 0");
   if (vm.count("dimension"))
     o.dimension = parse_int("dimension", vm["dimension"].as<std::string>(), 3, 6,
-                            "3, 4, 5 or 6 (points on the unit sphere S^{m-1} of R^m)");
+                            "3, 4, 5 or 6 (the ambient dimension m of the points)");
   if (vm.count("threads"))
     o.threads = parse_int("threads", vm["threads"].as<std::string>(), 1, 4096,
                           "a whole number >= 1 (1 runs sequentially)");
@@ -311,6 +357,29 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   if (!chosen->available)
     throw Bad_input("the " + o.oracle +
                     " oracle is not available in this build yet; use --oracle sphere for points on the unit sphere");
+  if (o.oracle == "sphere") {
+    for (const char* band_option : {"manifold-dimension", "grid-spacing", "band-radius", "memory-budget"})
+      if (vm.count(band_option))
+        throw Bad_input(std::string("--") + band_option +
+                        " applies to the fast-marching and extrinsic oracles only; the sphere oracle is exact "
+                        "and has no band: drop the option, or choose --oracle fast-marching");
+  } else if (vm.count("project-to-sphere")) {
+    throw Bad_input("--project-to-sphere applies to --oracle sphere only; the " + o.oracle +
+                    " oracle takes the points as they are, on any manifold: drop the option, or add --oracle sphere");
+  }
+  if (vm.count("manifold-dimension")) {
+    const int m = o.dimension;
+    o.manifold_dimension =
+        parse_int("manifold-dimension", vm["manifold-dimension"].as<std::string>(), 1, m - 1,
+                  "a whole number from 1 to " + std::to_string(m - 1) + " (below the ambient dimension " +
+                      std::to_string(m) + " of --dimension)");
+  }
+  if (vm.count("grid-spacing"))
+    o.grid_spacing = parse_positive("grid-spacing", vm["grid-spacing"].as<std::string>(), "a length");
+  if (vm.count("band-radius"))
+    o.band_radius = parse_positive("band-radius", vm["band-radius"].as<std::string>(), "a length");
+  if (vm.count("memory-budget"))
+    o.memory_budget_gib = parse_positive("memory-budget", vm["memory-budget"].as<std::string>(), "a number of GiB");
   o.ascii = vm.count("ascii") > 0;
   o.project_to_sphere = vm.count("project-to-sphere") > 0;
   o.merge_duplicates = vm.count("merge-duplicates") > 0;
@@ -367,6 +436,53 @@ void check_memory(const Options& o, std::size_t n) {
   }
 }
 
+/// returns the hint that follows a grid refused for the memory budget.
+std::string memory_hint(const Options& o) {
+  return " (the memory budget is " + format_number(o.memory_budget_gib) +
+         " GiB, --memory-budget; a coarser grid needs less: increase --grid-spacing" +
+         (o.grid_spacing > 0. ? ", now " + format_number(o.grid_spacing) : std::string()) +
+         ", or use fewer iterations)";
+}
+
+/// A `DistanceOracle` that reports on stderr, after each reset, the band its
+/// fast-marching `Oracle` chose (unless quiet) and its warnings (always).
+template <class Oracle>
+class Reporting_oracle {
+ public:
+  static constexpr int dimension = Oracle::dimension;
+  Reporting_oracle(Oracle& oracle, const Reporter& report, const std::string& name)
+      : oracle_(oracle), report_(report), name_(name) {}
+  void reset(const MS::Point_vector<dimension>& points) {
+    const auto start = Clock::now();
+    oracle_.reset(points);
+    describe(seconds_since(start));
+  }
+  /// reports the band of the last reset, which took `seconds`.
+  void describe(double seconds) const {
+    std::ostringstream os;
+    os.precision(4);
+    os << "  " << name_ << " oracle on " << oracle_.number_of_points() << " points: grid spacing dx = "
+       << oracle_.grid_spacing() << ", band radius r = " << oracle_.band_radius() << ", band half-width "
+       << oracle_.surface_band_half_width() << ", " << oracle_.number_of_band_vertices() << " band vertices ("
+       << format_seconds(seconds) << ")";
+    report_.say(os.str());
+    for (const std::string& w : oracle_.warnings()) report_.warn(w);
+  }
+  std::size_t number_of_points() const { return oracle_.number_of_points(); }
+  const MS::Point_vector<dimension>& points() const { return oracle_.points(); }
+  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const { return oracle_.natural_neighbors(i); }
+  double geodesic_distance(std::size_t i, std::size_t j) const { return oracle_.geodesic_distance(i, j); }
+  MS::Vector<dimension> weighted_centroid(const std::vector<std::size_t>& indices,
+                                          const std::vector<double>& weights) const {
+    return oracle_.weighted_centroid(indices, weights);
+  }
+
+ private:
+  Oracle& oracle_;
+  const Reporter& report_;
+  std::string name_;
+};
+
 template <class ConcurrencyTag, int m, class Oracle, class Weights>
 bool run_engine(MS::Point_vector<m>& points, Oracle& oracle, const Weights& weights,
                 const MS::Subdivision_options& so) {
@@ -388,10 +504,7 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
              std::to_string(o.averaging_steps) + " averaging step(s), " + o.oracle + " oracle");
   try {
 #ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<tbb::global_control> limit;
-    if (o.threads > 1)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(o.threads));
+    // (run() limits the threads of TBB to --threads)
     if (o.threads == 1)
       run_engine<CGAL::Sequential_tag, m>(points, oracle, weights, so);
     else
@@ -404,6 +517,11 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
     report.end_phase();
     throw Failure("ran out of memory " + report.where() +
                   "; use fewer iterations or fewer input points (each iteration multiplies the points by about 4)");
+  } catch (const std::length_error& e) {
+    // the band grid of a level beyond the memory budget, refused before allocating
+    report.end_phase();
+    throw Bad_input(std::string("the band of the fast-marching oracle does not fit ") + report.where() + ": " +
+                    e.what() + memory_hint(o));
   } catch (const std::exception& e) {
     report.end_phase();
     throw Failure("the subdivision failed " + report.where() + ": " + e.what() +
@@ -480,10 +598,63 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points)
   subdivide_with_weights<m>(o, report, points, oracle);
 }
 
+/// the settings of the fast-marching oracle from the options.
+inline MS::Fast_marching_oracle_parameters band_parameters(const Options& o) {
+  MS::Fast_marching_oracle_parameters p;
+  p.grid_spacing = o.grid_spacing;
+  p.band_radius = o.band_radius;
+  p.memory_budget_gib = o.memory_budget_gib;
+  p.manifold_dimension = o.manifold_dimension;
+  return p;
+}
+
+/// the Alexa-Adamson projector for a manifold of the dimension of the options.
+template <int m>
+MS::Alexa_adamson_projector<m> band_projector(const Options& o) {
+  MS::Alexa_adamson_parameters p;
+  p.manifold_dimension = o.manifold_dimension;
+  return MS::Alexa_adamson_projector<m>(p);
+}
+
+/// the fast-marching and extrinsic oracles (`Oracle`): the band of the input,
+/// then the subdivision.
+template <int m, class Oracle>
+void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+  handle_duplicates<m>(o, report, points, "");
+  std::unique_ptr<Oracle> oracle;
+  try {
+    oracle = std::make_unique<Oracle>(band_parameters(o), band_projector<m>(o));
+  } catch (const std::invalid_argument& e) {
+    throw Bad_input(e.what());
+  }
+  Reporting_oracle<Oracle> reporting(*oracle, report, o.oracle);
+  report.say("natural neighbours of the input, " + o.oracle + " oracle (manifold dimension " +
+             std::to_string(o.manifold_dimension) + " in R^" + std::to_string(m) + ")");
+  try {
+    reporting.reset(points);
+  } catch (const std::invalid_argument& e) {
+    throw Bad_input(std::string("'") + o.input + "': " + e.what());
+  } catch (const std::length_error& e) {
+    throw Bad_input(std::string("'") + o.input + "': " + e.what() + memory_hint(o));
+  } catch (const std::bad_alloc&) {
+    throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, lower "
+                  "--memory-budget below the free memory, or use fewer input points");
+  } catch (const std::exception& e) {
+    throw Failure(std::string("computing the natural neighbours of the input failed: ") + e.what());
+  }
+  subdivide_with_weights<m>(o, report, points, reporting);
+}
+
 template <int m>
 int run(const Options& o) {
   const auto start = Clock::now();
   Reporter report(o.quiet);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(o.threads));
+#endif
 
   // the output first, so that no work is done for a result that cannot be written
   try {
@@ -511,8 +682,12 @@ int run(const Options& o) {
   // Each oracle prepares the points its own way, then subdivides them.
   if (o.oracle == "sphere") {
     run_sphere<m>(o, report, points);
+  } else if (o.oracle == "fast-marching") {
+    run_point_cloud<m, MS::Fast_marching_oracle<m>>(o, report, points);
+  } else if (o.oracle == "extrinsic") {
+    run_point_cloud<m, MS::Extrinsic_oracle<m>>(o, report, points);
   } else {
-    throw Bad_input("the " + o.oracle + " oracle is not available in this build yet; use --oracle sphere");
+    throw Bad_input("unknown oracle '" + o.oracle + "'; choose sphere, fast-marching or extrinsic");
   }
 
   t = Clock::now();

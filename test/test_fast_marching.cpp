@@ -277,8 +277,11 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
   std::cout << "centroids on sphere 2144: max distance to the Karcher mean " << worst << " (mean " << mean / count
             << "); projected Euclidean centroid: " << worst_g0 << "; descent failures "
             << o.number_of_descent_failures() << "\n";
-  EXPECT_LE(worst, 1e-2);
-  EXPECT_LE(mean / count, 5e-3);
+  // the mean spacing is 0.075: within 3% (max) and 1.3% (mean) of it; the
+  // descent measured 1.2e-3 and 3.9e-4 (with multilinear gradients of the
+  // distance maps it was 9.5e-3 and 3.5e-3)
+  EXPECT_LE(worst, 2.5e-3);
+  EXPECT_LE(mean / count, 1e-3);
 }
 
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.

@@ -75,6 +75,23 @@ struct Fast_marching_oracle_parameters {
   /// the radius, in units of dx, within which the band vertices around a
   /// source get their exact Euclidean distance
   double source_radius = 2.;
+  /// natural-neighbour pairs whose labels meet across fewer band edges than
+  /// this fraction of the median pair's are dropped as discretisation
+  /// artefacts (0 keeps every contact)
+  double min_contact_fraction = 0.;
+  /// where four cells meet nearly at one point, the discrete diagram can
+  /// make both diagonals of the quadrilateral {p, a, q, b} neighbour pairs
+  /// (all six pairs of the four points then touch); with this set, the
+  /// diagonal whose cells touch across fewer band edges is dropped, as a
+  /// Delaunay flip would, so that the refinement does not insert two points
+  /// at the same spot
+  bool resolve_crossing_pairs = true;
+  /// the same for the per-point local distance maps behind the centroids
+  /// (x dx): at the scale of a neighbourhood (4 to 8 dx) the error of fast
+  /// marching from a small initial ball decides the centroid; a ball of 4 dx
+  /// (the manifold is flat there to (4 dx)^2 / 24 R^2) brings the centroids
+  /// on the 2144-point sphere from 3.8e-3 to 1.3e-3 of the Karcher mean.
+  double map_source_radius = 4.;
   /// the budget for the grid, its workspaces and the local maps, in GiB
   double memory_budget_gib = 8.;
   /// the dimension of the sampled manifold (2 for a surface)
@@ -129,6 +146,30 @@ struct Compact_distance_map {
     masks.shrink_to_fit();
     offsets.shrink_to_fit();
     values.shrink_to_fit();
+  }
+
+  /// builds the map from the blocks `blks` (increasing) that hold the
+  /// vertices for which `present(v)` holds, and their values: the same map
+  /// as `assign()` without sorting the vertices.
+  template <class Present, class ValueOf>
+  void assign_blocks(const std::vector<std::uint32_t>& blks, std::size_t count, const Present& present,
+                     const ValueOf& value_of) {
+    blocks.assign(blks.begin(), blks.end());
+    blocks.shrink_to_fit();
+    std::vector<std::uint64_t>(blks.size() * words, 0).swap(masks);
+    std::vector<std::uint32_t>(blks.size()).swap(offsets);
+    std::vector<float>(count).swap(values);
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < blks.size(); ++j) {
+      offsets[j] = std::uint32_t(k);
+      const std::uint32_t first = blks[j] * block_size;
+      for (std::uint32_t l = 0; l < block_size; ++l)
+        if (present(first + l)) {
+          masks[j * words + l / 64] |= std::uint64_t(1) << (l % 64);
+          values[k++] = float(value_of(first + l));
+        }
+    }
+    values.resize(k);
   }
 
   /// returns the value at slot `v`, or NaN when the map did not reach it.
@@ -323,9 +364,38 @@ class Fast_marching_oracle {
     h_surface_ = parameters_.surface_bandwidth_factor * mean_nn;
     surface_grid_.build(points_, 3. * h_surface_);
 
+    // the noise: how far the points are from their implicit surface
+    double noise = 0.;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = surface_distance(points_[i]);
+      if (s > noise) {
+        noise = s;
+        worst = i;
+      }
+    }
+    const double pca_noise =
+        std::accumulate(pca_residuals.begin(), pca_residuals.end(), 0.) / double(n);  // the mean over the points
+    if (pca_noise > noise) {
+      noise = pca_noise;
+      worst = std::size_t(std::max_element(pca_residuals.begin(), pca_residuals.end()) - pca_residuals.begin());
+    }
+    noise_ = noise;
+    if (noise > r_) {
+      std::ostringstream os;
+      os << "the points (around point " << worst << ") are " << noise
+         << " from the implicit surface of the points or their local tangent planes, more than the band radius "
+         << r_ << ": the noise is larger than the band; increase --band-radius";
+      warnings_.push_back(os.str());
+    }
+
     // the band
-    const double w = parameters_.surface_band_width * dx_;
+    // The thin band keeps the vertices within w of the implicit surface; it
+    // must hold every point with room for its source vertices, so noisy
+    // points widen it (the bias of the distances grows with it).
     const bool thin = parameters_.surface_band_width > 0.;
+    const double w = std::max(parameters_.surface_band_width * dx_, noise + parameters_.source_radius * dx_);
+    surface_band_half_width_ = thin ? w : 0.;
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
     grid_ = Grid();
@@ -346,33 +416,6 @@ class Fast_marching_oracle {
           [](const Vector&, double) { return [](const Vector&) { return 0.; }; }, 0.);
 
     timer("band");
-    // noise larger than the band
-    double noise = 0.;
-    std::size_t worst = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double s = surface_distance(points_[i]);
-      if (s > noise) {
-        noise = s;
-        worst = i;
-      }
-    }
-    const double pca_noise =
-        std::accumulate(pca_residuals.begin(), pca_residuals.end(), 0.) / double(n);  // the mean over the points
-    if (pca_noise > noise) {
-      noise = pca_noise;
-      worst = std::size_t(std::max_element(pca_residuals.begin(), pca_residuals.end()) - pca_residuals.begin());
-    }
-    noise_ = noise;
-    if (noise > r_ || (thin && noise > w)) {
-      std::ostringstream os;
-      os << "the points (around point " << worst << ") are " << noise
-         << " from the implicit surface of the points or their local tangent planes, more than the band "
-         << (thin ? "half-width " : "radius ") << (thin ? w : r_)
-         << ": the noise is larger than the band; increase --band-radius (or the surface band width)";
-      warnings_.push_back(os.str());
-    }
-
-    timer("noise");
     // the discrete geodesic Voronoi diagram
     const double source_radius = parameters_.source_radius * dx_;
     {
@@ -400,12 +443,36 @@ class Fast_marching_oracle {
           if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
         }
       }
+      // Each pair comes with the number of band edges across which its
+      // labels meet: a measure of the area of their common Voronoi face.
+      // Where four cells meet nearly at one Voronoi vertex, the grid lets two
+      // opposite cells touch over a few edges: such a contact is a
+      // discretisation artefact (a flip of a nearly cocircular quadrilateral)
+      // that would insert a refinement point beside two others.  Pairs whose
+      // contact is below `min_contact_fraction` of the median are dropped.
       std::sort(keys.begin(), keys.end());
-      keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+      contacts_.clear();
+      for (std::size_t a = 0; a < keys.size();) {
+        std::size_t b = a;
+        while (b < keys.size() && keys[b] == keys[a]) ++b;
+        contacts_.push_back({keys[a], b - a});
+        a = b;
+      }
+      std::vector<std::size_t> counts;
+      for (const auto& c : contacts_) counts.push_back(c.second);
+      std::size_t median = 0;
+      if (!counts.empty()) {
+        std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+        median = counts[counts.size() / 2];
+      }
+      const double min_contact = parameters_.min_contact_fraction * double(median);
       std::vector<std::array<std::size_t, 2>> edges;
-      edges.reserve(keys.size());
-      for (std::uint64_t key : keys) edges.push_back({std::size_t(key >> 32), std::size_t(key & 0xffffffffu)});
+      edges.reserve(contacts_.size());
+      for (const auto& c : contacts_)
+        if (double(c.second) >= min_contact)
+          edges.push_back({std::size_t(c.first >> 32), std::size_t(c.first & 0xffffffffu)});
       graph_.assign(n, edges);
+      if (parameters_.resolve_crossing_pairs) resolve_crossing_pairs();
     }
     timer("voronoi");
     for (std::size_t i = 0; i < n; ++i)
@@ -463,9 +530,11 @@ class Fast_marching_oracle {
 #endif
       if (!fm) fm.reset(new Marching(grid_, false));
       Point_vector<m> src(1, points_[i]);
-      fm->run(src, source_radius, extents_[i]);
+      fm->run(src, parameters_.map_source_radius * dx_, extents_[i]);
       const Marching& f = *fm;
-      maps_[i].assign(f.finalised_vertices(), [&](std::uint32_t v) { return f.value(v); });
+      maps_[i].assign_blocks(
+          fm->finalised_blocks(), f.finalised_vertices().size(), [&](std::uint32_t v) { return f.is_finalised(v); },
+          [&](std::uint32_t v) { return f.value(v); });
     });
     timer("maps");
     map_bytes_ = 0;
@@ -570,12 +639,16 @@ class Fast_marching_oracle {
     return std::sqrt(std::max(0., e.dot(p * e)));
   }
 
+  /// returns, for every pair of labels that meet in the band, the key
+  /// (min << 32 | max) and the number of band edges across which they meet.
+  const std::vector<std::pair<std::uint64_t, std::size_t>>& voronoi_contacts() const { return contacts_; }
+
   /// returns the grid spacing dx of the last `reset()`.
   double grid_spacing() const { return dx_; }
   /// returns the largest ball radius r of the band of the last `reset()`.
   double band_radius() const { return r_; }
   /// returns the half-width of the thin band around the implicit surface (0: none).
-  double surface_band_half_width() const { return parameters_.surface_band_width * dx_; }
+  double surface_band_half_width() const { return surface_band_half_width_; }
   /// returns the mean nearest-neighbour distance of the points.
   double mean_nearest_neighbor_distance() const { return mean_nn_; }
   /// returns the noise estimate: the larger of the largest distance from a
@@ -625,17 +698,182 @@ class Fast_marching_oracle {
   };
 
   // J = 1/2 sum w d^2 and V = sum w d grad d at g
+  std::size_t contact(std::size_t a, std::size_t b) const {
+    const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+    auto it = std::lower_bound(contacts_.begin(), contacts_.end(), std::make_pair(key, std::size_t(0)));
+    return (it != contacts_.end() && it->first == key) ? it->second : 0;
+  }
+
+  // Drops, in every 4-clique {p, q, a, b} of the neighbour graph, the weaker
+  // of the two diagonals of its weakest split into opposite pairs (see
+  // `Fast_marching_oracle_parameters::resolve_crossing_pairs`).  Repeats
+  // until no 4-clique is left; deterministic (pairs in increasing order).
+  void resolve_crossing_pairs() {
+    const std::size_t n = points_.size();
+    for (int round = 0; round < 8; ++round) {
+      std::vector<std::array<std::size_t, 2>> drop;
+      for (std::size_t p = 0; p < n; ++p)
+        for (std::size_t q : graph_.neighbors(p)) {
+          if (q < p) continue;
+          const auto& np = graph_.neighbors(p);
+          const auto& nq = graph_.neighbors(q);
+          std::vector<std::size_t> common;
+          std::set_intersection(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(common));
+          for (std::size_t x = 0; x < common.size(); ++x)
+            for (std::size_t y = x + 1; y < common.size(); ++y) {
+              const std::size_t a = common[x], b = common[y];
+              const auto& na = graph_.neighbors(a);
+              if (!std::binary_search(na.begin(), na.end(), b)) continue;
+              // a 4-clique: of its three splits into opposite pairs, the
+              // crossing diagonals are the split with the weakest contacts
+              const std::array<std::array<std::size_t, 4>, 3> splits{{{p, q, a, b}, {p, a, q, b}, {p, b, q, a}}};
+              std::size_t best = 0, best_sum = std::numeric_limits<std::size_t>::max();
+              for (std::size_t k = 0; k < 3; ++k) {
+                const auto& sp = splits[k];
+                const std::size_t sum = contact(sp[0], sp[1]) + contact(sp[2], sp[3]);
+                if (sum < best_sum) {
+                  best_sum = sum;
+                  best = k;
+                }
+              }
+              const auto& sp = splits[best];
+              const std::size_t c1 = contact(sp[0], sp[1]), c2 = contact(sp[2], sp[3]);
+              if (c1 < c2 || (c1 == c2 && (points_[sp[0]] - points_[sp[1]]).squaredNorm() >
+                                             (points_[sp[2]] - points_[sp[3]]).squaredNorm()))
+                drop.push_back({std::min(sp[0], sp[1]), std::max(sp[0], sp[1])});
+              else
+                drop.push_back({std::min(sp[2], sp[3]), std::max(sp[2], sp[3])});
+            }
+        }
+      if (drop.empty()) return;
+      std::sort(drop.begin(), drop.end());
+      drop.erase(std::unique(drop.begin(), drop.end()), drop.end());
+      std::vector<std::array<std::size_t, 2>> edges;
+      for (std::size_t p = 0; p < n; ++p)
+        for (std::size_t q : graph_.neighbors(p))
+          if (q > p && !std::binary_search(drop.begin(), drop.end(), std::array<std::size_t, 2>{p, q}))
+            edges.push_back({p, q});
+      graph_.assign(n, edges);
+    }
+  }
+
+  // J(g) = 1/2 sum_k w_k d_k(g)^2 and V(g) = grad J = 1/2 sum_k w_k grad(d_k^2)
+  // (eq. 9), from quadratic fits of the squared distance maps around g: the
+  // squared distance is smooth at its source, where the distance has a cone,
+  // and a least-squares quadratic over the 3^m stencil differentiates it
+  // without the grid-scale noise of a multilinear interpolant's gradient.
   bool energy(const std::vector<std::size_t>& indices, const std::vector<double>& weights, const Vector& g,
               double& j, Vector& v) const {
     j = 0.;
     v.setZero();
     for (std::size_t k = 0; k < indices.size(); ++k) {
-      double d;
+      double q;
       Vector grad;
-      if (!evaluate(maps_[indices[k]], g, d, &grad)) return false;
-      j += 0.5 * weights[k] * d * d;
-      v += weights[k] * d * grad;
+      if (!squared_distance_fit(maps_[indices[k]], g, q, grad)) return false;
+      j += 0.5 * weights[k] * q;
+      v += 0.5 * weights[k] * grad;
     }
+    return true;
+  }
+
+  // The monomials 1, y_i, y_i y_j (i <= j) of a quadratic in m variables.
+  static constexpr int quadratic_terms = 1 + m + m * (m + 1) / 2;
+  typedef Eigen::Matrix<double, quadratic_terms, 1> Quadratic;
+  static Quadratic monomials(const Vector& y) {
+    Quadratic r;
+    r[0] = 1.;
+    int t = 1;
+    for (int i = 0; i < m; ++i) r[t++] = y[i];
+    for (int i = 0; i < m; ++i)
+      for (int l = i; l < m; ++l) r[t++] = y[i] * y[l];
+    return r;
+  }
+  static int power_of_three() {
+    int n = 1;
+    for (int i = 0; i < m; ++i) n *= 3;
+    return n;
+  }
+  // offset of stencil vertex s (0 <= s < 3^m) from its centre, in cells
+  static Vector stencil_offset(int s) {
+    Vector o;
+    for (int i = 0; i < m; ++i) {
+      o[i] = double(s % 3 - 1);
+      s /= 3;
+    }
+    return o;
+  }
+  // the least-squares operator of the full 3^m stencil: coefficients = P t
+  static const Eigen::Matrix<double, quadratic_terms, Eigen::Dynamic>& full_stencil_operator() {
+    static const Eigen::Matrix<double, quadratic_terms, Eigen::Dynamic> op = [] {
+      const int n = power_of_three();
+      Eigen::Matrix<double, Eigen::Dynamic, quadratic_terms> a(n, quadratic_terms);
+      for (int s = 0; s < n; ++s) a.row(s) = monomials(stencil_offset(s)).transpose();
+      const Eigen::Matrix<double, quadratic_terms, quadratic_terms> ata = a.transpose() * a;
+      return Eigen::Matrix<double, quadratic_terms, Eigen::Dynamic>(ata.ldlt().solve(a.transpose()));
+    }();
+    return op;
+  }
+
+  // fits q(y) to the squared map values on the 3^m stencil around the grid
+  // vertex nearest to x; returns q(x) and its gradient, false when fewer
+  // than twice the unknowns are in the band and reached by the map.
+  bool squared_distance_fit(const Map& map, const Vector& x, double& value, Vector& gradient) const {
+    Vector f;
+    typename Grid::Coordinates c = grid_.cell(x, f);
+    for (int i = 0; i < m; ++i)
+      if (f[i] > 0.5) {
+        ++c[i];
+        f[i] -= 1.;
+      }
+    const int n = power_of_three();
+    Eigen::Matrix<double, Eigen::Dynamic, 1> t(n);
+    int known = 0;
+    for (int s = 0; s < n; ++s) {
+      typename Grid::Coordinates cc = c;
+      int r = s;
+      for (int i = 0; i < m; ++i) {
+        cc[i] += r % 3 - 1;
+        r /= 3;
+      }
+      const std::uint32_t v = grid_.vertex(cc);
+      const double d = (v == Grid::invalid || !grid_.in_band(v)) ? std::numeric_limits<double>::quiet_NaN() : map(v);
+      t[s] = d * d;
+      if (!std::isnan(d)) ++known;
+    }
+    Quadratic coef;
+    if (known == n) {
+      coef = full_stencil_operator() * t;
+    } else {
+      if (known < 2 * quadratic_terms) return false;
+      Eigen::Matrix<double, quadratic_terms, quadratic_terms> ata =
+          Eigen::Matrix<double, quadratic_terms, quadratic_terms>::Zero();
+      Quadratic atb = Quadratic::Zero();
+      for (int s = 0; s < n; ++s) {
+        if (std::isnan(t[s])) continue;
+        const Quadratic row = monomials(stencil_offset(s));
+        ata.noalias() += row * row.transpose();
+        atb += t[s] * row;
+      }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, quadratic_terms, quadratic_terms>> es(ata);
+      if (!(es.eigenvalues()[0] > 1e-6 * es.eigenvalues()[quadratic_terms - 1])) return false;
+      coef = es.eigenvectors() * (es.eigenvalues().cwiseInverse().asDiagonal() * (es.eigenvectors().transpose() * atb));
+    }
+    // q(y) = c0 + b.y + sum_{i<=l} c_il y_i y_l, y = f (in cells)
+    value = coef[0];
+    Vector grad_cells;
+    for (int i = 0; i < m; ++i) {
+      value += coef[1 + i] * f[i];
+      grad_cells[i] = coef[1 + i];
+    }
+    int tt = 1 + m;
+    for (int i = 0; i < m; ++i)
+      for (int l = i; l < m; ++l, ++tt) {
+        value += coef[tt] * f[i] * f[l];
+        grad_cells[i] += coef[tt] * f[l];
+        grad_cells[l] += coef[tt] * f[i];
+      }
+    gradient = grad_cells / dx_;
+    value = std::max(0., value);
     return true;
   }
 
@@ -832,6 +1070,8 @@ class Fast_marching_oracle {
   std::vector<Matrix, Eigen::aligned_allocator<Matrix>> normal_projectors_;
   internal::Point_hash_grid<m> surface_grid_;
   double h_surface_ = 0.;
+  double surface_band_half_width_ = 0.;
+  std::vector<std::pair<std::uint64_t, std::size_t>> contacts_;
   double mean_nn_ = 0.;
   double dx_ = 0.;
   double r_ = 0.;

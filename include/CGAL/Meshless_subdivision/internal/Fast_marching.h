@@ -16,7 +16,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -55,9 +58,11 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
 /// upwind updates from finalised neighbours only (second order along the
 /// axes with two finalised upwind neighbours, else first order), a 4-ary
 /// min-heap with lazy deletion (a vertex is pushed again when its value
-/// decreases; stale entries are skipped when popped; an indexed heap with
-/// decrease-key would cost a 4-byte position per slot and a random write per
-/// swap).
+/// decreases; the older entries, larger, pop after it and are skipped; an
+/// indexed heap with decrease-key would cost a 4-byte position per slot and
+/// a random write per swap).  The heap orders by (value, slot): the
+/// finalisation order, hence the result, does not depend on the heap's
+/// layout.
 ///
 /// Sources need not be grid vertices: every band vertex within
 /// `source_radius` of a source gets its exact Euclidean distance to the
@@ -68,7 +73,11 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
 ///
 /// The workspace (distance, state and label per slot) is allocated once per
 /// object and reset in time proportional to the vertices touched, so that
-/// many small local maps cost only their own size.
+/// many small local maps cost only their own size.  Tentative values beyond
+/// `max_distance` are not stored (they could never be finalised).
+#ifdef FM_STATS
+inline std::size_t* fm_stats() { static std::size_t s[4] = {0, 0, 0, 0}; return s; }
+#endif
 template <int m>
 class Fast_marching {
  public:
@@ -81,10 +90,13 @@ class Fast_marching {
   /// upwind neighbours are finalised.
   explicit Fast_marching(const Grid& grid, bool with_labels = false, bool second_order = true)
       : grid_(&grid), with_labels_(with_labels), second_order_(second_order) {
-    value_.assign(grid.number_of_allocated_slots(), std::numeric_limits<double>::infinity());
-    known_.assign(grid.number_of_allocated_slots(), std::numeric_limits<double>::infinity());
-    state_.assign(grid.number_of_allocated_slots(), far);
-    if (with_labels_) label_.assign(grid.number_of_allocated_slots(), invalid);
+    const std::size_t n = grid.number_of_allocated_slots();
+    value_.assign(n, std::numeric_limits<double>::infinity());
+    known_.assign(n, std::numeric_limits<double>::infinity());
+    state_.resize(n);
+    for (std::size_t v = 0; v < n; ++v) state_[v] = grid.in_band(std::uint32_t(v)) ? far : outside;
+    if (with_labels_) label_.assign(n, invalid);
+    block_mark_.assign(grid.number_of_blocks() + 1, 0);
   }
 
   /// runs the march from the sources `sources` (a source's label is its
@@ -114,69 +126,133 @@ class Fast_marching {
         if (missing) missing->push_back(s);
       }
     }
+    heap_.reserve(touched_.size());
     for (std::uint32_t v : touched_) heap_.push({value_[v], v});
     march(max_distance);
     return lost;
   }
 
   /// returns the value at slot `v` (infinity when not finalised).
-  double value(std::uint32_t v) const {
-    return state_[v] == finalised ? value_[v] : std::numeric_limits<double>::infinity();
-  }
+  double value(std::uint32_t v) const { return known_[v]; }
   /// returns whether slot `v` was finalised by the last run.
   bool is_finalised(std::uint32_t v) const { return state_[v] == finalised; }
   /// returns the label of slot `v` (the index of the source whose front reached it).
   std::uint32_t label(std::uint32_t v) const { return label_[v]; }
   /// returns the vertices finalised by the last run, in the order of finalisation.
   const std::vector<std::uint32_t>& finalised_vertices() const { return accepted_; }
+  /// returns the blocks that hold a vertex finalised by the last run, in
+  /// increasing order.
+  const std::vector<std::uint32_t>& finalised_blocks() {
+    blocks_.clear();
+    for (std::uint32_t v : accepted_) {
+      const std::uint32_t b = v >> (2 * m);
+      if (!block_mark_[b]) {
+        block_mark_[b] = 1;
+        blocks_.push_back(b);
+      }
+    }
+    for (std::uint32_t b : blocks_) block_mark_[b] = 0;
+    std::sort(blocks_.begin(), blocks_.end());
+    return blocks_;
+  }
   /// returns the grid.
   const Grid& grid() const { return *grid_; }
 
+  /// returns the bytes of the workspace per slot.
+  double bytes_per_slot() const { return 8. + 8. + 1. + (with_labels_ ? 4. : 0.); }
+
  private:
-  enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3 };
+  // `outside`: not a band vertex (never updated)
+  enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4 };
   struct Entry {
     double key;
     std::uint32_t id;
-    bool operator<(const Entry& o) const { return key < o.key || (key == o.key && id < o.id); }
   };
-  // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per pop)
-  struct Heap {
-    std::vector<Entry> e;
-    bool empty() const { return e.empty(); }
-    void clear() { e.clear(); }
+  static bool less(const Entry& a, const Entry& b) { return a.key < b.key || (a.key == b.key && a.id < b.id); }
+  // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per
+  // pop), stored so that the 4 children of a node share one cache line
+  class Heap {
+   public:
+    Heap() = default;
+    Heap(const Heap&) = delete;
+    Heap& operator=(const Heap&) = delete;
+    ~Heap() { std::free(buf_); }
+    bool empty() const { return n_ == 0; }
+    void clear() { n_ = 0; }
+    void reserve(std::size_t n) {
+      if (n + pad > cap_) grow(n + pad);
+    }
     void push(const Entry& x) {
-      std::size_t i = e.size();
-      e.push_back(x);
+#ifdef FM_STATS
+      ++fm_stats()[0]; fm_stats()[1] = std::max<std::size_t>(fm_stats()[1], n_ + 1);
+#endif
+      if (n_ + pad >= cap_) grow(2 * cap_ + 64);
+      Entry* e = buf_ + pad;  // the root at e[0]; the children of i at e[4i+1..4i+4]
+      std::size_t i = n_++;
       while (i > 0) {
         const std::size_t p = (i - 1) >> 2;
-        if (!(x < e[p])) break;
+        if (!less(x, e[p])) break;
         e[i] = e[p];
         i = p;
       }
       e[i] = x;
     }
     Entry pop() {
+      // bottom-up: move the hole to a leaf along the smallest children (no
+      // comparison with the last entry on the way down), then sift the
+      // last entry up from there (it rarely moves: it came from the bottom)
+      Entry* e = buf_ + pad;
       const Entry top = e[0];
-      const Entry x = e.back();
-      e.pop_back();
-      const std::size_t n = e.size();
+      const std::size_t n = --n_;
       if (n == 0) return top;
+      const Entry x = e[n];
       std::size_t i = 0;
       for (;;) {
         const std::size_t c = 4 * i + 1;
-        if (c >= n) break;
-        std::size_t b = c;
-        const std::size_t end = std::min(c + 4, n);
-        for (std::size_t j = c + 1; j < end; ++j)
-          if (e[j] < e[b]) b = j;
-        if (!(e[b] < x)) break;
-        e[i] = e[b];
-        i = b;
+        if (c + 3 < n) {  // four children
+          const std::size_t b01 = less(e[c + 1], e[c]) ? c + 1 : c;
+          const std::size_t b23 = less(e[c + 3], e[c + 2]) ? c + 3 : c + 2;
+          const std::size_t b = less(e[b23], e[b01]) ? b23 : b01;
+          e[i] = e[b];
+          i = b;
+          continue;
+        }
+        if (c < n) {
+          std::size_t b = c;
+          for (std::size_t j = c + 1; j < n; ++j)
+            if (less(e[j], e[b])) b = j;
+          e[i] = e[b];
+          i = b;
+        }
+        break;
+      }
+      while (i > 0) {
+        const std::size_t p = (i - 1) >> 2;
+        if (!less(x, e[p])) break;
+        e[i] = e[p];
+        i = p;
       }
       e[i] = x;
       return top;
     }
+
+   private:
+    // e[1..4] at buf_[4..7]: with buf_ on a 64-byte boundary and 16-byte
+    // entries, every group of 4 children fills one cache line
+    static constexpr std::size_t pad = 3;
+    void grow(std::size_t cap) {
+      cap = (cap + 3) & ~std::size_t(3);
+      Entry* b = static_cast<Entry*>(std::aligned_alloc(64, cap * sizeof(Entry)));
+      if (!b) throw std::bad_alloc();
+      if (buf_) std::copy(buf_, buf_ + pad + n_, b);
+      std::free(buf_);
+      buf_ = b;
+      cap_ = cap;
+    }
+    Entry* buf_ = nullptr;
+    std::size_t n_ = 0, cap_ = 0;
   };
+  static_assert(sizeof(Entry) == 16, "16-byte heap entries");
 
   void clear() {
     for (std::uint32_t v : touched_) {
@@ -193,61 +269,84 @@ class Fast_marching {
   void march(double max_distance) {
     const Grid& g = *grid_;
     const double h2 = g.spacing() * g.spacing();
+    std::uint32_t nb[2 * m];
     while (!heap_.empty()) {
       const Entry top = heap_.pop();
       const std::uint32_t v = top.id;
-      if (state_[v] == finalised || top.key != value_[v]) continue;  // stale
-      if (top.key > max_distance) break;
+      // stale: the vertex was finalised by a smaller entry (its value only
+      // decreases, and the smallest entry pops first)
+      if (state_[v] == finalised) continue;
+      const double key = top.key;
+      if (key > max_distance) break;  // (only sources: updates beyond are not pushed)
       state_[v] = finalised;
-      known_[v] = top.key;
+      known_[v] = key;
       accepted_.push_back(v);
-      for (int axis = 0; axis < m; ++axis)
-        for (int dir = -1; dir <= 1; dir += 2) {
-          const std::uint32_t u = g.neighbor(v, axis, dir);
-          if (state_[u] >= frozen || !g.in_band(u)) continue;
-          update(u, h2);
-        }
+      g.neighbors(v, nb);
+      for (int k = 0; k < 2 * m; ++k) {
+        const std::uint32_t u = nb[k];
+        if (state_[u] < frozen) update(u, h2, max_distance);
+      }
     }
   }
 
-  void update(std::uint32_t u, double h2) {
+  // the axes of an update, sorted by their first-order value `key`
+  struct Axis {
+    double key, a, c;
+  };
+
+  // godunov_update() on axes already sorted by key (the same operations in
+  // the same order: the same result)
+  static double solve(const Axis* ax, int n, double h2, bool first_order) {
+    double sc = 0., s = 0., q = 0., t = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < n; ++k) {
+      const double ck = first_order ? 1. : ax[k].c, ak = first_order ? ax[k].key : ax[k].a;
+      sc += ck;
+      s += ck * ak;
+      q += ck * ak * ak;
+      const double disc = s * s - sc * (q - h2);
+      if (disc < 0.) break;  // keep the solution with fewer axes
+      t = (s + std::sqrt(disc)) / sc;
+      if (k + 1 == n || t <= ax[k + 1].key) break;
+    }
+    return t;
+  }
+
+  void update(std::uint32_t u, double h2, double max_distance) {
     const Grid& g = *grid_;
-    double a[m], c[m], key[m];
+    std::uint32_t nb[2 * m];
+    g.neighbors(u, nb);
+    Axis ax[m];
     int n = 0;
+    bool second = false;
     double best = std::numeric_limits<double>::infinity();
     std::uint32_t best_v = invalid;
     for (int axis = 0; axis < m; ++axis) {
-      const std::uint32_t w0 = g.neighbor(u, axis, -1), w1 = g.neighbor(u, axis, +1);
+      const std::uint32_t w0 = nb[2 * axis], w1 = nb[2 * axis + 1];
       const double t0 = known_[w0], t1 = known_[w1];  // infinity unless finalised (and on the ghost block)
       const bool first = t0 <= t1;
       const double am = first ? t0 : t1;
       if (!(am < std::numeric_limits<double>::infinity())) continue;
-      const std::uint32_t wm = first ? w0 : w1;
       if (am < best) {
         best = am;
-        best_v = wm;
+        best_v = first ? w0 : w1;
       }
-      key[n] = am;
-      a[n] = am;
-      c[n] = 1.;
+      Axis x{am, am, 1.};
       if (second_order_) {
-        const double t2 = known_[g.neighbor(wm, axis, first ? -1 : +1)];
+        const double t2 = known_[g.second_neighbor(u, axis, first ? -1 : +1)];
         if (t2 <= am) {
-          a[n] = (4. * am - t2) / 3.;
-          c[n] = 9. / 4.;
+          x.a = (4. * am - t2) / 3.;
+          x.c = 9. / 4.;
+          second = true;
         }
       }
-      ++n;
+      int j = n++;  // stable insertion by key: equal keys keep the axis order
+      for (; j > 0 && am < ax[j - 1].key; --j) ax[j] = ax[j - 1];
+      ax[j] = x;
     }
-    double t = godunov_update<m>(a, c, key, n, h2);
-    if (second_order_ && !(t >= best)) {  // the second-order terms failed: first order
-      for (int i = 0; i < n; ++i) {
-        a[i] = key[i];
-        c[i] = 1.;
-      }
-      t = godunov_update<m>(a, c, key, n, h2);
-    }
-    if (t < value_[u]) {
+    double t = solve(ax, n, h2, false);
+    // the second-order terms failed: first order (the same when none was used)
+    if (second && !(t >= best)) t = solve(ax, n, h2, true);
+    if (t < value_[u] && t <= max_distance) {
       if (state_[u] == far) touched_.push_back(u);
       value_[u] = t;
       state_[u] = trial;
@@ -265,6 +364,8 @@ class Fast_marching {
   std::vector<std::uint32_t> label_;
   std::vector<std::uint32_t> touched_;
   std::vector<std::uint32_t> accepted_;
+  std::vector<std::uint8_t> block_mark_;
+  std::vector<std::uint32_t> blocks_;
   Heap heap_;
 };
 

@@ -105,6 +105,33 @@ class Sparse_band_grid {
     return neighbors_[(v >> (2 * m)) * (2 * m) + 2 * axis] * block_size + (local + (3u << shift));
   }
 
+  /// writes the 2m axis neighbours of slot `v` to `out`: `out[2 axis]` the
+  /// neighbour in direction -1 and `out[2 axis + 1]` in direction +1 (the
+  /// same slots as `neighbor()`, computed together, without branches).
+  void neighbors(std::uint32_t v, std::uint32_t* out) const {
+    const std::uint32_t local = v & (block_size - 1);
+    const std::uint32_t* row = &neighbors_[std::size_t(v >> (2 * m)) * (2 * m)];
+    for (int axis = 0; axis < m; ++axis) {
+      const int shift = 2 * axis;
+      const std::uint32_t c = (local >> shift) & 3u;
+      const std::uint32_t lo = row[2 * axis] * block_size + (local + (3u << shift));
+      const std::uint32_t hi = row[2 * axis + 1] * block_size + (local - (3u << shift));
+      out[2 * axis] = c > 0u ? v - (1u << shift) : lo;
+      out[2 * axis + 1] = c < 3u ? v + (1u << shift) : hi;
+    }
+  }
+
+  /// returns the vertex two steps from slot `v` along `axis` in direction
+  /// `dir` (the neighbour of `neighbor(v, axis, dir)` in the same direction).
+  std::uint32_t second_neighbor(std::uint32_t v, int axis, int dir) const {
+    const std::uint32_t local = v & (block_size - 1);
+    const int shift = 2 * axis;
+    const std::uint32_t c = (local >> shift) & 3u;
+    const std::uint32_t* row = &neighbors_[std::size_t(v >> (2 * m)) * (2 * m)];
+    if (dir > 0) return c < 2u ? v + (2u << shift) : row[2 * axis + 1] * block_size + (local - (2u << shift));
+    return c >= 2u ? v - (2u << shift) : row[2 * axis] * block_size + (local + (2u << shift));
+  }
+
   /// returns the integer coordinates of slot `v`.
   Coordinates coordinates(std::uint32_t v) const {
     const auto& b = block_coords_[v >> (2 * m)];
