@@ -3,8 +3,12 @@
 //
 // Fast-marching throughput (band vertices finalised per second, one thread,
 // the thin band of the unit sphere in R^3), bytes per band vertex, and the
-// reset time of the fast-marching oracle on the 2144- and 8570-point spheres.
+// reset time of the fast-marching oracle on the 2144- and 8570-point spheres,
+// per phase (s_knn, s_band, s_voronoi, s_maps).
 
+// the oracle prints the time of each phase of reset() to std::cerr: the
+// benchmark captures and reports them
+#define CGAL_MESHLESS_SUBDIVISION_VERBOSE
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
@@ -13,6 +17,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
 #include <vector>
 
 using namespace CGAL::Meshless_subdivision;
@@ -67,14 +75,47 @@ void BM_fast_marching_voronoi(benchmark::State& state) {
 }
 BENCHMARK(BM_fast_marching_voronoi)->Unit(benchmark::kMillisecond);
 
+// many small maps, as the oracle's local maps (a ball of 4 dx, extent 0.125):
+// the reset of the workspace by touched list and the sources' cost included
+void BM_fast_marching_local_maps(benchmark::State& state) {
+  const double dx = 1. / 120.;
+  const auto& g = sphere_band(dx);
+  const Point_vector<3> src = regular_sphere_points<3>(536, 1);
+  internal::Fast_marching<3> fm(g, false);
+  std::size_t done = 0;
+  for (auto _ : state)
+    for (const auto& p : src) {
+      fm.run(Point_vector<3>(1, p), 4. * dx, 0.125);
+      done += fm.finalised_vertices().size();
+    }
+  state.counters["vertices_per_second"] = benchmark::Counter(double(done), benchmark::Counter::kIsRate);
+  state.counters["vertices_per_map"] = double(done) / double(state.iterations() * src.size());
+}
+BENCHMARK(BM_fast_marching_local_maps)->Unit(benchmark::kMillisecond);
+
 void BM_oracle_reset(benchmark::State& state) {
   const Point_vector<3> pts = regular_sphere_points<3>(std::size_t(state.range(0)), 1);
   Fast_marching_oracle<3> o;
-  for (auto _ : state) o.reset(pts);
+  std::map<std::string, double> phases;
+  for (auto _ : state) {
+    std::ostringstream log;
+    std::streambuf* old = std::cerr.rdbuf(log.rdbuf());
+    o.reset(pts);
+    std::cerr.rdbuf(old);
+    // lines "[Fast_marching_oracle] <phase>: <seconds> s"
+    std::istringstream in(log.str());
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t a = line.find("] "), b = line.rfind(": ");
+      if (a == std::string::npos || b == std::string::npos || b < a) continue;
+      phases[line.substr(a + 2, b - a - 2)] += std::atof(line.c_str() + b + 2);
+    }
+  }
+  for (const auto& p : phases) state.counters["s_" + p.first] = p.second / double(state.iterations());
   state.counters["band_vertices"] = double(o.number_of_band_vertices());
   state.counters["grid_spacing"] = o.grid_spacing();
   state.counters["bytes_per_band_vertex"] = o.bytes_per_band_vertex();
   state.counters["local_map_MiB"] = double(o.local_map_bytes()) / 1048576.;
+  state.counters["local_map_vertices"] = double(o.number_of_local_map_vertices());
 }
 BENCHMARK(BM_oracle_reset)->Arg(2144)->Arg(8570)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -2,11 +2,14 @@
 # Copyright (c) 2026 The Meshless subdivision authors.
 # SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 #
-# Drives meshless_subdivide as a user does: good runs, and bad input and
-# usage that must be refused with exit 2, a message on stderr that names the
-# problem, no output file, no temporary file, and the input unchanged.
+# Drives meshless_subdivide and meshless_geodesics as a user does: good runs
+# (the sphere oracle, the default fast-marching oracle and the extrinsic one
+# on points of the unit sphere, geodesic distances against great circles),
+# and bad input and usage that must be refused with exit 2, a message on
+# stderr that names the problem, no output file, no temporary file, and the
+# input unchanged.
 #
-#   bash test/cli_test.sh BIN_DIR        (BIN_DIR holds meshless_subdivide)
+#   bash test/cli_test.sh BIN_DIR        (BIN_DIR holds meshless_subdivide and meshless_geodesics)
 #
 # Prints one line per case and, last, "N passed, M failed"; exits non-zero if
 # any case failed.
@@ -16,6 +19,7 @@ export LC_ALL=C
 
 bin="${1:?usage: cli_test.sh BIN_DIR (the directory that holds meshless_subdivide)}"
 tool="$bin/meshless_subdivide"
+geodesics="$bin/meshless_geodesics"
 if [ ! -x "$tool" ]; then
   echo "FAIL: $tool is not an executable; build the target meshless_subdivide"
   echo "0 passed, 1 failed"
@@ -69,6 +73,8 @@ temporaries() { find "$work" -name '*.tmp-*' | head -1; }
 
 n=200
 sphere_points "$n" > "$work/sphere.xyz"
+nf=400  # the fast-marching runs
+sphere_points "$nf" > "$work/sphere_fm.xyz"
 awk '{ print 2 * $1, 2 * $2, 2 * $3 }' "$work/sphere.xyz" > "$work/big.xyz"
 : > "$work/empty.xyz"
 printf '# only a comment\n\n' > "$work/comments.xyz"
@@ -99,20 +105,20 @@ size=$(wc -c < "$work/sphere.ply")
 head -c $((size / 2)) "$work/sphere.ply" > "$work/truncated.ply"
 head -c 60 "$work/sphere.ply" > "$work/truncated_header.ply"
 
-if run "$work/sphere.xyz" "$work/out.ply"; then
+if run "$work/sphere.xyz" "$work/out.ply" --oracle sphere; then
   v="$(ply_vertices "$work/out.ply")"
   if [ "$v" = "$((4 * n - 6))" ]; then
-    pass "1 iteration on $n sphere points: exit 0, a PLY of 4n-6 = $v vertices"
+    pass "1 iteration on $n sphere points, --oracle sphere: exit 0, a PLY of 4n-6 = $v vertices"
   else
-    fail "1 iteration on $n sphere points" "the PLY has '$v' vertices, expected $((4 * n - 6))"
+    fail "1 iteration on $n sphere points, --oracle sphere" "the PLY has '$v' vertices, expected $((4 * n - 6))"
   fi
   grep -q 'iteration 1/1' "$work/stderr" && grep -q 'wrote' "$work/stderr" &&
     pass "the phases are reported on stderr" || fail "phase report" "$(head -c 300 "$work/stderr")"
 else
-  fail "1 iteration on $n sphere points" "exit $?; $(head -c 300 "$work/stderr")"
+  fail "1 iteration on $n sphere points, --oracle sphere" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
-if run "$work/sphere.ply" "$work/out2.ply" --iterations 2 --ascii --quiet; then
+if run "$work/sphere.ply" "$work/out2.ply" --iterations 2 --ascii --quiet --oracle sphere; then
   v="$(ply_vertices "$work/out2.ply")"
   m1=$((4 * n - 6))
   if [ "$v" = "$((4 * m1 - 6))" ] && grep -q '^format ascii 1.0' "$work/out2.ply" && [ ! -s "$work/stderr" ]; then
@@ -124,9 +130,9 @@ else
   fail "2 iterations, ASCII, quiet" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
-if run "$work/sphere.xyz" "$work/t1.xyz" --iterations 2 --threads 1 -q &&
-   run "$work/sphere.xyz" "$work/t2.xyz" --iterations 2 --threads 2 -q &&
-   run "$work/sphere.xyz" "$work/tall.xyz" --iterations 2 -q &&
+if run "$work/sphere.xyz" "$work/t1.xyz" --iterations 2 --threads 1 -q --oracle sphere &&
+   run "$work/sphere.xyz" "$work/t2.xyz" --iterations 2 --threads 2 -q --oracle sphere &&
+   run "$work/sphere.xyz" "$work/tall.xyz" --iterations 2 -q --oracle sphere &&
    cmp -s "$work/t1.xyz" "$work/t2.xyz" && cmp -s "$work/t1.xyz" "$work/tall.xyz"; then
   pass "--threads 1, --threads 2 and the default give the same bytes"
 else
@@ -146,7 +152,7 @@ else
   fail "--dimension 4" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
-if run "$work/dup.xyz" "$work/merged.ply" --merge-duplicates &&
+if run "$work/dup.xyz" "$work/merged.ply" --merge-duplicates --oracle sphere &&
    grep -q 'merged 1 duplicate' "$work/stderr" &&
    [ "$(ply_vertices "$work/merged.ply")" = "$((4 * n - 6))" ]; then
   pass "--merge-duplicates merges the planted duplicate with a warning"
@@ -154,7 +160,7 @@ else
   fail "--merge-duplicates" "$(head -c 300 "$work/stderr")"
 fi
 
-if run "$work/big.xyz" "$work/projected.ply" --project-to-sphere -q &&
+if run "$work/big.xyz" "$work/projected.ply" --project-to-sphere -q --oracle sphere &&
    grep -q "projected $n of $n points" "$work/stderr" &&
    [ "$(ply_vertices "$work/projected.ply")" = "$((4 * n - 6))" ]; then
   pass "--project-to-sphere projects the $n points with a warning, even with --quiet"
@@ -162,10 +168,75 @@ else
   fail "--project-to-sphere" "$(head -c 300 "$work/stderr")"
 fi
 
-if run --help && grep -q 'usage: meshless_subdivide' "$work/stdout"; then
-  pass "--help prints the usage and exits 0"
+if run --help && grep -q 'usage: meshless_subdivide' "$work/stdout" &&
+   grep -q 'fast-marching (default)' "$work/stdout" && grep -q -e '--grid-spacing' "$work/stdout"; then
+  pass "--help prints the usage (fast-marching the default, --grid-spacing) and exits 0"
 else
   fail "--help" "exit $?"
+fi
+
+# The fast-marching and extrinsic oracles, on nf sphere points: about 4n - 6
+# points, all near the unit sphere.
+# check_sphere_run NAME FILE: the vertex count within 3% of 4nf-6, every point within 0.01 of the sphere
+check_sphere_run() {
+  local name="$1" file="$2" v target far
+  v="$(ply_vertices "$file")"
+  target=$((4 * nf - 6))
+  far=$(awk '/^end_header/ { body = 1; next } body { r = sqrt($1 * $1 + $2 * $2 + $3 * $3); d = r - 1;
+             if (d < 0) d = -d; if (d > 0.01) b++; if (d > w) w = d } END { printf "%d %.3g\n", b + 0, w }' "$file")
+  if [ -n "$v" ] && awk -v v="$v" -v t="$target" 'BEGIN { d = v - t; if (d < 0) d = -d; exit !(d <= 0.03 * t) }' &&
+     [ "${far%% *}" = 0 ]; then
+    pass "$name: exit 0, $v vertices (4n-6 = $target), largest distance to the sphere ${far#* }"
+  else
+    fail "$name" "$v vertices (4n-6 = $target, 3% allowed), $far (points farther than 0.01 from the sphere, largest)"
+  fi
+}
+
+if run "$work/sphere_fm.xyz" "$work/fm.ply" --ascii; then
+  check_sphere_run "the default oracle (fast-marching), 1 iteration on $nf sphere points" "$work/fm.ply"
+  grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band radius r = ' "$work/stderr" &&
+    grep -q 'band vertices' "$work/stderr" && grep -q 'fast-marching oracle' "$work/stderr" &&
+    pass "the fast-marching oracle reports dx, r, the band half-width and its vertices on stderr" ||
+    fail "fast-marching report" "$(head -c 400 "$work/stderr")"
+else
+  fail "the default oracle (fast-marching)" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
+if run "$work/sphere_fm.xyz" "$work/ex.ply" --ascii --oracle extrinsic -q; then
+  check_sphere_run "--oracle extrinsic, 1 iteration on $nf sphere points" "$work/ex.ply"
+else
+  fail "--oracle extrinsic" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
+if run "$work/sphere_fm.xyz" "$work/sp.ply" --oracle sphere -q &&
+   [ "$(ply_vertices "$work/sp.ply")" = "$((4 * nf - 6))" ]; then
+  pass "--oracle sphere on the same $nf points: exactly 4n-6 = $((4 * nf - 6)) vertices"
+else
+  fail "--oracle sphere on $nf points" "$(ply_vertices "$work/sp.ply" 2> /dev/null) vertices; $(head -c 300 "$work/stderr")"
+fi
+
+# meshless_geodesics: the distances from point 0 against the great circles
+if [ ! -x "$geodesics" ]; then
+  fail "meshless_geodesics" "$geodesics is not an executable; build the target meshless_geodesics"
+elif "$geodesics" "$work/sphere_fm.xyz" "$work/dist.txt" --source 0 > "$work/stdout" 2> "$work/stderr"; then
+  lines=$(wc -l < "$work/dist.txt")
+  first=$(head -n 1 "$work/dist.txt")
+  err=$(awk 'NR == FNR { x[NR] = $1; y[NR] = $2; z[NR] = $3; next }
+             { j = FNR; c = x[1] * x[j] + y[1] * y[j] + z[1] * z[j]; if (c > 1) c = 1; if (c < -1) c = -1;
+               g = atan2(sqrt(1 - c * c), c);
+               if (g > 0.3) { e = ($1 - g) / g; if (e < 0) e = -e; s += e; k++ } }
+             END { if (k) printf "%.4f %d\n", s / k, k; else print "nan 0" }' "$work/sphere_fm.xyz" "$work/dist.txt")
+  if [ "$lines" = "$nf" ] && [ "$first" = 0 ] &&
+     awk -v e="${err%% *}" 'BEGIN { exit !(e == e + 0 && e < 0.03) }'; then
+    pass "meshless_geodesics --source 0 on $nf sphere points: $lines lines, line 1 is 0, mean relative error ${err%% *} against acos(p0.pj) over the ${err#* } points farther than 0.3"
+  else
+    fail "meshless_geodesics --source 0" "$lines lines (expected $nf), line 1 '$first' (expected 0), mean relative error '${err%% *}' (expected < 0.03)"
+  fi
+  grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band vertices' "$work/stderr" &&
+    pass "meshless_geodesics reports dx, r and the band on stderr" ||
+    fail "meshless_geodesics report" "$(head -c 400 "$work/stderr")"
+else
+  fail "meshless_geodesics --source 0" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
 # ---------------------------------------------------------------------------
@@ -220,7 +291,7 @@ expect_refusal "a truncated binary PLY gives the header's count" 2 "announces $n
 expect_refusal "a PLY cut in its header" 2 "end_header" "$work/truncated_header.ply" "$o"
 expect_refusal "duplicate points" 2 "--merge-duplicates" "$work/dup.xyz" "$o"
 expect_refusal "duplicate points name the indices" 2 "points 9 and $n" "$work/dup.xyz" "$o"
-expect_refusal "points off the sphere" 2 "--project-to-sphere" "$work/big.xyz" "$o"
+expect_refusal "points off the sphere" 2 "--project-to-sphere" "$work/big.xyz" "$o" --oracle sphere
 expect_refusal "a missing input file" 2 "no such file" "$work/missing.xyz" "$o"
 expect_refusal "an output in a missing directory" 2 "does not exist" "$work/sphere.xyz" "$work/nodir/out.ply"
 [ -e "$work/nodir" ] && fail "an output in a missing directory" "the directory was created"
@@ -235,15 +306,23 @@ expect_refusal "--iterations abc" 2 "--iterations" "$work/sphere.xyz" "$o" --ite
 expect_refusal "--dimension 2" 2 "--dimension must be 3, 4, 5 or 6" "$work/sphere.xyz" "$o" --dimension 2
 expect_refusal "--threads 0" 2 "--threads" "$work/sphere.xyz" "$o" --threads 0
 expect_refusal "--weights unknown" 2 "reciprocal" "$work/sphere.xyz" "$o" --weights bad
-expect_refusal "--oracle fast-marching (not yet available)" 2 "not available" "$work/sphere.xyz" "$o" --oracle fast-marching
-expect_refusal "--oracle extrinsic (not yet available)" 2 "--oracle sphere" "$work/sphere.xyz" "$o" --oracle extrinsic
+expect_refusal "--oracle unknown" 2 "fast-marching" "$work/sphere.xyz" "$o" --oracle geodesic
+expect_refusal "--project-to-sphere with the fast-marching oracle" 2 "--oracle sphere" "$work/big.xyz" "$o" --project-to-sphere
+expect_refusal "--grid-spacing with the sphere oracle" 2 "fast-marching" "$work/sphere.xyz" "$o" --oracle sphere --grid-spacing 0.1
+expect_refusal "--band-radius 0 (must be > 0)" 2 "--band-radius must be" "$work/sphere.xyz" "$o" --band-radius 0
+expect_refusal "--grid-spacing -1 (must be > 0)" 2 "--grid-spacing must be" "$work/sphere.xyz" "$o" --grid-spacing -1
+expect_refusal "--manifold-dimension 3 in R^3" 2 "--manifold-dimension" "$work/sphere.xyz" "$o" --manifold-dimension 3
+expect_refusal "--band-radius 0.001: too thin a band" 2 "radius" "$work/sphere_fm.xyz" "$o" --band-radius 0.001
+expect_refusal "--grid-spacing 1e-6: beyond the memory budget" 2 "GiB" "$work/sphere_fm.xyz" "$o" --grid-spacing 1e-6
+grep -q -e '--grid-spacing' "$work/stderr" && grep -q -i 'memory budget' "$work/stderr" &&
+  pass "the memory refusal names the budget and --grid-spacing" || fail "the memory refusal" "$(head -c 300 "$work/stderr")"
 expect_refusal "a 3D file read in R^4" 2 "line 1" "$work/sphere.xyz" "$o" --dimension 4
 expect_refusal "too many iterations for the memory" 2 "fewer iterations" "$work/sphere.xyz" "$o" --iterations 40
 
 # a failure while computing: on the octahedron the refinement neighbourhood of
 # an edge is all six points, whose centroid (the origin) has no direction
 printf '1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n' > "$work/octahedron.xyz"
-expect_refusal "a failure while computing (octahedron)" 3 "subdivision failed" "$work/octahedron.xyz" "$o"
+expect_refusal "a failure while computing (octahedron)" 3 "subdivision failed" "$work/octahedron.xyz" "$o" --oracle sphere
 
 # missing arguments: no INPUT, no OUTPUT
 for args in "" "$work/sphere.xyz"; do
@@ -256,6 +335,20 @@ for args in "" "$work/sphere.xyz"; do
     fail "missing arguments ('$args')" "exit $rc; $(head -c 300 "$work/stderr")"
   fi
 done
+
+# meshless_geodesics refusals: the same checks, with its own tool
+if [ -x "$geodesics" ]; then
+  tool="$geodesics"
+  g="$work/refused.txt"
+  expect_refusal "meshless_geodesics --source $nf (out of range)" 2 "out of range" "$work/sphere_fm.xyz" "$g" --source "$nf"
+  expect_refusal "meshless_geodesics without --source" 2 "--source" "$work/sphere_fm.xyz" "$g"
+  expect_refusal "meshless_geodesics --source -1" 2 "--source" "$work/sphere_fm.xyz" "$g" --source -1
+  expect_refusal "meshless_geodesics --band-radius 0.001" 2 "radius" "$work/sphere_fm.xyz" "$g" --source 0 --band-radius 0.001
+  expect_refusal "meshless_geodesics --grid-spacing 1e-6" 2 "GiB" "$work/sphere_fm.xyz" "$g" --source 0 --grid-spacing 1e-6
+  expect_refusal "meshless_geodesics on a missing file" 2 "no such file" "$work/missing.xyz" "$g" --source 0
+  expect_refusal "meshless_geodesics OUTPUT == INPUT" 2 "same file" "$work/sphere_fm.xyz" "$work/sphere_fm.xyz" --source 0
+  expect_refusal "meshless_geodesics on duplicate points" 2 "same point" "$work/dup.xyz" "$g" --source 0
+fi
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

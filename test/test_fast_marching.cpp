@@ -347,18 +347,22 @@ TEST(Fast_marching_oracle, BadInput) {
 
 // Noise larger than the thin band is reported.
 TEST(Fast_marching_oracle, NoiseWarning) {
+  // clean points: no warning
   Point_vector<3> pts = regular_sphere_points<3>(1000, 3);
+  Fast_marching_oracle<3> clean;
+  clean.reset(pts);
+  EXPECT_TRUE(clean.warnings().empty());
+  // radial noise of 0.08 in a band of radius 0.13 (it still connects the
+  // points, spaced about 0.11): the noise reaches 2 to 3 sigma, beyond the band
   internal::Portable_normal normal(5);
   for (auto& p : pts) p *= 1. + 0.08 * normal();
   Fast_marching_oracle_parameters prm;
-  prm.grid_spacing = 0.015;  // a thin band of half-width 0.03 < the noise
+  prm.band_radius = 0.13;
   Fast_marching_oracle<3> o(prm);
-  try {
-    o.reset(pts);
-  } catch (const std::invalid_argument&) {  // refusing noisy points outright is acceptable as well
-    return;
-  }
-  std::cout << "noisy sphere: noise estimate " << o.noise_level() << ", band half-width " << o.surface_band_half_width()
-            << "\n";
-  EXPECT_FALSE(o.warnings().empty());
+  o.reset(pts);
+  std::cout << "noisy sphere: noise amplitude " << o.noise_amplitude() << ", band radius " << o.band_radius()
+            << ", band half-width " << o.surface_band_half_width() << "\n";
+  EXPECT_GT(o.noise_amplitude(), o.band_radius());
+  ASSERT_FALSE(o.warnings().empty());
+  EXPECT_NE(o.warnings()[0].find("noise"), std::string::npos);
 }

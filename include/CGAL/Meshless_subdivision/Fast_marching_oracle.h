@@ -381,11 +381,16 @@ class Fast_marching_oracle {
       worst = std::size_t(std::max_element(pca_residuals.begin(), pca_residuals.end()) - pca_residuals.begin());
     }
     noise_ = noise;
-    if (noise > r_) {
+    // The amplitude of the noise: the residual of a plane fitted to k + 1
+    // noisy points is about 0.8 sigma, and the points spread to about
+    // 3 sigma; the paper needs the noise bounded by the band radius (Sec. 4).
+    noise_amplitude_ = std::max(noise, 3. * pca_noise);
+    if (noise_amplitude_ > r_) {
       std::ostringstream os;
-      os << "the points (around point " << worst << ") are " << noise
-         << " from the implicit surface of the points or their local tangent planes, more than the band radius "
-         << r_ << ": the noise is larger than the band; increase --band-radius";
+      os << "the noise of the points (around point " << worst << ") reaches about " << noise_amplitude_
+         << " from their implicit surface (3 x the mean RMS residual of the local tangent planes), more than the "
+            "band radius "
+         << r_ << ": the noise is larger than the band and the distances lose their meaning; increase --band-radius";
       warnings_.push_back(os.str());
     }
 
@@ -642,6 +647,9 @@ class Fast_marching_oracle {
   /// returns, for every pair of labels that meet in the band, the key
   /// (min << 32 | max) and the number of band edges across which they meet.
   const std::vector<std::pair<std::uint64_t, std::size_t>>& voronoi_contacts() const { return contacts_; }
+
+  /// returns the estimated amplitude of the noise (see `warnings()`).
+  double noise_amplitude() const { return noise_amplitude_; }
 
   /// returns the grid spacing dx of the last `reset()`.
   double grid_spacing() const { return dx_; }
@@ -1071,6 +1079,7 @@ class Fast_marching_oracle {
   internal::Point_hash_grid<m> surface_grid_;
   double h_surface_ = 0.;
   double surface_band_half_width_ = 0.;
+  double noise_amplitude_ = 0.;
   std::vector<std::pair<std::uint64_t, std::size_t>> contacts_;
   double mean_nn_ = 0.;
   double dx_ = 0.;

@@ -75,9 +75,6 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
 /// object and reset in time proportional to the vertices touched, so that
 /// many small local maps cost only their own size.  Tentative values beyond
 /// `max_distance` are not stored (they could never be finalised).
-#ifdef FM_STATS
-inline std::size_t* fm_stats() { static std::size_t s[4] = {0, 0, 0, 0}; return s; }
-#endif
 template <int m>
 class Fast_marching {
  public:
@@ -126,8 +123,12 @@ class Fast_marching {
         if (missing) missing->push_back(s);
       }
     }
-    heap_.reserve(touched_.size());
-    for (std::uint32_t v : touched_) heap_.push({value_[v], v});
+    // the frozen vertices, sorted, are merged with the heap of the trial
+    // ones (in the Voronoi mode they are a quarter of the band: a heap that
+    // held them all would be that much larger)
+    frozen_.clear();
+    for (std::uint32_t v : touched_) frozen_.push_back({value_[v], v});
+    std::sort(frozen_.begin(), frozen_.end(), less);
     march(max_distance);
     return lost;
   }
@@ -178,14 +179,12 @@ class Fast_marching {
     Heap& operator=(const Heap&) = delete;
     ~Heap() { std::free(buf_); }
     bool empty() const { return n_ == 0; }
+    const Entry& top() const { return buf_[pad]; }
     void clear() { n_ = 0; }
     void reserve(std::size_t n) {
       if (n + pad > cap_) grow(n + pad);
     }
     void push(const Entry& x) {
-#ifdef FM_STATS
-      ++fm_stats()[0]; fm_stats()[1] = std::max<std::size_t>(fm_stats()[1], n_ + 1);
-#endif
       if (n_ + pad >= cap_) grow(2 * cap_ + 64);
       Entry* e = buf_ + pad;  // the root at e[0]; the children of i at e[4i+1..4i+4]
       std::size_t i = n_++;
@@ -270,14 +269,21 @@ class Fast_marching {
     const Grid& g = *grid_;
     const double h2 = g.spacing() * g.spacing();
     std::uint32_t nb[2 * m];
-    while (!heap_.empty()) {
-      const Entry top = heap_.pop();
+    std::size_t next_frozen = 0;
+    for (;;) {
+      Entry top;
+      if (next_frozen < frozen_.size() && (heap_.empty() || less(frozen_[next_frozen], heap_.top())))
+        top = frozen_[next_frozen++];
+      else if (!heap_.empty())
+        top = heap_.pop();
+      else
+        break;
       const std::uint32_t v = top.id;
       // stale: the vertex was finalised by a smaller entry (its value only
       // decreases, and the smallest entry pops first)
       if (state_[v] == finalised) continue;
       const double key = top.key;
-      if (key > max_distance) break;  // (only sources: updates beyond are not pushed)
+      if (key > max_distance) break;  // (only frozen sources: updates beyond are not pushed)
       state_[v] = finalised;
       known_[v] = key;
       accepted_.push_back(v);
@@ -366,6 +372,7 @@ class Fast_marching {
   std::vector<std::uint32_t> accepted_;
   std::vector<std::uint8_t> block_mark_;
   std::vector<std::uint32_t> blocks_;
+  std::vector<Entry> frozen_;
   Heap heap_;
 };
 
