@@ -113,11 +113,16 @@ void print_help(std::ostream& os, const po::options_description& visible) {
      << "OUTPUT  one number a line: line j+1 holds the distance from point I to point j (line I+1 is 0);\n"
      << "        any extension; written whole or not at all, never over INPUT\n\n"
      << visible << "\n"
-     << "By default the grid spacing is dx = a quarter of the mean nearest-neighbour distance and the band\n"
-     << "radius r = the largest distance to a third nearest neighbour plus 2 dx; both are reported on\n"
-     << "stderr.  A band that does not connect the points is refused with a radius that would connect them,\n"
-     << "so every point gets a finite distance.  The oracle's warnings (such as noise larger than the band)\n"
-     << "are printed even with --quiet.\n"
+     << "By default the grid spacing is dx = " << MS::Fast_marching_oracle_parameters().grid_spacing_factor
+     << " times the mean nearest-neighbour distance and the band radius\n"
+     << "r = the largest distance to a third nearest neighbour plus 2 dx; both are reported on stderr.  A\n"
+     << "band that does not connect the points is refused with a radius that would connect them, so every\n"
+     << "point gets a finite distance.  The oracle's warnings (such as noise larger than the band) are\n"
+     << "printed even with --quiet.\n\n"
+     << "Accuracy: the band's geodesics hug its inner side and come out shorter than the true ones on a\n"
+     << "curved manifold, the more so the farther and the sparser: on the unit sphere, the mean relative\n"
+     << "error beyond 0.3 was 3.6% with 400 well-spread points and 2.0% with 800 (a finer --grid-spacing\n"
+     << "helps little; a denser sample does).\n"
      << "\nExit codes: 0 success; 2 bad usage or bad input; 3 a failure while computing or writing.\n";
 }
 
@@ -256,11 +261,11 @@ void on_signal(int sig) {
   std::raise(sig);
 }
 
-/// returns the hint that follows a grid refused for the memory budget.
-std::string memory_hint(const Options& o) {
-  return " (the memory budget is " + format_number(o.memory_budget_gib) +
-         " GiB, --memory-budget; a coarser grid needs less: increase --grid-spacing" +
-         (o.grid_spacing > 0. ? ", now " + format_number(o.grid_spacing) : std::string()) + ")";
+/// returns the hint that follows a grid of spacing `dx` refused for the memory budget.
+std::string memory_hint(const Options& o, double dx) {
+  return " (the budget is --memory-budget " + format_number(o.memory_budget_gib) +
+         " GiB: raise it if the machine has the memory, or coarsen the grid, e.g. --grid-spacing " +
+         format_number(2. * dx) + ", twice the spacing " + format_number(dx) + " of this band)";
 }
 
 // ---------------------------------------------------------------------------
@@ -325,7 +330,7 @@ int run(const Options& o) {
   } catch (const std::invalid_argument& e) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what());
   } catch (const std::length_error& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what() + memory_hint(o));
+    throw Bad_input(std::string("'") + o.input + "': " + e.what() + memory_hint(o, oracle->grid_spacing()));
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, or lower "
                   "--memory-budget below the free memory");

@@ -198,6 +198,24 @@ class Reporter {
 // ---------------------------------------------------------------------------
 // Command line
 
+/// returns `text` broken into lines of at most 100 characters, the first
+/// starting with `first`, the others with `indent`.
+std::string wrap(const std::string& text, const std::string& first, const std::string& indent) {
+  std::istringstream words(text);
+  std::string out, line = first, word;
+  bool empty = true;
+  while (words >> word) {
+    if (!empty && line.size() + 1 + word.size() > 100) {
+      out += line + "\n";
+      line = indent;
+      empty = true;
+    }
+    line += (empty ? "" : " ") + word;
+    empty = false;
+  }
+  return out + line + "\n";
+}
+
 void print_help(std::ostream& os, const po::options_description& visible) {
   os << "usage: " << program << " INPUT OUTPUT [options]\n\n"
      << "Subdivides the point set INPUT by meshless subdivision (Moenning et al., Graphical Models 2007)\n"
@@ -209,14 +227,20 @@ void print_help(std::ostream& os, const po::options_description& visible) {
      << visible << "\n"
      << "Oracles:\n";
   for (const Oracle_entry& o : oracle_table)
-    os << "  " << o.name << (std::string(o.name) == default_oracle ? " (default)" : "") << ": " << o.description
-       << (o.available ? "" : " [not available in this build yet]") << "\n";
-  os << "\nThe fast-marching and extrinsic oracles choose, on the points of each level, the grid spacing\n"
-     << "dx = a quarter of the mean nearest-neighbour distance and the band radius r = the largest\n"
-     << "distance to a third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them for\n"
-     << "every level instead.  The chosen values are reported on stderr, and the oracle's warnings (such\n"
-     << "as noise larger than the band) always.  A band that does not connect the points is refused with\n"
-     << "a radius that would; a grid beyond --memory-budget is refused before it is allocated.\n"
+    os << wrap(std::string(o.name) + (std::string(o.name) == default_oracle ? " (default)" : "") + ": " +
+                   o.description + (o.available ? "" : " [not available in this build yet]"),
+               "  ", "      ");
+  os << "\n"
+     << wrap("The fast-marching and extrinsic oracles choose, on the points of each level, the grid spacing "
+             "dx = " + format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
+                 " times the mean nearest-neighbour distance and the band radius r = the largest distance to a "
+                 "third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them for every level "
+                 "instead.  The chosen values (and the half-width of the thin band kept around the surface, and "
+                 "the number of grid vertices in the band) are reported on stderr, and the oracle's warnings "
+                 "(such as noise larger than the band) always.  A band that does not connect the points is "
+                 "refused with a radius that would; a grid beyond --memory-budget is refused before it is "
+                 "allocated.",
+             "", "")
      << "\nExit codes: 0 success; 2 bad usage or bad input; 3 a failure while computing or writing.\n";
 }
 
@@ -436,32 +460,44 @@ void check_memory(const Options& o, std::size_t n) {
   }
 }
 
-/// returns the hint that follows a grid refused for the memory budget.
-std::string memory_hint(const Options& o) {
-  return " (the memory budget is " + format_number(o.memory_budget_gib) +
-         " GiB, --memory-budget; a coarser grid needs less: increase --grid-spacing" +
-         (o.grid_spacing > 0. ? ", now " + format_number(o.grid_spacing) : std::string()) +
-         ", or use fewer iterations)";
+/// returns the hint that follows a grid of spacing `dx` refused for the memory budget.
+std::string memory_hint(const Options& o, double dx) {
+  return " (the budget is --memory-budget " + format_number(o.memory_budget_gib) +
+         " GiB: raise it if the machine has the memory, or coarsen the grid, e.g. --grid-spacing " +
+         format_number(2. * dx) + ", twice the spacing " + format_number(dx) + " of this band)";
 }
 
 /// A `DistanceOracle` that reports on stderr, after each reset, the band its
 /// fast-marching `Oracle` chose (unless quiet) and its warnings (always).
+/// A band beyond the memory budget, at any level, and bad input at the first
+/// reset (the input points) become `Bad_input`.
 template <class Oracle>
 class Reporting_oracle {
  public:
   static constexpr int dimension = Oracle::dimension;
-  Reporting_oracle(Oracle& oracle, const Reporter& report, const std::string& name)
-      : oracle_(oracle), report_(report), name_(name) {}
+  Reporting_oracle(Oracle& oracle, const Reporter& report, const Options& options)
+      : oracle_(oracle), report_(report), options_(options) {}
   void reset(const MS::Point_vector<dimension>& points) {
     const auto start = Clock::now();
-    oracle_.reset(points);
+    const bool input = resets_++ == 0;
+    const std::string where = input ? "'" + options_.input + "': "
+                                    : "the band of the " + std::to_string(points.size()) +
+                                          " points of a level of the subdivision: ";
+    try {
+      oracle_.reset(points);
+    } catch (const std::length_error& e) {
+      throw Bad_input(where + e.what() + memory_hint(options_, oracle_.grid_spacing()));
+    } catch (const std::invalid_argument& e) {
+      if (input) throw Bad_input(where + e.what());
+      throw;  // the subdivision made points the oracle refuses: a failure while computing
+    }
     describe(seconds_since(start));
   }
   /// reports the band of the last reset, which took `seconds`.
   void describe(double seconds) const {
     std::ostringstream os;
     os.precision(4);
-    os << "  " << name_ << " oracle on " << oracle_.number_of_points() << " points: grid spacing dx = "
+    os << "  " << options_.oracle << " oracle on " << oracle_.number_of_points() << " points: grid spacing dx = "
        << oracle_.grid_spacing() << ", band radius r = " << oracle_.band_radius() << ", band half-width "
        << oracle_.surface_band_half_width() << ", " << oracle_.number_of_band_vertices() << " band vertices ("
        << format_seconds(seconds) << ")";
@@ -480,7 +516,8 @@ class Reporting_oracle {
  private:
   Oracle& oracle_;
   const Reporter& report_;
-  std::string name_;
+  const Options& options_;
+  int resets_ = 0;
 };
 
 template <class ConcurrencyTag, int m, class Oracle, class Weights>
@@ -517,11 +554,10 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
     report.end_phase();
     throw Failure("ran out of memory " + report.where() +
                   "; use fewer iterations or fewer input points (each iteration multiplies the points by about 4)");
-  } catch (const std::length_error& e) {
-    // the band grid of a level beyond the memory budget, refused before allocating
+  } catch (const Bad_input&) {
+    // a band beyond the memory budget, refused before allocating (Reporting_oracle)
     report.end_phase();
-    throw Bad_input(std::string("the band of the fast-marching oracle does not fit ") + report.where() + ": " +
-                    e.what() + memory_hint(o));
+    throw;
   } catch (const std::exception& e) {
     report.end_phase();
     throw Failure("the subdivision failed " + report.where() + ": " + e.what() +
@@ -627,15 +663,13 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   } catch (const std::invalid_argument& e) {
     throw Bad_input(e.what());
   }
-  Reporting_oracle<Oracle> reporting(*oracle, report, o.oracle);
+  Reporting_oracle<Oracle> reporting(*oracle, report, o);
   report.say("natural neighbours of the input, " + o.oracle + " oracle (manifold dimension " +
              std::to_string(o.manifold_dimension) + " in R^" + std::to_string(m) + ")");
   try {
     reporting.reset(points);
-  } catch (const std::invalid_argument& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what());
-  } catch (const std::length_error& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what() + memory_hint(o));
+  } catch (const Bad_input&) {
+    throw;
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, lower "
                   "--memory-budget below the free memory, or use fewer input points");

@@ -14,6 +14,8 @@ reset by their index.
 
 \cgalHasModel `CGAL::Meshless_subdivision::Exact_sphere_oracle<m>`: S^{m-1} in R^m, exact
 \cgalHasModel `CGAL::Meshless_subdivision::Fast_marching_oracle<m>`: any sampled manifold (Mémoli–Sapiro)
+\cgalHasModel `CGAL::Meshless_subdivision::Extrinsic_oracle<m>`: the same natural neighbours, projected
+Euclidean centroids (the paper's Isis run; a fast mode and a baseline)
 
 The stub `stubs::Polygon_oracle` in `test/test_sphere_engine.cpp` has only what
 this page lists, and the engine compiles and runs against it.

@@ -99,8 +99,9 @@ struct Fast_marching_oracle_parameters {
   /// whether the points sample one connected manifold: `reset()` then
   /// refuses a band whose Voronoi graph falls apart
   bool expect_connected = true;
-  /// a local distance map from point i reaches `map_extent_factor` times the
-  /// Euclidean extent of the 2-ring of i, plus `map_margin` dx
+  /// a local distance map from point i reaches `map_extent_factor` times
+  /// max over j in N_i of (|p_j - p_i| + half the longest edge from j), the
+  /// farthest a centroid of a pair next to i lies, plus `map_margin` dx
   double map_extent_factor = 1.1;
   /// see `map_extent_factor`
   double map_margin = 3.;
@@ -505,10 +506,13 @@ class Fast_marching_oracle {
     const double cell = std::pow(mean_nn, d) * (d == 2 ? 0.866 : 1.);
     const double ball = d == 1 ? 2. : (d == 2 ? 3.14159 : (d == 3 ? 4.18879 : std::pow(2., d)));
     for (std::size_t i = 0; i < n; ++i) {
+      // the map of i serves the centroids of the pairs {j, q} with j = i or
+      // j in N_i, which lie about the midpoints of j and q
       double e = 0.;
       for (std::size_t j : graph_.neighbors(i)) {
-        e = std::max(e, (points_[j] - points_[i]).norm());
-        for (std::size_t q : graph_.neighbors(j)) e = std::max(e, (points_[q] - points_[i]).norm());
+        double half = 0.;
+        for (std::size_t q : graph_.neighbors(j)) half = std::max(half, 0.5 * (points_[q] - points_[j]).norm());
+        e = std::max(e, (points_[j] - points_[i]).norm() + half);
       }
       extents_[i] = parameters_.map_extent_factor * e + parameters_.map_margin * dx_;
       estimate += 4.5 * per_point * std::max(1., ball * std::pow(extents_[i], d) / cell);
@@ -557,7 +561,8 @@ class Fast_marching_oracle {
 
   /// returns the geodesic distance between points `i` and `j`: the mean of
   /// the local map of i at p_j and that of j at p_i (either alone when the
-  /// other does not reach).  Throws `std::out_of_range` when neither map
+  /// other does not reach; through their closest common natural neighbour
+  /// when neither does).  Throws `std::out_of_range` when neither map
   /// reaches, i.e. j is far beyond the 2-ring of i.
   double geodesic_distance(std::size_t i, std::size_t j) const {
     if (i == j) return 0.;
@@ -567,6 +572,18 @@ class Fast_marching_oracle {
     if (ha && hb) return 0.5 * (a + b);
     if (ha) return a;
     if (hb) return b;
+    // neither map reaches (j in the 2-ring of i): the shortest path through a
+    // common natural neighbour, an upper bound of the geodesic distance
+    const auto& ni = graph_.neighbors(i);
+    const auto& nj = graph_.neighbors(j);
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c : ni)
+      if (std::binary_search(nj.begin(), nj.end(), c)) {
+        double dic, dcj;
+        if (evaluate(maps_[i], points_[c], dic, nullptr) && evaluate(maps_[c], points_[j], dcj, nullptr))
+          best = std::min(best, dic + dcj);
+      }
+    if (best < std::numeric_limits<double>::infinity()) return best;
     throw std::out_of_range("points " + std::to_string(i) + " and " + std::to_string(j) +
                             " are beyond each other's local distance map (farther than the 2-ring)");
   }
