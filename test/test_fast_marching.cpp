@@ -13,6 +13,8 @@
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/metrics.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
 
 #include <gtest/gtest.h>
 
