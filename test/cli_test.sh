@@ -319,8 +319,9 @@ expect_refusal "--grid-spacing -1 (must be > 0)" 2 "--grid-spacing must be" "$wo
 expect_refusal "--manifold-dimension 3 in R^3" 2 "--manifold-dimension" "$work/sphere.xyz" "$o" --manifold-dimension 3
 expect_refusal "--band-radius 0.001: too thin a band" 2 "radius" "$work/sphere_fm.xyz" "$o" --band-radius 0.001
 expect_refusal "--grid-spacing 1e-6: beyond the memory budget" 2 "GiB" "$work/sphere_fm.xyz" "$o" --grid-spacing 1e-6
-grep -q -e '--grid-spacing' "$work/stderr" && grep -q -i 'memory budget' "$work/stderr" &&
-  pass "the memory refusal names the budget and --grid-spacing" || fail "the memory refusal" "$(head -c 300 "$work/stderr")"
+grep -q -e '--grid-spacing' "$work/stderr" && grep -q -e '--memory-budget' "$work/stderr" &&
+  pass "the memory refusal names --memory-budget and --grid-spacing" ||
+  fail "the memory refusal" "$(grep error: "$work/stderr" | head -c 400)"
 expect_refusal "a 3D file read in R^4" 2 "line 1" "$work/sphere.xyz" "$o" --dimension 4
 expect_refusal "too many iterations for the memory" 2 "fewer iterations" "$work/sphere.xyz" "$o" --iterations 40
 
