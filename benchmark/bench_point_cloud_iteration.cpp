@@ -14,6 +14,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <utility>
@@ -82,7 +83,7 @@ class Ratio_reporter : public benchmark::ConsoleReporter {
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const auto& r : runs)
       if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
-        seconds[r.run_name.str()] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
+        seconds[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -109,7 +110,9 @@ int main(int argc, char** argv) {
     const double b = reporter.seconds["BM_edge_aware_upsample/" + std::to_string(c)];
     std::printf("| %s | %.3f | %.3f | %.2f |\n", names[c], a, b, b > 0 ? a / b : 0.);
   }
-  // Memory: one reset of the oracle on a 200K-point torus.
+  // Memory: one reset of the oracle on a 200K-point torus (minutes; skipped
+  // with MESHLESS_SKIP_200K=1).
+  if (std::getenv("MESHLESS_SKIP_200K")) return 0;
   const Point_vector<3> big = torus_points(200000, 1., 0.4);
   const double before = peak_rss_gib();
   Fast_marching_oracle<3> oracle;
