@@ -11,6 +11,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/edge_aware_upsample_point_set.h>
 #include <benchmark/benchmark.h>
+
+#include "ratio_reporter.h"
 #include <sys/resource.h>
 
 #include <cstdio>
@@ -77,16 +79,6 @@ void BM_edge_aware_upsample(benchmark::State& state) {
   state.counters["output"] = double(out);
 }
 
-class Ratio_reporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> seconds;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
-        seconds[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 double peak_rss_gib() {
   rusage u;

@@ -9,6 +9,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "ratio_reporter.h"
+
 #include <cstdio>
 #include <map>
 #include <string>
@@ -59,17 +61,6 @@ void BM_cgal_loop(benchmark::State& state) {
   state.counters["output"] = double(out);
 }
 
-// Keeps the real time of each run so that main can print the ratios.
-class Ratio_reporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> seconds;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs)
-      if (r.run_type == Run::RT_Iteration || r.aggregate_name == "median")
-        seconds[r.run_name.function_name + "/" + r.run_name.args] = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 }  // namespace
 

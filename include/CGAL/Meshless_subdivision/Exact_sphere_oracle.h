@@ -9,6 +9,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Sphere_projector.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+#include <CGAL/Meshless_subdivision/internal/point_order.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -68,14 +69,7 @@ Vector<m> sphere_exp(const Vector<m>& g, const Vector<m>& u) {
 /// throws if two points are equal, naming both.
 template <int m>
 void check_distinct(const Point_vector<m>& points) {
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto less = [&](std::size_t a, std::size_t b) {
-    for (int c = 0; c < m; ++c)
-      if (points[a][c] != points[b][c]) return points[a][c] < points[b][c];
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
+  const std::vector<std::size_t> order = lexicographic_order<m>(points);
   for (std::size_t k = 1; k < order.size(); ++k)
     if (points[order[k]] == points[order[k - 1]]) {
       std::ostringstream os;

@@ -41,6 +41,7 @@
 #define CGAL_MESHLESS_SUBDIVISION_IO_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/point_order.h>
 
 #include <CGAL/IO/read_off_points.h>
 #include <CGAL/IO/read_ply_points.h>
@@ -488,35 +489,6 @@ inline Point_vector<3> read_off(const std::string& path) {
   points.reserve(p3.size());
   for (const Point_3& p : p3) points.push_back(Vector<3>(p.x(), p.y(), p.z()));
   return points;
-}
-
-/// orders points lexicographically by their coordinates.
-template <int m>
-struct Lexicographic_less {
-  const Point_vector<m>* points;
-  bool operator()(std::size_t a, std::size_t b) const {
-    const Vector<m>& p = (*points)[a];
-    const Vector<m>& q = (*points)[b];
-    for (int i = 0; i < m; ++i) {
-      if (p[i] < q[i]) return true;
-      if (q[i] < p[i]) return false;
-    }
-    return false;
-  }
-};
-
-/// returns the indices of `points` in lexicographic order, equal points in
-/// increasing index order.
-template <int m>
-std::vector<std::size_t> lexicographic_order(const Point_vector<m>& points) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite())
-      throw std::invalid_argument("point " + std::to_string(i) +
-                                  " has a NaN or infinite coordinate: duplicates cannot be decided");
-  std::vector<std::size_t> order(points.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), Lexicographic_less<m>{&points});
-  return order;
 }
 
 /// A slot that holds the name of the temporary file being written, so that a

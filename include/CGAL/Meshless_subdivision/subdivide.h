@@ -10,6 +10,7 @@
 #include <CGAL/Meshless_subdivision/Masks.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
+#include <CGAL/Meshless_subdivision/internal/point_order.h>
 
 #include <CGAL/tags.h>
 
@@ -72,14 +73,7 @@ namespace internal {
 /// of `points`, keeping the order of the rest; returns how many it removed.
 template <int m>
 std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first) {
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto less = [&](std::size_t a, std::size_t b) {
-    for (int c = 0; c < m; ++c)
-      if (points[a][c] != points[b][c]) return points[a][c] < points[b][c];
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), less);
+  const std::vector<std::size_t> order = lexicographic_order<m>(points);
   std::vector<char> drop(points.size(), 0);
   std::size_t removed = 0;
   for (std::size_t k = 1; k < order.size(); ++k)
