@@ -75,7 +75,13 @@ void noise_experiment(const Point_vector<3>& base, const std::string& out_dir, s
     rows[l].seconds[1] = seconds_since(t0);
     // Meshless, the paper's rule, uniform weights, and the midpoint rule.
     t0 = std::chrono::steady_clock::now();
-    Fast_marching_oracle<3> oracle;
+    // Noisy input wants a projector that averages over more points: the
+    // Alexa-Adamson bandwidth goes from its default 1.5 s to 3 s (s the mean
+    // nearest-neighbour distance).  (At 1.5 s the h spread stays at 0.55 of
+    // the input's.)
+    Alexa_adamson_parameters smoothing;
+    smoothing.bandwidth_factor = 3.;
+    Fast_marching_oracle<3> oracle{Fast_marching_oracle_parameters{}, Alexa_adamson_projector<3>(smoothing)};
     sets[2] = noisy;
     subdivide<CGAL::Parallel_tag>(sets[2], oracle);
     rows[l].seconds[2] = seconds_since(t0);
@@ -126,8 +132,9 @@ void noise_experiment(const Point_vector<3>& base, const std::string& out_dir, s
     }
   };
   std::printf("\n# Noise experiment (Fig. 8): 2144 points with Gaussian radial noise, one iteration\n");
-  std::printf("\nMeshless: fast-marching oracle, default parameters; the paper's rule with uniform weights, and the "
-              "midpoint rule.  Loop: CGAL, the convex hull of the directions.\n");
+  std::printf("\nMeshless: fast-marching oracle, default parameters but the projector's bandwidth, 3 s instead of "
+              "1.5 s; the paper's rule with uniform weights, and the midpoint rule.  Loop: CGAL, the convex hull of "
+              "the directions.\n");
   table("Table 2: h = |x|, mean and standard deviation", false, paper_h);
   table("Table 3: ||Dh|| (k = 10), mean and standard deviation", true, paper_dh);
   std::printf("\n| noise | meshless h std / input's | meshless ||Dh|| mean / Loop's | midpoint h std / input's | "

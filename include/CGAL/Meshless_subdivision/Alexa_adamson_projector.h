@@ -151,7 +151,7 @@ struct Alexa_adamson_parameters {
   /// `bandwidth_factor` times the mean distance from a point to its nearest neighbour
   double bandwidth = 0.;
   /// h relative to the mean nearest-neighbour distance when `bandwidth` is 0
-  double bandwidth_factor = 3.;
+  double bandwidth_factor = 1.5;
   /// the points farther than `support` h from x are ignored (their weight is below exp(-9))
   double support = 3.;
   /// the dimension d of the sampled manifold: the normal space is spanned by
