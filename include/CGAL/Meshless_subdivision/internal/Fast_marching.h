@@ -186,8 +186,12 @@ class Fast_marching {
     }
     void push(const Entry& x) {
       if (n_ + pad >= cap_) grow(2 * cap_ + 64);
-      Entry* e = buf_ + pad;  // the root at e[0]; the children of i at e[4i+1..4i+4]
-      std::size_t i = n_++;
+      sift_up(n_++, x);
+    }
+    // moves x up from the hole at i to its place (the root at e[0]; the
+    // children of i at e[4i+1..4i+4])
+    void sift_up(std::size_t i, const Entry& x) {
+      Entry* e = buf_ + pad;
       while (i > 0) {
         const std::size_t p = (i - 1) >> 2;
         if (!less(x, e[p])) break;
@@ -225,13 +229,7 @@ class Fast_marching {
         }
         break;
       }
-      while (i > 0) {
-        const std::size_t p = (i - 1) >> 2;
-        if (!less(x, e[p])) break;
-        e[i] = e[p];
-        i = p;
-      }
-      e[i] = x;
+      sift_up(i, x);
       return top;
     }
 
