@@ -279,6 +279,35 @@ class Fast_marching_oracle {
   /// estimate exceeds the budget.  Noise larger than the band is reported
   /// in `warnings()`.
   void reset(const Point_vector<m>& points) {
+    build_band(points);
+    compute_natural_neighbors();
+    compute_local_maps();
+  }
+
+  /// the same as `reset(points)` with the natural neighbours given rather than
+  /// computed: the pairs {a, b} of indices into `points` (each pair once, in
+  /// any order).  `farthest_point_simplification()` gives these pairs for its
+  /// base set, from the geodesic Voronoi diagram of the dense cloud's band;
+  /// the first iteration of the engine then reuses them.
+  void reset(const Point_vector<m>& points, const std::vector<std::array<std::size_t, 2>>& natural_neighbor_pairs) {
+    build_band(points);
+    for (const auto& e : natural_neighbor_pairs)
+      if (e[0] >= points.size() || e[1] >= points.size() || e[0] == e[1])
+        throw std::invalid_argument("a natural-neighbour pair {" + std::to_string(e[0]) + ", " +
+                                    std::to_string(e[1]) + "} is not a pair of two of the " +
+                                    std::to_string(points.size()) + " points");
+    graph_.assign(points.size(), natural_neighbor_pairs);
+    contacts_.clear();
+    compute_local_maps();
+  }
+
+  /// computes only the band of `points` (the first stage of `reset()`:
+  /// the density, the defaults, the implicit surface, the noise estimate,
+  /// the sparse grid), with the same checks and errors.  `grid()` then gives
+  /// the band, on which `internal::Fast_marching` runs; the natural
+  /// neighbours and the local maps are not computed (the oracle is not
+  /// usable by the engine until `reset()`).
+  void build_band(const Point_vector<m>& points) {
     Phase_timer timer;
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
@@ -330,7 +359,7 @@ class Fast_marching_oracle {
     // iff every edge of the Euclidean minimum spanning tree is shorter than
     // the sum of the radii of its ends
     const double mst = longest_mst_edge(knn);
-    const double connecting_radius = 0.5 * mst * 1.1 + 2. * dx_;
+    connecting_radius_ = 0.5 * mst * 1.1 + 2. * dx_;
     if (parameters_.expect_connected) {
       internal::Union_find uf(n);
       std::size_t comps = n;
@@ -340,7 +369,7 @@ class Fast_marching_oracle {
           const std::size_t q = knn.index[i * k + j];
           if (knn.distance[i * k + j] < radii_[i] + radii_[q] && uf.unite(i, q)) --comps;
         }
-      if (comps > 1 && !balls_connected(uf, comps)) throw_disconnected("the balls of the band", connecting_radius);
+      if (comps > 1 && !balls_connected(uf, comps)) throw_disconnected("the balls of the band", connecting_radius_);
     }
 
     timer("knn");
@@ -422,6 +451,15 @@ class Fast_marching_oracle {
           [](const Vector&, double) { return [](const Vector&) { return 0.; }; }, 0.);
 
     timer("band");
+    graph_.assign(points.size(), std::vector<std::array<std::size_t, 2>>());
+    maps_.clear();
+  }
+
+ private:
+  // the natural neighbours from the discrete geodesic Voronoi diagram of the band
+  void compute_natural_neighbors() {
+    Phase_timer timer;
+    const std::size_t n = points_.size();
     // the discrete geodesic Voronoi diagram
     const double source_radius = parameters_.source_radius * dx_;
     {
@@ -481,6 +519,16 @@ class Fast_marching_oracle {
       if (parameters_.resolve_crossing_pairs) resolve_crossing_pairs();
     }
     timer("voronoi");
+  }
+
+  // the checks of the natural-neighbour graph, then the local distance maps
+  void compute_local_maps() {
+    Phase_timer timer;
+    const std::size_t n = points_.size();
+    const int d = parameters_.manifold_dimension;
+    const double budget = parameters_.memory_budget_gib * 1073741824.;
+    const double mean_nn = mean_nn_;
+    const double connecting_radius = connecting_radius_;
     for (std::size_t i = 0; i < n; ++i)
       if (graph_.neighbors(i).empty()) {
         std::ostringstream os;
@@ -551,6 +599,8 @@ class Fast_marching_oracle {
     projector_.reset(points_);
     descent_failures_ = 0;
   }
+
+ public:
 
   /// returns the number of points of the current set.
   std::size_t number_of_points() const { return points_.size(); }
@@ -1101,6 +1151,7 @@ class Fast_marching_oracle {
   double mean_nn_ = 0.;
   double dx_ = 0.;
   double r_ = 0.;
+  double connecting_radius_ = 0.;
   double noise_ = 0.;
   Grid grid_;
   internal::Neighbor_graph graph_;
