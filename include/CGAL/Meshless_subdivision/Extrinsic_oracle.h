@@ -13,6 +13,7 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -65,6 +66,10 @@ class Extrinsic_oracle {
   // reset; this oracle's centroids do not use them, but geodesic_distance()
   // does (reciprocal weights, the midpoint masks), so they are kept.
   void reset(const Point_vector<m>& points) { oracle_.reset(points); }
+  /// the same with the natural neighbours given (see `Fast_marching_oracle::reset()`).
+  void reset(const Point_vector<m>& points, const std::vector<std::array<std::size_t, 2>>& natural_neighbor_pairs) {
+    oracle_.reset(points, natural_neighbor_pairs);
+  }
 
   /// returns the number of points of the current set.
   std::size_t number_of_points() const { return oracle_.number_of_points(); }

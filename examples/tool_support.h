@@ -1,0 +1,439 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// What the command-line tools (meshless_subdivide, meshless_simplify,
+// meshless_geodesics) share: exit codes and the two kinds of errors, number
+// parsing that names the option, the options of the fast-marching band, the
+// checks of INPUT and OUTPUT, the progress bar, and main()'s mapping of
+// exceptions to exit codes.  Not part of the library's interface.
+
+#ifndef MESHLESS_SUBDIVISION_TOOL_SUPPORT_H
+#define MESHLESS_SUBDIVISION_TOOL_SUPPORT_H
+
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/IO.h>
+
+#include <boost/program_options.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <iostream>
+#include <new>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace tool {
+
+namespace MS = CGAL::Meshless_subdivision;
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+/// the name of the running tool, for messages (set by `run_main()`)
+inline const char* program = "";
+
+constexpr int exit_success = 0;
+constexpr int exit_bad_input = 2;
+constexpr int exit_failure = 3;
+
+/// Bad usage or bad input: exit 2.
+struct Bad_input : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+/// A failure while computing or writing: exit 3.
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Clock = std::chrono::steady_clock;
+inline double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+inline std::string format_seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, s < 10 ? "%.2f s" : "%.1f s", s);
+  return buf;
+}
+
+inline std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << x;
+  return os.str();
+}
+
+inline std::string format_bytes(double b) {
+  const char* unit[] = {"B", "KB", "MB", "GB", "TB"};
+  int u = 0;
+  while (b >= 1024 && u < 4) {
+    b /= 1024;
+    ++u;
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : (b < 1e4 ? "%.1f %s" : "%.3g %s"), b, unit[u]);
+  return buf;
+}
+
+/// returns `text` broken into lines of at most 100 characters, the first
+/// starting with `first`, the others with `indent`.
+inline std::string wrap(const std::string& text, const std::string& first, const std::string& indent) {
+  std::istringstream words(text);
+  std::string out, line = first, word;
+  bool empty = true;
+  while (words >> word) {
+    if (!empty && line.size() + 1 + word.size() > 100) {
+      out += line + "\n";
+      line = indent;
+      empty = true;
+    }
+    line += (empty ? "" : " ") + word;
+    empty = false;
+  }
+  return out + line + "\n";
+}
+
+/// returns `text` as a whole number in [lo, hi], or throws Bad_input naming the option.
+inline long long parse_integer(const std::string& option, const std::string& text, long long lo, long long hi,
+                               const std::string& what) {
+  std::size_t used = 0;
+  long long v = 0;
+  bool ok = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '+');
+  if (ok) {
+    try {
+      v = std::stoll(text, &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  if (!ok || used != text.size() || v < lo || v > hi)
+    throw Bad_input("--" + option + " must be " + what + "; got '" + text + "'");
+  return v;
+}
+
+inline int parse_int(const std::string& option, const std::string& text, int lo, int hi, const std::string& what) {
+  return static_cast<int>(parse_integer(option, text, lo, hi, what));
+}
+
+/// returns `text` as a finite number > 0, or throws Bad_input naming the option.
+inline double parse_positive(const std::string& option, const std::string& text, const std::string& what) {
+  double v = 0.;
+  if (MS::internal::parse_double(text, v) != MS::internal::Number_status::ok || !(v > 0.))
+    throw Bad_input("--" + option + " must be " + what + " > 0; got '" + text + "'");
+  return v;
+}
+
+/// joins "--option -1" into "--option=-1" for the options `valued`, so that a
+/// negative value reaches the value check instead of being taken for an option.
+inline std::vector<std::string> join_negative_values(int argc, char** argv, std::initializer_list<const char*> valued) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    bool takes_value = false;
+    for (const char* v : valued) takes_value = takes_value || a == v;
+    if (takes_value && i + 1 < argc && argv[i + 1][0] == '-' &&
+        (std::isdigit(static_cast<unsigned char>(argv[i + 1][1])) || argv[i + 1][1] == '.')) {
+      args.push_back(a + "=" + argv[i + 1]);
+      ++i;
+    } else {
+      args.push_back(a);
+    }
+  }
+  return args;
+}
+
+/// parses `args` against `visible` options and the positional INPUT and
+/// OUTPUT; unknown options and extra arguments become Bad_input.
+inline po::variables_map parse_arguments(const std::vector<std::string>& args, const po::options_description& visible) {
+  po::options_description hidden;
+  hidden.add_options()("input", po::value<std::string>())("output", po::value<std::string>());
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::positional_options_description positional;
+  positional.add("input", 1).add("output", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(args)
+                  .options(all)
+                  .positional(positional)
+                  .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
+                  .run(),
+              vm);
+    po::notify(vm);
+  } catch (const po::too_many_positional_options_error&) {
+    throw Bad_input("too many arguments: give exactly INPUT and OUTPUT, then options (see --help)");
+  } catch (const po::error& e) {
+    throw Bad_input(std::string(e.what()) + "; run '" + program + " --help' for the options");
+  }
+  return vm;
+}
+
+/// The options of the fast-marching band, shared by the tools.
+struct Band_options {
+  int manifold_dimension = 2;
+  double grid_spacing = 0.;  // 0: chosen from the data
+  double band_radius = 0.;   // 0: chosen from the data
+  double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
+
+  /// adds the options, each description starting with `prefix`.
+  static void add_to(po::options_description& d, const std::string& prefix = std::string()) {
+    d.add_options()
+        ("manifold-dimension", po::value<std::string>()->value_name("d"),
+         (prefix + "dimension of the sampled manifold, 1 to m-1 (default 2, a surface; 3 for S^3 in R^4)").c_str())
+        ("grid-spacing", po::value<std::string>()->value_name("DX"),
+         (prefix + "grid spacing of the band, > 0 (default: from the data, see below)").c_str())
+        ("band-radius", po::value<std::string>()->value_name("R"),
+         (prefix + "radius of the balls around the points that make the band, > 0 (default: from the data, see "
+                   "below)").c_str())
+        ("memory-budget", po::value<std::string>()->value_name("GIB"),
+         (prefix + "memory for the band grid and distance maps, in GiB, > 0 (default " +
+          format_number(MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")").c_str());
+  }
+
+  /// reads the options from `vm` for points of R^`dimension`.
+  void read(const po::variables_map& vm, int dimension) {
+    if (vm.count("manifold-dimension"))
+      manifold_dimension =
+          parse_int("manifold-dimension", vm["manifold-dimension"].as<std::string>(), 1, dimension - 1,
+                    "a whole number from 1 to " + std::to_string(dimension - 1) + " (below the ambient dimension " +
+                        std::to_string(dimension) + " of --dimension)");
+    if (vm.count("grid-spacing"))
+      grid_spacing = parse_positive("grid-spacing", vm["grid-spacing"].as<std::string>(), "a length");
+    if (vm.count("band-radius"))
+      band_radius = parse_positive("band-radius", vm["band-radius"].as<std::string>(), "a length");
+    if (vm.count("memory-budget"))
+      memory_budget_gib = parse_positive("memory-budget", vm["memory-budget"].as<std::string>(), "a number of GiB");
+  }
+
+  /// the settings of the fast-marching oracle.
+  MS::Fast_marching_oracle_parameters parameters() const {
+    MS::Fast_marching_oracle_parameters p;
+    p.grid_spacing = grid_spacing;
+    p.band_radius = band_radius;
+    p.memory_budget_gib = memory_budget_gib;
+    p.manifold_dimension = manifold_dimension;
+    return p;
+  }
+
+  /// the Alexa-Adamson projector for a manifold of this dimension.
+  template <int m>
+  MS::Alexa_adamson_projector<m> projector() const {
+    MS::Alexa_adamson_parameters p;
+    p.manifold_dimension = manifold_dimension;
+    return MS::Alexa_adamson_projector<m>(p);
+  }
+
+  /// the hint that follows a grid of spacing `dx` refused for the memory budget.
+  std::string memory_hint(double dx) const {
+    return " (the budget is --memory-budget " + format_number(memory_budget_gib) +
+           " GiB: raise it if the machine has the memory, or coarsen the grid, e.g. --grid-spacing " +
+           format_number(2. * dx) + ", twice the spacing " + format_number(dx) + " of this band)";
+  }
+
+  /// the paragraph of --help on the defaults.
+  static std::string help() {
+    return wrap("The grid spacing is by default dx = " +
+                    format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
+                    " times the mean nearest-neighbour distance of the points and the band radius r = the largest "
+                    "distance to a third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them "
+                    "instead.  The chosen values (and the half-width of the thin band kept around the surface, "
+                    "and the number of grid vertices in the band) are reported on stderr, and the oracle's "
+                    "warnings (such as noise larger than the band) always.  A band that does not connect the "
+                    "points is refused with a radius that would; a grid beyond --memory-budget is refused before "
+                    "it is allocated.",
+                "", "");
+  }
+};
+
+/// describes the band of `oracle` in one line.
+template <class Oracle>
+std::string describe_band(const Oracle& oracle) {
+  std::ostringstream os;
+  os.precision(4);
+  os << "grid spacing dx = " << oracle.grid_spacing() << ", band radius r = " << oracle.band_radius()
+     << ", band half-width " << oracle.surface_band_half_width() << ", " << oracle.number_of_band_vertices()
+     << " band vertices";
+  return os.str();
+}
+
+/// returns true if `a` and `b` name the same file (or would).
+inline bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec1, ec2;
+  if (fs::exists(a, ec1) && fs::exists(b, ec2)) {
+    const bool eq = fs::equivalent(a, b, ec1);
+    if (!ec1) return eq;
+  }
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec1), ec1);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec2), ec2);
+  return !ec1 && !ec2 && ca == cb;
+}
+
+/// refuses an OUTPUT that is the same file as INPUT.
+inline void check_not_input(const std::string& input, const std::string& output) {
+  if (same_file(input, output))
+    throw Bad_input("OUTPUT '" + output + "' is the same file as INPUT '" + input +
+                    "'; the tool never writes over its input: choose another output path");
+}
+
+/// reads the points of R^m of `path`, at least m + 1 of them.
+template <int m>
+MS::Point_vector<m> read_input(const std::string& path) {
+  try {
+    return MS::read_points<m>(path, static_cast<std::size_t>(m + 1));
+  } catch (const std::bad_alloc&) {
+    throw Failure("ran out of memory reading '" + path + "'");
+  } catch (const std::exception& e) {
+    throw Bad_input(e.what());
+  }
+}
+
+template <int m>
+std::string describe(const MS::Vector<m>& p) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "(";
+  for (int i = 0; i < m; ++i) os << (i ? ", " : "") << p[i];
+  return os.str() + ")";
+}
+
+/// Messages on stderr and a progress bar for the phases of a long run: on a
+/// terminal, one line redrawn in place (phase, bar, fraction, elapsed time);
+/// otherwise plain lines, one when a phase ends and one every 10 s of a long
+/// phase.  Warnings are printed even when quiet.
+class Progress_bar {
+ public:
+  explicit Progress_bar(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+  Progress_bar(const Progress_bar&) = delete;
+  Progress_bar& operator=(const Progress_bar&) = delete;
+  ~Progress_bar() { finish(); }
+
+  void say(const std::string& line) {
+    if (quiet_) return;
+    clear_line();
+    std::cerr << line << std::endl;
+  }
+  void warn(const std::string& line) {
+    clear_line();
+    std::cerr << program << ": warning: " << line << std::endl;
+  }
+
+  /// ends the phase under way, if any, and starts `phase`.
+  void start(const std::string& phase, bool show_fraction = true) {
+    finish();
+    phase_ = phase;
+    show_fraction_ = show_fraction;
+    fraction_ = 0.;
+    started_ = last_ = Clock::now();
+    active_ = true;
+  }
+  /// the phase under way reached `fraction` (in [0, 1]).
+  void update(double fraction) {
+    if (!active_) return;
+    fraction_ = std::min(1., std::max(0., fraction));
+    if (quiet_) return;
+    const double since = seconds_since(last_);
+    if (tty_ ? since >= 0.2 : since >= 10.) {
+      last_ = Clock::now();
+      draw(false);
+    }
+  }
+  /// ends the phase under way, if any, printing its time.
+  void finish() {
+    if (!active_) return;
+    active_ = false;
+    if (!quiet_) draw(true);
+  }
+  bool active() const { return active_; }
+  const std::string& phase() const { return phase_; }
+  double elapsed() const { return seconds_since(started_); }
+
+ private:
+  void draw(bool final) {
+    const int percent = static_cast<int>(100. * fraction_ + 1e-9);
+    if (tty_) {
+      std::string bar;
+      if (show_fraction_) {
+        const int width = 24, full = static_cast<int>(width * fraction_ + 1e-9);
+        bar = " [" + std::string(full, '#') + std::string(width - full, '.') + "] " + std::to_string(percent) + "%";
+      }
+      std::cerr << "\r\033[K" << phase_ << bar << "  " << format_seconds(elapsed()) << (final ? "\n" : "")
+                << std::flush;
+      drawn_ = !final;
+    } else {
+      std::cerr << phase_ << (show_fraction_ ? ": " + std::to_string(percent) + "%" : std::string()) << " ("
+                << format_seconds(elapsed()) << ")" << std::endl;
+    }
+  }
+  void clear_line() {
+    if (drawn_) std::cerr << "\r\033[K";
+    drawn_ = false;
+    if (active_ && !quiet_ && tty_) last_ = Clock::now() - std::chrono::seconds(1);  // redraw at the next update
+  }
+
+  bool quiet_, tty_;
+  std::string phase_;
+  bool show_fraction_ = true, active_ = false, drawn_ = false;
+  double fraction_ = 0.;
+  Clock::time_point started_, last_;
+};
+
+inline void on_signal(int sig) {
+  MS::remove_unfinished_output();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+/// runs `body` (which returns an exit code) as the tool `name`: removes an
+/// unfinished output on SIGINT, SIGTERM and SIGHUP, and turns exceptions into
+/// a message on stderr and exit code 2 (Bad_input) or 3 (anything else).
+template <class Body>
+int run_main(const char* name, const std::string& out_of_memory_hint, Body body) {
+  program = name;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGHUP, on_signal);
+  try {
+    return body();
+  } catch (const Bad_input& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return exit_bad_input;
+  } catch (const Failure& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return exit_failure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << program << ": error: ran out of memory; " << out_of_memory_hint << std::endl;
+    return exit_failure;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return exit_failure;
+  } catch (...) {
+    std::cerr << program << ": error: an unknown failure" << std::endl;
+    return exit_failure;
+  }
+}
+
+/// calls `f(std::integral_constant<int, m>())` for the ambient dimension
+/// `m` = `dimension` (3 to 6) and returns its exit code.
+template <class F>
+int dispatch_dimension(int dimension, F f) {
+  switch (dimension) {
+    case 3: return f(std::integral_constant<int, 3>());
+    case 4: return f(std::integral_constant<int, 4>());
+    case 5: return f(std::integral_constant<int, 5>());
+    case 6: return f(std::integral_constant<int, 6>());
+    default: throw Bad_input("--dimension must be 3, 4, 5 or 6");
+  }
+}
+
+}  // namespace tool
+
+#endif  // MESHLESS_SUBDIVISION_TOOL_SUPPORT_H
