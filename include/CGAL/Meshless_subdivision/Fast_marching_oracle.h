@@ -113,7 +113,10 @@ namespace internal {
 
 /// A distance map restricted to the vertices it reached, stored by blocks of
 /// the grid: the sorted blocks touched, a bit mask of the vertices present
-/// per block and their values (float) packed in block order.
+/// per block and their values packed in block order, quantised to 16 bits
+/// over [0, the largest value of the map]: the step, 1.5e-5 of the map's
+/// extent, is far below the error of the march (a fraction of dx), and the
+/// maps, the bulk of the oracle's memory, take 2 bytes a value instead of 4.
 template <int m>
 struct Compact_distance_map {
   static constexpr std::uint32_t block_size = Sparse_band_grid<m>::block_size;
@@ -122,7 +125,8 @@ struct Compact_distance_map {
   std::vector<std::uint32_t> blocks;
   std::vector<std::uint64_t> masks;
   std::vector<std::uint32_t> offsets;
-  std::vector<float> values;
+  std::vector<std::uint16_t> values;
+  double step = 1.;  // the value of one unit of `values`
 
   /// builds the map from the vertices `ids` (any order) and their values.
   template <class ValueOf>
@@ -133,6 +137,7 @@ struct Compact_distance_map {
     offsets.clear();
     values.clear();
     values.reserve(ids.size());
+    set_step(ids.begin(), ids.end(), value_of);
     for (std::uint32_t v : ids) {
       const std::uint32_t b = v / block_size, l = v % block_size;
       if (blocks.empty() || blocks.back() != b) {
@@ -141,7 +146,7 @@ struct Compact_distance_map {
         masks.insert(masks.end(), words, 0);
       }
       masks[(blocks.size() - 1) * words + l / 64] |= std::uint64_t(1) << (l % 64);
-      values.push_back(float(value_of(v)));
+      values.push_back(quantise(value_of(v)));
     }
     blocks.shrink_to_fit();
     masks.shrink_to_fit();
@@ -150,16 +155,17 @@ struct Compact_distance_map {
   }
 
   /// builds the map from the blocks `blks` (increasing) that hold the
-  /// vertices for which `present(v)` holds, and their values: the same map
-  /// as `assign()` without sorting the vertices.
+  /// vertices `vertices` (any order), for which `present(v)` holds, and
+  /// their values: the same map as `assign()` without sorting the vertices.
   template <class Present, class ValueOf>
-  void assign_blocks(const std::vector<std::uint32_t>& blks, std::size_t count, const Present& present,
-                     const ValueOf& value_of) {
+  void assign_blocks(const std::vector<std::uint32_t>& blks, const std::vector<std::uint32_t>& vertices,
+                     const Present& present, const ValueOf& value_of) {
     blocks.assign(blks.begin(), blks.end());
     blocks.shrink_to_fit();
     std::vector<std::uint64_t>(blks.size() * words, 0).swap(masks);
     std::vector<std::uint32_t>(blks.size()).swap(offsets);
-    std::vector<float>(count).swap(values);
+    std::vector<std::uint16_t>(vertices.size()).swap(values);
+    set_step(vertices.begin(), vertices.end(), value_of);
     std::size_t k = 0;
     for (std::size_t j = 0; j < blks.size(); ++j) {
       offsets[j] = std::uint32_t(k);
@@ -167,7 +173,7 @@ struct Compact_distance_map {
       for (std::uint32_t l = 0; l < block_size; ++l)
         if (present(first + l)) {
           masks[j * words + l / 64] |= std::uint64_t(1) << (l % 64);
-          values[k++] = float(value_of(first + l));
+          values[k++] = quantise(value_of(first + l));
         }
     }
     values.resize(k);
@@ -185,13 +191,25 @@ struct Compact_distance_map {
     std::size_t idx = offsets[k];
     for (std::uint32_t w = 0; w < l / 64; ++w) idx += std::size_t(__builtin_popcountll(mk[w]));
     idx += std::size_t(__builtin_popcountll(mk[l / 64] & (bit - 1)));
-    return values[idx];
+    return step * double(values[idx]);
   }
 
   /// returns the bytes the map uses.
   std::size_t bytes() const {
-    return blocks.capacity() * 4 + masks.capacity() * 8 + offsets.capacity() * 4 + values.capacity() * 4 +
+    return blocks.capacity() * 4 + masks.capacity() * 8 + offsets.capacity() * 4 + values.capacity() * 2 +
            sizeof(*this);
+  }
+
+ private:
+  template <class Iterator, class ValueOf>
+  void set_step(Iterator begin, Iterator end, const ValueOf& value_of) {
+    double top = 0.;
+    for (Iterator it = begin; it != end; ++it) top = std::max(top, double(value_of(*it)));
+    step = top > 0. ? top / 65535. : 1.;
+  }
+  std::uint16_t quantise(double x) const {
+    const double q = std::floor(x / step + 0.5);
+    return std::uint16_t(std::min(65535., std::max(0., q)));
   }
 };
 
@@ -590,7 +608,7 @@ class Fast_marching_oracle {
       fm->run(src, parameters_.map_source_radius * dx_, extents_[i]);
       const Marching& f = *fm;
       maps_[i].assign_blocks(
-          fm->finalised_blocks(), f.finalised_vertices().size(), [&](std::uint32_t v) { return f.is_finalised(v); },
+          fm->finalised_blocks(), f.finalised_vertices(), [&](std::uint32_t v) { return f.is_finalised(v); },
           [&](std::uint32_t v) { return f.value(v); });
     });
     timer("maps");
