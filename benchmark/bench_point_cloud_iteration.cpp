@@ -14,6 +14,7 @@
 
 #include "ratio_reporter.h"
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -91,7 +92,23 @@ double peak_rss_gib() {
 BENCHMARK(BM_meshless_iteration)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_edge_aware_upsample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The memory of one reset of the oracle on a 200K-point torus, measured in a
+// process of its own (the peak resident memory of a process never falls: the
+// timed runs before it would count).
+int memory_run() {
+  const Point_vector<3> big = torus_points(200000, 1., 0.4);
+  const double before = peak_rss_gib();
+  Fast_marching_oracle<3> oracle;
+  oracle.reset(big);
+  std::printf("\n200K-point torus (%zu points): oracle reset, peak resident memory %.2f GiB (%.2f GiB before the "
+              "reset, the points), %zu band vertices, %.1f bytes per band vertex, local maps %.2f GiB\n",
+              big.size(), peak_rss_gib(), before, oracle.number_of_band_vertices(), oracle.bytes_per_band_vertex(),
+              double(oracle.local_map_bytes()) / (1024. * 1024. * 1024.));
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (std::getenv("MESHLESS_MEMORY_RUN")) return memory_run();
   benchmark::Initialize(&argc, argv);
   Ratio_reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
@@ -102,16 +119,11 @@ int main(int argc, char** argv) {
     const double b = reporter.seconds["BM_edge_aware_upsample/" + std::to_string(c)];
     std::printf("| %s | %.3f | %.3f | %.2f |\n", names[c], a, b, b > 0 ? a / b : 0.);
   }
-  // Memory: one reset of the oracle on a 200K-point torus (minutes; skipped
-  // with MESHLESS_SKIP_200K=1).
+  // Memory: one reset of the oracle on a 200K-point torus, in a process of
+  // its own (minutes; skipped with MESHLESS_SKIP_200K=1).
   if (std::getenv("MESHLESS_SKIP_200K")) return 0;
-  const Point_vector<3> big = torus_points(200000, 1., 0.4);
-  const double before = peak_rss_gib();
-  Fast_marching_oracle<3> oracle;
-  oracle.reset(big);
-  std::printf("\n200K-point torus (%zu points): oracle reset, peak resident memory %.2f GiB (%.2f GiB before), "
-              "%zu band vertices, %.1f bytes per band vertex, local maps %.2f GiB\n",
-              big.size(), peak_rss_gib(), before, oracle.number_of_band_vertices(), oracle.bytes_per_band_vertex(),
-              double(oracle.local_map_bytes()) / (1024. * 1024. * 1024.));
+  std::fflush(stdout);
+  const std::string self = "MESHLESS_MEMORY_RUN=1 /proc/" + std::to_string(::getpid()) + "/exe";
+  if (std::system(self.c_str()) != 0) std::printf("the 200K memory run failed\n");
   return 0;
 }

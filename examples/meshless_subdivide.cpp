@@ -19,16 +19,18 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.  The
 // tool never writes over its input and never leaves a partial output file.
 
+#include "tool_support.h"
+
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
+#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
 #include <CGAL/tags.h>
-#include <boost/program_options.hpp>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -36,12 +38,10 @@
 
 #include <unistd.h>
 
-#include <chrono>
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <csignal>
-#include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -52,14 +52,9 @@
 
 namespace MS = CGAL::Meshless_subdivision;
 namespace po = boost::program_options;
-namespace fs = std::filesystem;
+using namespace tool;
 
 namespace {
-
-const char* const program = "meshless_subdivide";
-constexpr int exit_success = 0;
-constexpr int exit_bad_input = 2;
-constexpr int exit_failure = 3;
 
 // The default oracle.
 const char* const default_oracle = "fast-marching";
@@ -80,15 +75,6 @@ const Oracle_entry oracle_table[] = {
      "without the descent to the geodesic one (the paper's Isis run): faster, close on dense samples, a baseline"},
 };
 
-/// Bad usage or bad input: exit 2.
-struct Bad_input : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-/// A failure while computing or writing: exit 3.
-struct Failure : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 struct Options {
   std::string input, output;
   int iterations = 1;
@@ -103,77 +89,37 @@ struct Options {
   bool merge_duplicates = false;
   bool quiet = false;
   // the fast-marching and extrinsic oracles (0: chosen from the data of each level)
-  int manifold_dimension = 2;
-  double grid_spacing = 0.;
-  double band_radius = 0.;
-  double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
+  Band_options band;
+  // the intrinsic farthest point simplification run first (0: none)
+  std::size_t simplify = 0;
 };
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-std::string format_seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, s < 10 ? "%.2f s" : "%.1f s", s);
-  return buf;
-}
-
-std::string format_number(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
-
-std::string format_bytes(double b) {
-  const char* unit[] = {"B", "KB", "MB", "GB", "TB"};
-  int u = 0;
-  while (b >= 1024 && u < 4) {
-    b /= 1024;
-    ++u;
-  }
-  char buf[48];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : (b < 1e4 ? "%.1f %s" : "%.3g %s"), b, unit[u]);
-  return buf;
-}
-
-/// Reports the phases on stderr, unless quiet; warnings always.
+/// Reports the phases of the subdivision on a progress bar, unless quiet; warnings always.
 class Reporter {
  public:
-  explicit Reporter(bool quiet) : quiet_(quiet), tty_(::isatty(2) != 0) {}
+  explicit Reporter(bool quiet) : bar_(quiet) {}
 
-  void say(const std::string& line) const {
-    if (!quiet_) std::cerr << line << std::endl;
-  }
-  void warn(const std::string& line) const { std::cerr << program << ": warning: " << line << std::endl; }
+  void say(const std::string& line) { bar_.say(line); }
+  void warn(const std::string& line) { bar_.warn(line); }
 
   /// the subdivision's progress callback
   bool progress(const MS::Progress& p) {
-    if (p.iteration != iteration_ || phase_ != p.phase) {
-      end_phase();
+    if (!bar_.active() || p.iteration != iteration_ || phase_ != p.phase) {
       iteration_ = p.iteration;
       iterations_ = p.iterations;
       phase_ = p.phase;
-      phase_start_ = last_print_ = Clock::now();
-      in_phase_ = true;
+      const std::string name = phase_ == "neighbours" ? "natural neighbours" : phase_;
+      bar_.start("  iteration " + std::to_string(iteration_) + "/" + std::to_string(iterations_) + ": " + name,
+                 phase_ != "neighbours");
     }
-    fraction_ = p.fraction;
-    if (!quiet_ && tty_ && phase_ != "neighbours" && seconds_since(last_print_) > 0.25) {
-      last_print_ = Clock::now();
-      std::cerr << "\r" << label() << " " << static_cast<int>(100 * fraction_) << "%" << std::flush;
-    }
+    bar_.update(p.fraction);
     return true;
   }
+  /// a phase outside the subdivision (the simplification)
+  Progress_bar& bar() { return bar_; }
 
   /// closes the phase under way, if any.
-  void end_phase() {
-    if (!in_phase_) return;
-    in_phase_ = false;
-    if (quiet_) return;
-    std::cerr << (tty_ ? "\r" : "") << label();
-    if (phase_ != "neighbours") std::cerr << " " << static_cast<int>(100 * fraction_) << "%";
-    std::cerr << " (" << format_seconds(seconds_since(phase_start_)) << ")" << std::endl;
-  }
+  void end_phase() { bar_.finish(); }
 
   /// describes the phase under way, for a failure message.
   std::string where() const {
@@ -182,39 +128,13 @@ class Reporter {
   }
 
  private:
-  std::string label() const {
-    std::string name = phase_ == "neighbours" ? "natural neighbours" : phase_;
-    return "  iteration " + std::to_string(iteration_) + "/" + std::to_string(iterations_) + ": " + name;
-  }
-
-  bool quiet_, tty_;
+  Progress_bar bar_;
   int iteration_ = 0, iterations_ = 0;
   std::string phase_;
-  double fraction_ = 0.;
-  bool in_phase_ = false;
-  Clock::time_point phase_start_, last_print_;
 };
 
 // ---------------------------------------------------------------------------
 // Command line
-
-/// returns `text` broken into lines of at most 100 characters, the first
-/// starting with `first`, the others with `indent`.
-std::string wrap(const std::string& text, const std::string& first, const std::string& indent) {
-  std::istringstream words(text);
-  std::string out, line = first, word;
-  bool empty = true;
-  while (words >> word) {
-    if (!empty && line.size() + 1 + word.size() > 100) {
-      out += line + "\n";
-      line = indent;
-      empty = true;
-    }
-    line += (empty ? "" : " ") + word;
-    empty = false;
-  }
-  return out + line + "\n";
-}
 
 void print_help(std::ostream& os, const po::options_description& visible) {
   os << "usage: " << program << " INPUT OUTPUT [options]\n\n"
@@ -231,63 +151,15 @@ void print_help(std::ostream& os, const po::options_description& visible) {
                    o.description + (o.available ? "" : " [not available in this build yet]"),
                "  ", "      ");
   os << "\n"
-     << wrap("The fast-marching and extrinsic oracles choose, on the points of each level, the grid spacing "
-             "dx = " + format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
-                 " times the mean nearest-neighbour distance and the band radius r = the largest distance to a "
-                 "third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them for every level "
-                 "instead.  The chosen values (and the half-width of the thin band kept around the surface, and "
-                 "the number of grid vertices in the band) are reported on stderr, and the oracle's warnings "
-                 "(such as noise larger than the band) always.  A band that does not connect the points is "
-                 "refused with a radius that would; a grid beyond --memory-budget is refused before it is "
-                 "allocated.",
+     << wrap("With --simplify N, the input is first reduced to N of its points by intrinsic farthest point "
+             "simplification (each point chosen the farthest, in geodesic distance in the band of the input, "
+             "from those chosen before); the first iteration reuses the geodesic Voronoi diagram of that "
+             "simplification for its natural neighbours.",
              "", "")
+     << "\n"
+     << wrap("The fast-marching and extrinsic oracles choose their band on the points of each level:", "", "")
+     << Band_options::help()
      << "\nExit codes: 0 success; 2 bad usage or bad input; 3 a failure while computing or writing.\n";
-}
-
-/// returns `text` as an int in [lo, hi], or throws Bad_input naming the option.
-int parse_int(const std::string& option, const std::string& text, int lo, int hi, const std::string& what) {
-  std::size_t used = 0;
-  long v = 0;
-  bool ok = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-' || text[0] == '+');
-  if (ok) {
-    try {
-      v = std::stol(text, &used);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || used != text.size() || v < lo || v > hi)
-    throw Bad_input("--" + option + " must be " + what + "; got '" + text + "'");
-  return static_cast<int>(v);
-}
-
-/// returns `text` as a finite number > 0, or throws Bad_input naming the option.
-double parse_positive(const std::string& option, const std::string& text, const std::string& what) {
-  double v = 0.;
-  if (MS::internal::parse_double(text, v) != MS::internal::Number_status::ok || !(v > 0.))
-    throw Bad_input("--" + option + " must be " + what + " > 0; got '" + text + "'");
-  return v;
-}
-
-/// joins "--option -1" into "--option=-1", so that a negative value reaches
-/// the value check instead of being taken for an option.
-std::vector<std::string> join_negative_values(int argc, char** argv) {
-  const char* valued[] = {"--iterations",   "--averaging-steps", "--dimension",     "--threads",
-                          "--grid-spacing", "--band-radius",     "--memory-budget", "--manifold-dimension"};
-  std::vector<std::string> args;
-  for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    bool takes_value = false;
-    for (const char* v : valued) takes_value = takes_value || a == v;
-    if (takes_value && i + 1 < argc && argv[i + 1][0] == '-' &&
-        (std::isdigit(static_cast<unsigned char>(argv[i + 1][1])) || argv[i + 1][1] == '.')) {
-      args.push_back(a + "=" + argv[i + 1]);
-      ++i;
-    } else {
-      args.push_back(a);
-    }
-  }
-  return args;
 }
 
 /// parses the command line; returns false if only the help was asked for.
@@ -303,44 +175,22 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "(geodesic midpoints, then a partial averaging; beyond the paper, more regular) (default paper)")
       ("averaging-steps", po::value<std::string>()->value_name("K"), "averaging steps after each refinement, K >= 0 (default 1)")
       ("dimension", po::value<std::string>()->value_name("m"), "ambient dimension of the points, 3 to 6 (default 3)")
-      ("manifold-dimension", po::value<std::string>()->value_name("d"),
-       "fast-marching, extrinsic: dimension of the sampled manifold, 1 to m-1 (default 2, a surface; "
-       "3 for S^3 in R^4)")
-      ("grid-spacing", po::value<std::string>()->value_name("DX"),
-       "fast-marching, extrinsic: grid spacing of the band, > 0 (default: from the data, see below)")
-      ("band-radius", po::value<std::string>()->value_name("R"),
-       "fast-marching, extrinsic: radius of the balls around the points that make the band, > 0 "
-       "(default: from the data, see below)")
-      ("memory-budget", po::value<std::string>()->value_name("GIB"),
-       (std::string("fast-marching, extrinsic: memory for the band grid and distance maps, in GiB, > 0 "
-                    "(default ") + format_number(MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")").c_str())
+      ("simplify", po::value<std::string>()->value_name("N"),
+       "first reduce the input to N of its points by intrinsic farthest point simplification, N >= 3 "
+       "(default: no simplification)")
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
       ("threads", po::value<std::string>()->value_name("T"), "use at most T threads, T >= 1; 1 runs sequentially (default: all)")
       ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
       ("quiet,q", "do not report the phases on stderr")
       ("help,h", "print this help and exit");
-  po::options_description hidden;
-  hidden.add_options()("input", po::value<std::string>())("output", po::value<std::string>());
-  po::options_description all;
-  all.add(visible).add(hidden);
-  po::positional_options_description positional;
-  positional.add("input", 1).add("output", 1);
-
-  po::variables_map vm;
-  try {
-    po::store(po::command_line_parser(join_negative_values(argc, argv))
-                  .options(all)
-                  .positional(positional)
-                  .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
-                  .run(),
-              vm);
-    po::notify(vm);
-  } catch (const po::too_many_positional_options_error&) {
-    throw Bad_input("too many arguments: give exactly INPUT and OUTPUT, then options (see --help)");
-  } catch (const po::error& e) {
-    throw Bad_input(std::string(e.what()) + "; run '" + program + " --help' for the options");
-  }
+  Band_options::add_to(visible, "fast-marching, extrinsic: ");
+  const po::variables_map vm =
+      parse_arguments(join_negative_values(argc, argv,
+                                           {"--iterations", "--averaging-steps", "--dimension", "--threads",
+                                            "--grid-spacing", "--band-radius", "--memory-budget",
+                                            "--manifold-dimension", "--simplify"}),
+                      visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);
     return false;
@@ -391,19 +241,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
     throw Bad_input("--project-to-sphere applies to --oracle sphere only; the " + o.oracle +
                     " oracle takes the points as they are, on any manifold: drop the option, or add --oracle sphere");
   }
-  if (vm.count("manifold-dimension")) {
-    const int m = o.dimension;
-    o.manifold_dimension =
-        parse_int("manifold-dimension", vm["manifold-dimension"].as<std::string>(), 1, m - 1,
-                  "a whole number from 1 to " + std::to_string(m - 1) + " (below the ambient dimension " +
-                      std::to_string(m) + " of --dimension)");
-  }
-  if (vm.count("grid-spacing"))
-    o.grid_spacing = parse_positive("grid-spacing", vm["grid-spacing"].as<std::string>(), "a length");
-  if (vm.count("band-radius"))
-    o.band_radius = parse_positive("band-radius", vm["band-radius"].as<std::string>(), "a length");
-  if (vm.count("memory-budget"))
-    o.memory_budget_gib = parse_positive("memory-budget", vm["memory-budget"].as<std::string>(), "a number of GiB");
+  o.band.read(vm, o.dimension);
+  if (vm.count("simplify"))
+    o.simplify = static_cast<std::size_t>(parse_integer("simplify", vm["simplify"].as<std::string>(), 3,
+                                                        1000000000, "a whole number >= 3 (the number of base points)"));
   o.ascii = vm.count("ascii") > 0;
   o.project_to_sphere = vm.count("project-to-sphere") > 0;
   o.merge_duplicates = vm.count("merge-duplicates") > 0;
@@ -411,35 +252,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   return true;
 }
 
-/// returns true if `a` and `b` name the same file (or would).
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ec1, ec2;
-  if (fs::exists(a, ec1) && fs::exists(b, ec2)) {
-    const bool eq = fs::equivalent(a, b, ec1);
-    if (!ec1) return eq;
-  }
-  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec1), ec1);
-  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec2), ec2);
-  return !ec1 && !ec2 && ca == cb;
-}
-
-void on_signal(int sig) {
-  MS::remove_unfinished_output();
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
-}
-
 // ---------------------------------------------------------------------------
 // The run
-
-template <int m>
-std::string describe(const MS::Vector<m>& p) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "(";
-  for (int i = 0; i < m; ++i) os << (i ? ", " : "") << p[i];
-  return os.str() + ")";
-}
 
 /// refuses a run whose result cannot fit in the memory of the machine.
 template <int m>
@@ -460,13 +274,6 @@ void check_memory(const Options& o, std::size_t n) {
   }
 }
 
-/// returns the hint that follows a grid of spacing `dx` refused for the memory budget.
-std::string memory_hint(const Options& o, double dx) {
-  return " (the budget is --memory-budget " + format_number(o.memory_budget_gib) +
-         " GiB: raise it if the machine has the memory, or coarsen the grid, e.g. --grid-spacing " +
-         format_number(2. * dx) + ", twice the spacing " + format_number(dx) + " of this band)";
-}
-
 /// A `DistanceOracle` that reports on stderr, after each reset, the band its
 /// fast-marching `Oracle` chose (unless quiet) and its warnings (always).
 /// A band beyond the memory budget, at any level, and bad input at the first
@@ -475,18 +282,27 @@ template <class Oracle>
 class Reporting_oracle {
  public:
   static constexpr int dimension = Oracle::dimension;
-  Reporting_oracle(Oracle& oracle, const Reporter& report, const Options& options)
+  Reporting_oracle(Oracle& oracle, Reporter& report, const Options& options)
       : oracle_(oracle), report_(report), options_(options) {}
-  void reset(const MS::Point_vector<dimension>& points) {
+  void reset(const MS::Point_vector<dimension>& points) { reset(points, nullptr); }
+  /// resets with the natural neighbours `pairs` when given.
+  void reset(const MS::Point_vector<dimension>& points, const std::vector<std::array<std::size_t, 2>>* pairs) {
     const auto start = Clock::now();
     const bool input = resets_++ == 0;
-    const std::string where = input ? "'" + options_.input + "': "
+    const std::string where = input ? "'" + options_.input + "'" +
+                                          (options_.simplify ? " simplified to " + std::to_string(points.size()) +
+                                                                   " points"
+                                                             : std::string()) +
+                                          ": "
                                     : "the band of the " + std::to_string(points.size()) +
                                           " points of a level of the subdivision: ";
     try {
-      oracle_.reset(points);
+      if (pairs)
+        oracle_.reset(points, *pairs);
+      else
+        oracle_.reset(points);
     } catch (const std::length_error& e) {
-      throw Bad_input(where + e.what() + memory_hint(options_, oracle_.grid_spacing()));
+      throw Bad_input(where + e.what() + options_.band.memory_hint(oracle_.grid_spacing()));
     } catch (const std::invalid_argument& e) {
       if (input) throw Bad_input(where + e.what());
       throw;  // the subdivision made points the oracle refuses: a failure while computing
@@ -495,13 +311,8 @@ class Reporting_oracle {
   }
   /// reports the band of the last reset, which took `seconds`.
   void describe(double seconds) const {
-    std::ostringstream os;
-    os.precision(4);
-    os << "  " << options_.oracle << " oracle on " << oracle_.number_of_points() << " points: grid spacing dx = "
-       << oracle_.grid_spacing() << ", band radius r = " << oracle_.band_radius() << ", band half-width "
-       << oracle_.surface_band_half_width() << ", " << oracle_.number_of_band_vertices() << " band vertices ("
-       << format_seconds(seconds) << ")";
-    report_.say(os.str());
+    report_.say("  " + options_.oracle + " oracle on " + std::to_string(oracle_.number_of_points()) +
+                " points: " + describe_band(oracle_) + " (" + format_seconds(seconds) + ")");
     for (const std::string& w : oracle_.warnings()) report_.warn(w);
   }
   std::size_t number_of_points() const { return oracle_.number_of_points(); }
@@ -515,7 +326,7 @@ class Reporting_oracle {
 
  private:
   Oracle& oracle_;
-  const Reporter& report_;
+  Reporter& report_;
   const Options& options_;
   int resets_ = 0;
 };
@@ -580,7 +391,7 @@ void subdivide_with_weights(const Options& o, Reporter& report, MS::Point_vector
 
 /// finds the repeated points: refuses them, or merges them with --merge-duplicates.
 template <int m>
-void handle_duplicates(const Options& o, const Reporter& report, MS::Point_vector<m>& points,
+void handle_duplicates(const Options& o, Reporter& report, MS::Point_vector<m>& points,
                        const std::string& after) {
   const auto d = MS::find_duplicate_points<m>(points);
   if (!d) return;
@@ -593,6 +404,53 @@ void handle_duplicates(const Options& o, const Reporter& report, MS::Point_vecto
   report.warn("merged " + std::to_string(removed) + " duplicate point" + (removed == 1 ? "" : "s") + after +
               " (kept the first of each): " + std::to_string(before) + " -> " + std::to_string(points.size()) +
               " points");
+}
+
+/// with --simplify N: replaces `points` by N of them chosen by intrinsic
+/// farthest point simplification and returns the natural-neighbour pairs of
+/// its geodesic Voronoi diagram (empty without --simplify).
+template <int m>
+std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+  if (o.simplify == 0) return {};
+  if (o.simplify > points.size())
+    throw Bad_input("--simplify " + std::to_string(o.simplify) + " asks for more points than the " +
+                    std::to_string(points.size()) + " of '" + o.input + "': give N below " +
+                    std::to_string(points.size()) + ", or drop --simplify");
+  MS::Farthest_point_simplification_parameters sp;
+  sp.size = o.simplify;
+  sp.band = o.band.parameters();
+  Progress_bar& bar = report.bar();
+  sp.progress = [&bar](double f) {
+    bar.update(f);
+    return true;
+  };
+  bar.start("simplifying " + std::to_string(points.size()) + " -> " + std::to_string(o.simplify) + " points");
+  MS::Farthest_point_simplification_result r;
+  try {
+    r = MS::farthest_point_simplification<m>(points, sp);
+  } catch (const std::length_error& e) {
+    bar.finish();
+    throw Bad_input("'" + o.input + "': " + e.what() + o.band.memory_hint(r.grid_spacing));
+  } catch (const std::invalid_argument& e) {
+    bar.finish();
+    throw Bad_input("'" + o.input + "': " + e.what());
+  } catch (const std::bad_alloc&) {
+    bar.finish();
+    throw Failure("ran out of memory simplifying the input; increase --grid-spacing, or lower --memory-budget "
+                  "below the free memory");
+  }
+  bar.finish();
+  std::ostringstream os;
+  os.precision(4);
+  os << "  band of the input: grid spacing dx = " << r.grid_spacing << ", band radius r = " << r.band_radius << ", "
+     << r.band_vertices << " band vertices; covering radius " << r.covering_radius << ", "
+     << r.natural_neighbor_pairs.size() << " natural-neighbour pairs";
+  report.say(os.str());
+  MS::Point_vector<m> base;
+  base.reserve(r.indices.size());
+  for (std::size_t i : r.indices) base.push_back(points[i]);
+  points.swap(base);
+  return r.natural_neighbor_pairs;
 }
 
 /// the sphere oracle: puts the points on the unit sphere, or refuses them.
@@ -615,6 +473,7 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points)
                   " points onto the unit sphere (--project-to-sphere)");
   }
   handle_duplicates<m>(o, report, points, projected > 0 ? " after the projection onto the sphere" : "");
+  simplify_input<m>(o, report, points);  // (the exact oracle computes its own neighbours)
 
   const auto start = Clock::now();
   MS::Exact_sphere_oracle<m> oracle(MS::Off_sphere_policy::refuse, tolerance);
@@ -634,24 +493,6 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points)
   subdivide_with_weights<m>(o, report, points, oracle);
 }
 
-/// the settings of the fast-marching oracle from the options.
-inline MS::Fast_marching_oracle_parameters band_parameters(const Options& o) {
-  MS::Fast_marching_oracle_parameters p;
-  p.grid_spacing = o.grid_spacing;
-  p.band_radius = o.band_radius;
-  p.memory_budget_gib = o.memory_budget_gib;
-  p.manifold_dimension = o.manifold_dimension;
-  return p;
-}
-
-/// the Alexa-Adamson projector for a manifold of the dimension of the options.
-template <int m>
-MS::Alexa_adamson_projector<m> band_projector(const Options& o) {
-  MS::Alexa_adamson_parameters p;
-  p.manifold_dimension = o.manifold_dimension;
-  return MS::Alexa_adamson_projector<m>(p);
-}
-
 /// the fast-marching and extrinsic oracles (`Oracle`): the band of the input,
 /// then the subdivision.
 template <int m, class Oracle>
@@ -659,15 +500,17 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   handle_duplicates<m>(o, report, points, "");
   std::unique_ptr<Oracle> oracle;
   try {
-    oracle = std::make_unique<Oracle>(band_parameters(o), band_projector<m>(o));
+    oracle = std::make_unique<Oracle>(o.band.parameters(), o.band.template projector<m>());
   } catch (const std::invalid_argument& e) {
     throw Bad_input(e.what());
   }
+  const std::vector<std::array<std::size_t, 2>> pairs = simplify_input<m>(o, report, points);
   Reporting_oracle<Oracle> reporting(*oracle, report, o);
-  report.say("natural neighbours of the input, " + o.oracle + " oracle (manifold dimension " +
-             std::to_string(o.manifold_dimension) + " in R^" + std::to_string(m) + ")");
+  report.say("natural neighbours of the " + std::string(o.simplify ? "base points" : "input") + ", " + o.oracle +
+             " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
+             std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
   try {
-    reporting.reset(points);
+    reporting.reset(points, o.simplify ? &pairs : nullptr);
   } catch (const Bad_input&) {
     throw;
   } catch (const std::bad_alloc&) {
@@ -696,22 +539,13 @@ int run(const Options& o) {
   } catch (const std::exception& e) {
     throw Bad_input(e.what());
   }
-  if (same_file(o.input, o.output))
-    throw Bad_input("OUTPUT '" + o.output + "' is the same file as INPUT '" + o.input +
-                    "'; the tool never writes over its input: choose another output path");
+  check_not_input(o.input, o.output);
 
   auto t = Clock::now();
-  MS::Point_vector<m> points;
-  try {
-    points = MS::read_points<m>(o.input, static_cast<std::size_t>(m + 1));
-  } catch (const std::bad_alloc&) {
-    throw Failure("ran out of memory reading '" + o.input + "'");
-  } catch (const std::exception& e) {
-    throw Bad_input(e.what());
-  }
+  MS::Point_vector<m> points = read_input<m>(o.input);
   report.say("read " + std::to_string(points.size()) + " points of R^" + std::to_string(m) + " from '" + o.input +
              "' (" + format_seconds(seconds_since(t)) + ")");
-  check_memory<m>(o, points.size());
+  check_memory<m>(o, o.simplify ? std::min(o.simplify, points.size()) : points.size());
 
   // Each oracle prepares the points its own way, then subdivides them.
   if (o.oracle == "sphere") {
@@ -744,33 +578,9 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGHUP, on_signal);
-  try {
+  return run_main("meshless_subdivide", "use fewer iterations or fewer input points", [&] {
     Options o;
     if (!parse_command_line(argc, argv, o)) return exit_success;
-    switch (o.dimension) {
-      case 3: return run<3>(o);
-      case 4: return run<4>(o);
-      case 5: return run<5>(o);
-      case 6: return run<6>(o);
-      default: throw Bad_input("--dimension must be 3, 4, 5 or 6");
-    }
-  } catch (const Bad_input& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
-    return exit_bad_input;
-  } catch (const Failure& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
-    return exit_failure;
-  } catch (const std::bad_alloc&) {
-    std::cerr << program << ": error: ran out of memory; use fewer iterations or fewer input points" << std::endl;
-    return exit_failure;
-  } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
-    return exit_failure;
-  } catch (...) {
-    std::cerr << program << ": error: an unknown failure" << std::endl;
-    return exit_failure;
-  }
+    return dispatch_dimension(o.dimension, [&](auto m) { return run<decltype(m)::value>(o); });
+  });
 }

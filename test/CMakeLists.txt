@@ -14,6 +14,7 @@ meshless_test(test_sphere_engine Meshless_subdivision)
 meshless_test(test_loop_metrics Meshless_subdivision_loop PNG::PNG)
 meshless_test(test_io Meshless_subdivision)
 meshless_test(test_fast_marching Meshless_subdivision)
+meshless_test(test_simplification Meshless_subdivision)
 
 # The command-line tools, driven as a user drives them.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh AND TARGET meshless_subdivide)

@@ -2,7 +2,7 @@
 # Copyright (c) 2026 The Meshless subdivision authors.
 # SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 #
-# Drives meshless_subdivide and meshless_geodesics as a user does: good runs
+# Drives meshless_subdivide, meshless_simplify and meshless_geodesics as a user does: good runs
 # (the sphere oracle, the default fast-marching oracle and the extrinsic one
 # on points of the unit sphere, geodesic distances against great circles),
 # and bad input and usage that must be refused with exit 2, a message on
@@ -354,6 +354,79 @@ if [ -x "$geodesics" ]; then
   expect_refusal "meshless_geodesics on a missing file" 2 "no such file" "$work/missing.xyz" "$g" --source 0
   expect_refusal "meshless_geodesics OUTPUT == INPUT" 2 "same file" "$work/sphere_fm.xyz" "$work/sphere_fm.xyz" --source 0
   expect_refusal "meshless_geodesics on duplicate points" 2 "same point" "$work/dup.xyz" "$g" --source 0
+fi
+
+# meshless_simplify: intrinsic farthest point simplification of ns sphere
+# points, then meshless_subdivide --simplify
+simplify="$bin/meshless_simplify"
+tool="$bin/meshless_subdivide"
+ns=1500
+sphere_points "$ns" > "$work/sphere_dense.xyz"
+if [ ! -x "$simplify" ]; then
+  fail "meshless_simplify" "$simplify is not an executable; build the target meshless_simplify"
+else
+  if "$simplify" "$work/sphere_dense.xyz" "$work/base.xyz" --size 300 --indices "$work/base_idx.txt" \
+       > "$work/stdout" 2> "$work/stderr"; then
+    # every chosen point is an input point (the same text line), 300 distinct indices, the first is 0
+    k=$(wc -l < "$work/base.xyz")
+    distinct=$(sort -u "$work/base_idx.txt" | wc -l)
+    first=$(head -n 1 "$work/base_idx.txt")
+    same=$(awk 'NR == FNR { line[FNR - 1] = $0; next } { print line[$1] }' "$work/sphere_dense.xyz" "$work/base_idx.txt" |
+           cmp -s - "$work/base.xyz" && echo yes || echo no)
+    if [ "$k" = 300 ] && [ "$distinct" = 300 ] && [ "$first" = 0 ] && [ "$same" = yes ]; then
+      pass "meshless_simplify --size 300 of $ns: 300 distinct input points, the first is point 0, --indices names them"
+    else
+      fail "meshless_simplify --size 300" "$k points, $distinct distinct indices, first '$first', points are the input's: $same"
+    fi
+    grep -q 'covering radius' "$work/stderr" && grep -q 'band vertices' "$work/stderr" &&
+      pass "meshless_simplify reports the band and the covering radius" ||
+      fail "meshless_simplify report" "$(head -c 400 "$work/stderr")"
+  else
+    fail "meshless_simplify --size 300" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
+  # the farthest-point guarantee on the output: the smallest great-circle
+  # distance between chosen points >= half the largest distance from an input
+  # point to its nearest chosen point
+  if "$simplify" "$work/sphere_dense.xyz" "$work/base_h.xyz" --spacing 0.2 -q > "$work/stdout" 2> "$work/stderr"; then
+    cover=$(awk 'NR == FNR { bx[FNR] = $1; by[FNR] = $2; bz[FNR] = $3; nb = FNR; next }
+                 { best = 10; for (j = 1; j <= nb; j++) { c = $1 * bx[j] + $2 * by[j] + $3 * bz[j];
+                   if (c > 1) c = 1; g = atan2(sqrt(1 - c * c), c); if (g < best) best = g }
+                   if (best > worst) worst = best }
+                 END { sep = 10; for (i = 1; i <= nb; i++) for (j = i + 1; j <= nb; j++) {
+                   c = bx[i] * bx[j] + by[i] * by[j] + bz[i] * bz[j]; if (c > 1) c = 1;
+                   g = atan2(sqrt(1 - c * c), c); if (g < sep) sep = g }
+                   printf "%.4f %.4f %d\n", worst, sep, nb }' "$work/base_h.xyz" "$work/sphere_dense.xyz")
+    set -- $cover
+    if awk -v c="$1" -v s="$2" 'BEGIN { exit !(c <= 0.2 * 1.05 && s >= 0.5 * c) }'; then
+      pass "meshless_simplify --spacing 0.2: $3 points, covering radius $1 (great circles), separation $2 >= half of it"
+    else
+      fail "meshless_simplify --spacing 0.2" "$3 points, covering radius $1 (expected <= 0.21), separation $2 (expected >= $1 / 2)"
+    fi
+  else
+    fail "meshless_simplify --spacing 0.2" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
+  if run "$work/sphere_dense.xyz" "$work/simp.ply" --ascii --simplify 400; then
+    check_sphere_run "meshless_subdivide --simplify 400: 1 iteration on 400 of $ns sphere points" "$work/simp.ply"
+    grep -q "simplif" "$work/stderr" && grep -q "Voronoi diagram" "$work/stderr" &&
+      pass "meshless_subdivide --simplify reports the simplification and reuses its Voronoi diagram" ||
+      fail "meshless_subdivide --simplify report" "$(head -c 400 "$work/stderr")"
+  else
+    fail "meshless_subdivide --simplify 400" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
+  o="$work/refused.ply"
+  expect_refusal "meshless_subdivide --simplify beyond the input" 2 "--simplify" "$work/sphere_fm.xyz" "$o" --simplify 500
+  expect_refusal "meshless_subdivide --simplify 2" 2 "--simplify" "$work/sphere_fm.xyz" "$o" --simplify 2
+  tool="$simplify"
+  expect_refusal "meshless_simplify without --size or --spacing" 2 "--size" "$work/sphere_fm.xyz" "$o"
+  expect_refusal "meshless_simplify --size and --spacing" 2 "not both" "$work/sphere_fm.xyz" "$o" --size 10 --spacing 0.1
+  expect_refusal "meshless_simplify --size beyond the input" 2 "more points" "$work/sphere_fm.xyz" "$o" --size 401
+  expect_refusal "meshless_simplify --size -3" 2 "--size" "$work/sphere_fm.xyz" "$o" --size -3
+  expect_refusal "meshless_simplify --spacing 0" 2 "--spacing" "$work/sphere_fm.xyz" "$o" --spacing 0
+  expect_refusal "meshless_simplify --first out of range" 2 "out of range" "$work/sphere_fm.xyz" "$o" --size 10 --first 400
+  expect_refusal "meshless_simplify on duplicate points" 2 "same point" "$work/dup.xyz" "$o" --size 10
+  expect_refusal "meshless_simplify on NaN" 2 "NaN" "$work/nan.xyz" "$o" --size 10
+  expect_refusal "meshless_simplify --band-radius 0.001" 2 "radius" "$work/sphere_fm.xyz" "$o" --size 10 --band-radius 0.001
+  expect_refusal "meshless_simplify OUTPUT == INPUT" 2 "same file" "$work/sphere_fm.xyz" "$work/sphere_fm.xyz" --size 10
 fi
 
 echo "$passed passed, $failed failed"

@@ -802,52 +802,8 @@ class Fast_marching_oracle {
   // `Fast_marching_oracle_parameters::resolve_crossing_pairs`).  Repeats
   // until no 4-clique is left; deterministic (pairs in increasing order).
   void resolve_crossing_pairs() {
-    const std::size_t n = points_.size();
-    for (int round = 0; round < 8; ++round) {
-      std::vector<std::array<std::size_t, 2>> drop;
-      for (std::size_t p = 0; p < n; ++p)
-        for (std::size_t q : graph_.neighbors(p)) {
-          if (q < p) continue;
-          const auto& np = graph_.neighbors(p);
-          const auto& nq = graph_.neighbors(q);
-          std::vector<std::size_t> common;
-          std::set_intersection(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(common));
-          for (std::size_t x = 0; x < common.size(); ++x)
-            for (std::size_t y = x + 1; y < common.size(); ++y) {
-              const std::size_t a = common[x], b = common[y];
-              const auto& na = graph_.neighbors(a);
-              if (!std::binary_search(na.begin(), na.end(), b)) continue;
-              // a 4-clique: of its three splits into opposite pairs, the
-              // crossing diagonals are the split with the weakest contacts
-              const std::array<std::array<std::size_t, 4>, 3> splits{{{p, q, a, b}, {p, a, q, b}, {p, b, q, a}}};
-              std::size_t best = 0, best_sum = std::numeric_limits<std::size_t>::max();
-              for (std::size_t k = 0; k < 3; ++k) {
-                const auto& sp = splits[k];
-                const std::size_t sum = contact(sp[0], sp[1]) + contact(sp[2], sp[3]);
-                if (sum < best_sum) {
-                  best_sum = sum;
-                  best = k;
-                }
-              }
-              const auto& sp = splits[best];
-              const std::size_t c1 = contact(sp[0], sp[1]), c2 = contact(sp[2], sp[3]);
-              if (c1 < c2 || (c1 == c2 && (points_[sp[0]] - points_[sp[1]]).squaredNorm() >
-                                             (points_[sp[2]] - points_[sp[3]]).squaredNorm()))
-                drop.push_back({std::min(sp[0], sp[1]), std::max(sp[0], sp[1])});
-              else
-                drop.push_back({std::min(sp[2], sp[3]), std::max(sp[2], sp[3])});
-            }
-        }
-      if (drop.empty()) return;
-      std::sort(drop.begin(), drop.end());
-      drop.erase(std::unique(drop.begin(), drop.end()), drop.end());
-      std::vector<std::array<std::size_t, 2>> edges;
-      for (std::size_t p = 0; p < n; ++p)
-        for (std::size_t q : graph_.neighbors(p))
-          if (q > p && !std::binary_search(drop.begin(), drop.end(), std::array<std::size_t, 2>{p, q}))
-            edges.push_back({p, q});
-      graph_.assign(n, edges);
-    }
+    internal::resolve_crossing_pairs<m>(points_, graph_,
+                                        [this](std::size_t a, std::size_t b) { return contact(a, b); });
   }
 
   // J(g) = 1/2 sum_k w_k d_k(g)^2 and V(g) = grad J = 1/2 sum_k w_k grad(d_k^2)

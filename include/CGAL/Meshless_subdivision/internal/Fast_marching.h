@@ -75,6 +75,12 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
 /// object and reset in time proportional to the vertices touched, so that
 /// many small local maps cost only their own size.  Tentative values beyond
 /// `max_distance` are not stored (they could never be finalised).
+///
+/// The incremental mode (`add_source()`, for farthest point sampling) adds
+/// one source at a time to the current field without clearing it: the new
+/// source's front marches only where it lowers the current value, so it
+/// stops by itself at the boundary of the new source's Voronoi cell, and
+/// costs the size of that cell times the logarithm of its front.
 template <int m>
 class Fast_marching {
  public:
@@ -129,17 +135,74 @@ class Fast_marching {
     frozen_.clear();
     for (std::uint32_t v : touched_) frozen_.push_back({value_[v], v});
     std::sort(frozen_.begin(), frozen_.end(), less);
-    march(max_distance);
+    march<false>(max_distance);
     return lost;
+  }
+
+  /// forgets every source (the state of a new object), in time proportional
+  /// to the vertices touched.
+  void reset() {
+    clear();
+    frozen_.clear();
+  }
+
+  /// adds the source `source` of label `label` to the current field (the
+  /// field of the sources given since the construction, the last `reset()`
+  /// or the last `run()`, whose march must have gone to the end, i.e. without
+  /// a finite `max_distance`), without clearing it: the band vertices within
+  /// `source_radius` of `source` whose value exceeds their exact Euclidean
+  /// distance to it take that distance and are frozen, and the march from
+  /// them computes the distance to the new source alone (Godunov updates
+  /// from the neighbours finalised by this march only) and keeps it only
+  /// where it lowers the current value (a vertex frozen by an earlier source
+  /// changes only by a closer source's exact value, as in `run()`).  The
+  /// front therefore stops by itself at the boundary of the new Voronoi
+  /// cell; `finalised_vertices()` then gives exactly the vertices whose
+  /// value (and label) changed, in the order of finalisation, and `value()`,
+  /// `label()`, `is_finalised()` describe the whole field.  Returns the
+  /// number of band vertices within `source_radius` (0: the source is off
+  /// the band and changes nothing).
+  ///
+  /// On a fresh object the result equals `run()` with the one source.  With
+  /// several sources the field is, at every vertex, the smallest of the
+  /// sources' own distances (up to the cell boundaries, where a vertex
+  /// upwind of the new source's front but left to an older source is not
+  /// used, which errs on the large side); `run()` with all of them differs
+  /// only near the Voronoi boundaries, where its Godunov updates mix two
+  /// fronts and come out smaller, by up to about 0.3 dx.
+  std::size_t add_source(const Vector<m>& source, double source_radius, std::uint32_t label) {
+    // the vertices of the previous march stay finalised, but may be lowered
+    for (std::uint32_t v : accepted_) state_[v] = settled;
+    for (const Entry& e : frozen_)
+      if (state_[e.id] == settled) state_[e.id] = settled_source;
+    accepted_.clear();
+    heap_.clear();
+    frozen_.clear();
+    std::size_t within = 0;
+    grid_->for_each_band_vertex_in_ball(source, source_radius, [&](std::uint32_t v, double d2) {
+      ++within;
+      const double d = std::sqrt(d2);
+      if (!(d < value_[v])) return;
+      if (state_[v] == far) touched_.push_back(v);
+      value_[v] = d;
+      state_[v] = frozen;
+      if (with_labels_) label_[v] = label;
+      frozen_.push_back({d, v});
+    });
+    std::sort(frozen_.begin(), frozen_.end(), less);
+    march<true>(std::numeric_limits<double>::infinity());
+    return within;
   }
 
   /// returns the value at slot `v` (infinity when not finalised).
   double value(std::uint32_t v) const { return known_[v]; }
-  /// returns whether slot `v` was finalised by the last run.
-  bool is_finalised(std::uint32_t v) const { return state_[v] == finalised; }
+  /// returns whether slot `v` was finalised by the last run (or, in the
+  /// incremental mode, by any march since the last `reset()` or `run()`).
+  bool is_finalised(std::uint32_t v) const { return state_[v] == finalised || state_[v] >= settled; }
   /// returns the label of slot `v` (the index of the source whose front reached it).
   std::uint32_t label(std::uint32_t v) const { return label_[v]; }
-  /// returns the vertices finalised by the last run, in the order of finalisation.
+  /// returns the vertices finalised by the last run (or the last
+  /// `add_source()`: the vertices it changed), in the order of finalisation.
   const std::vector<std::uint32_t>& finalised_vertices() const { return accepted_; }
   /// returns the blocks that hold a vertex finalised by the last run, in
   /// increasing order.
@@ -163,8 +226,10 @@ class Fast_marching {
   double bytes_per_slot() const { return 8. + 8. + 1. + (with_labels_ ? 4. : 0.); }
 
  private:
-  // `outside`: not a band vertex (never updated)
-  enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4 };
+  // `outside`: not a band vertex (never updated); `settled`: finalised by
+  // an earlier march of the incremental mode (a later one may lower it);
+  // `settled_source`: the same for a vertex frozen by an earlier source
+  enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4, settled = 5, settled_source = 6 };
   struct Entry {
     double key;
     std::uint32_t id;
@@ -263,6 +328,9 @@ class Fast_marching {
     heap_.clear();
   }
 
+  // Incremental: the vertices settled by an earlier march are updated too
+  // (update() keeps only the values it lowers).
+  template <bool Incremental>
   void march(double max_distance) {
     const Grid& g = *grid_;
     const double h2 = g.spacing() * g.spacing();
@@ -288,9 +356,17 @@ class Fast_marching {
       g.neighbors(v, nb);
       for (int k = 0; k < 2 * m; ++k) {
         const std::uint32_t u = nb[k];
-        if (state_[u] < frozen) update(u, h2, max_distance);
+        if (state_[u] < frozen || (Incremental && state_[u] == settled)) update<Incremental>(u, h2, max_distance);
       }
     }
+  }
+
+  // the finalised value at w for an update (infinity unless finalised;
+  // incremental: unless finalised by the current march)
+  template <bool Incremental>
+  double known(std::uint32_t w) const {
+    if (Incremental && state_[w] != finalised) return std::numeric_limits<double>::infinity();
+    return known_[w];
   }
 
   // the axes of an update, sorted by their first-order value `key`
@@ -315,6 +391,12 @@ class Fast_marching {
     return t;
   }
 
+  // Incremental: only the vertices finalised by this march (the new
+  // source's front) are upwind neighbours: the update is the new source's
+  // own distance, not a mix of its front with the older ones (which, where
+  // fronts meet, solves for a front between them and comes out too small,
+  // by up to (1 - 1/sqrt 2) dx at a vertex where two axes bring two fronts).
+  template <bool Incremental>
   void update(std::uint32_t u, double h2, double max_distance) {
     const Grid& g = *grid_;
     std::uint32_t nb[2 * m];
@@ -326,7 +408,8 @@ class Fast_marching {
     std::uint32_t best_v = invalid;
     for (int axis = 0; axis < m; ++axis) {
       const std::uint32_t w0 = nb[2 * axis], w1 = nb[2 * axis + 1];
-      const double t0 = known_[w0], t1 = known_[w1];  // infinity unless finalised (and on the ghost block)
+      // infinity unless finalised (and on the ghost block)
+      const double t0 = known<Incremental>(w0), t1 = known<Incremental>(w1);
       const bool first = t0 <= t1;
       const double am = first ? t0 : t1;
       if (!(am < std::numeric_limits<double>::infinity())) continue;
@@ -336,7 +419,7 @@ class Fast_marching {
       }
       Axis x{am, am, 1.};
       if (second_order_) {
-        const double t2 = known_[g.second_neighbor(u, axis, first ? -1 : +1)];
+        const double t2 = known<Incremental>(g.second_neighbor(u, axis, first ? -1 : +1));
         if (t2 <= am) {
           x.a = (4. * am - t2) / 3.;
           x.c = 9. / 4.;

@@ -1,0 +1,543 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Intrinsic farthest point simplification of a dense point cloud to a base
+// point set (paper Sec. 5.2, after Moenning and Dodgson): farthest point
+// sampling in the geodesic metric of the offset band, by incremental fast
+// marching, with the geodesic Voronoi diagram of the base points as a
+// by-product.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_FARTHEST_POINT_SIMPLIFICATION_H
+#define CGAL_MESHLESS_SUBDIVISION_FARTHEST_POINT_SIMPLIFICATION_H
+
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// \ingroup PkgMeshlessSubdivisionOracles
+/// The settings of `farthest_point_simplification()`.  At least one of
+/// `size` and `spacing` must be given; with both, the simplification stops
+/// as soon as either is reached.
+struct Farthest_point_simplification_parameters {
+  /// the number of base points wanted (0: stop by `spacing` alone); at least
+  /// `band.manifold_dimension + 2` and at most the number of input points
+  std::size_t size = 0;
+  /// stop as soon as every input point is within this geodesic distance of
+  /// a chosen point, i.e. the covering radius is at most `spacing` (0: stop
+  /// by `size` alone); at least `band.manifold_dimension + 2` points are
+  /// chosen whatever the spacing
+  double spacing = 0.;
+  /// the index of the first chosen point
+  std::size_t first = 0;
+  /// the radius, in units of dx, of the ball around a chosen point whose
+  /// band vertices get their exact Euclidean distance to it (the march
+  /// starts from them); 0 (or less): `band.map_source_radius` (4 by default;
+  /// measured for 2144 of 20000 points of the sphere, at a covering radius of
+  /// 11 dx: 0.24% from the exact covering radius, against 1.1% with the
+  /// oracle's `source_radius`, 2)
+  double source_radius = 0.;
+  /// the band of the dense cloud, as for `Fast_marching_oracle` (the
+  /// defaults come from its density: dx = 1/4 of the mean nearest-neighbour
+  /// distance, ...; `band.source_radius` widens the thin band around noisy
+  /// points as in the oracle, the marches start from `source_radius` above);
+  /// `min_contact_fraction` and `resolve_crossing_pairs` filter the natural
+  /// neighbours as in the oracle
+  Fast_marching_oracle_parameters band;
+  /// optional: called after each choice (the first one included, at most
+  /// about a thousand times in all) with the fraction done, in
+  /// [0, 1] (the larger of chosen / size and, for the spacing, (spacing /
+  /// current covering radius)^d, the expected fraction of the points needed);
+  /// returning false cancels: the result then holds the points chosen so
+  /// far (at least the first), with their natural neighbours and covering
+  /// radius, and `cancelled` set (no exception)
+  std::function<bool(double fraction)> progress;
+};
+
+/// \ingroup PkgMeshlessSubdivisionOracles
+/// The result of `farthest_point_simplification()`.
+struct Farthest_point_simplification_result {
+  /// the chosen points, indices into the input, in the order chosen
+  /// (`indices[0]` is `parameters.first`)
+  std::vector<std::size_t> indices;
+  /// the natural neighbours of the chosen points: pairs {a, b}, a < b, of
+  /// positions in `indices` whose discrete geodesic Voronoi cells meet across
+  /// an edge of the band, each pair once, sorted (the same construction as
+  /// `Fast_marching_oracle::reset()`, on the dense cloud's finer band); ready
+  /// for `Fast_marching_oracle::reset(points, pairs)` with `points[k]` the
+  /// input point `indices[k]`
+  std::vector<std::array<std::size_t, 2>> natural_neighbor_pairs;
+  /// `covering_radii[k]`: the covering radius of the first k + 1 chosen
+  /// points (non-increasing; `covering_radii[k]` is also the distance of the
+  /// point chosen next, when there is one, to the first k + 1)
+  std::vector<double> covering_radii;
+  /// the largest geodesic distance from an input point to its nearest chosen
+  /// point (the last of `covering_radii`; infinity while a part of the band
+  /// has no chosen point)
+  double covering_radius = 0.;
+  /// the grid spacing dx of the band
+  double grid_spacing = 0.;
+  /// the (largest) ball radius r of the band
+  double band_radius = 0.;
+  /// the number of grid vertices in the band
+  std::size_t band_vertices = 0;
+  /// the number of band vertices finalised by all the marches (the first
+  /// march's full band included): the work of the simplification
+  std::size_t vertex_updates = 0;
+  /// the warnings of the band (see `Fast_marching_oracle::warnings()`)
+  std::vector<std::string> warnings;
+  /// whether `progress` cancelled the simplification
+  bool cancelled = false;
+  /// the wall-clock time of the whole simplification, in seconds
+  double seconds = 0.;
+  /// the part of `seconds` spent building the band
+  double band_seconds = 0.;
+};
+
+namespace internal {
+
+/// The field of a labelled fast march read at the input points.  Every
+/// point is attached to the 2^m corners of its grid cell or, when some
+/// corner is not in the band, to the band vertices of the 4^m vertices
+/// around its cell; a list per band vertex of the points attached to it
+/// finds the points whose value a march may have changed.
+///
+/// The value at a point p is min over the labels L of its corners of d_L(p),
+/// the distance to source s_L, each estimated from the corners c of label L
+/// alone: d_L(p) = sum_c w_c T(c) |p - s_L| / |c - s_L| / sum_c w_c, with
+/// w_c the multilinear weights of p in its cell (Gaussian weights of width dx
+/// for an incomplete cell), i.e. the ratio of geodesic to Euclidean distance
+/// interpolated rather than the distance itself.  Multilinear interpolation
+/// of the field T = min_L d_L would cut its peaks: at a point where cells
+/// meet, the farthest points of farthest point sampling, it mixes the
+/// corners of several sources and comes out low by up to about dx / 2 (3%
+/// of the covering radius of 2144 points on the 20000-point sphere); the
+/// ratio also removes the interpolation error of the cone at a source.
+template <int m>
+class Point_field_reader {
+ public:
+  typedef Sparse_band_grid<m> Grid;
+  static constexpr int corners = 1 << m;
+
+  Point_field_reader(const Grid& grid, const Point_vector<m>& points) : grid_(&grid), points_(&points) {
+    const std::size_t n = points.size();
+    point_begin_.assign(n + 1, 0);
+    complete_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      Vector<m> f;
+      const typename Grid::Coordinates c = grid.cell(points[i], f);
+      bool complete = true;
+      std::uint32_t slots[corners];
+      double w[corners];
+      for (int q = 0; q < corners; ++q) {
+        typename Grid::Coordinates cc = c;
+        double wq = 1.;
+        for (int a = 0; a < m; ++a) {
+          cc[a] += (q >> a) & 1;
+          wq *= ((q >> a) & 1) ? f[a] : 1. - f[a];
+        }
+        const std::uint32_t v = grid.vertex(cc);
+        if (v == Grid::invalid || !grid.in_band(v)) complete = false;
+        slots[q] = v;
+        w[q] = wq;
+      }
+      if (complete) {
+        complete_[i] = 1;
+        for (int q = 0; q < corners; ++q) {
+          slots_.push_back(slots[q]);
+          weights_.push_back(w[q]);
+        }
+      } else {
+        std::array<int, m> o;
+        o.fill(-1);
+        for (;;) {
+          typename Grid::Coordinates cc = c;
+          for (int a = 0; a < m; ++a) cc[a] += o[a];
+          const std::uint32_t v = grid.vertex(cc);
+          if (v != Grid::invalid && grid.in_band(v)) {
+            slots_.push_back(v);
+            weights_.push_back(0.);
+          }
+          int a = 0;
+          for (; a < m; ++a) {
+            if (++o[a] <= 2) break;
+            o[a] = -1;
+          }
+          if (a == m) break;
+        }
+      }
+      point_begin_[i + 1] = slots_.size();
+    }
+    // the points attached to every slot (compressed rows)
+    if (slots_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw std::length_error("farthest point simplification: more than 2^32 point-vertex attachments");
+    vertex_begin_.assign(grid.number_of_allocated_slots() + 1, 0);
+    for (std::uint32_t v : slots_) ++vertex_begin_[v + 1];
+    for (std::size_t s = 1; s < vertex_begin_.size(); ++s) vertex_begin_[s] += vertex_begin_[s - 1];
+    vertex_points_.resize(slots_.size());
+    std::vector<std::uint32_t> fill(vertex_begin_.begin(), vertex_begin_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = point_begin_[i]; k < point_begin_[i + 1]; ++k)
+        vertex_points_[fill[slots_[k]]++] = std::uint32_t(i);
+  }
+
+  /// calls `f(i)` for every point attached to slot `v`.
+  template <class F>
+  void for_each_point_of(std::uint32_t v, const F& f) const {
+    for (std::size_t k = vertex_begin_[v]; k < vertex_begin_[v + 1]; ++k) f(std::size_t(vertex_points_[k]));
+  }
+
+  /// returns the field of the labelled march `fm` at point `i` (infinity
+  /// when no attached vertex is reached); `source(label)` returns the
+  /// position of the source of label `label`.
+  template <class Marching, class Source>
+  double value(const Marching& fm, std::size_t i, const Source& source) const {
+    const std::size_t b = point_begin_[i], e = point_begin_[i + 1];
+    const Vector<m>& p = (*points_)[i];
+    const double inv_h2 = 1. / (grid_->spacing() * grid_->spacing());
+    constexpr std::size_t most = std::size_t(1) << (2 * m);  // 4^m attached vertices at most
+    std::uint32_t labels[most];
+    double sum[most], weight[most];
+    std::size_t count = 0;
+    for (std::size_t k = b; k < e; ++k) {
+      const std::uint32_t v = slots_[k];
+      if (!fm.is_finalised(v)) continue;
+      const std::uint32_t l = fm.label(v);
+      const Vector<m> c = grid_->position(v);
+      const Vector<m>& s = source(l);
+      const double w = complete_[i] ? weights_[k] : std::exp(-(c - p).squaredNorm() * inv_h2);
+      const double chord = (c - s).norm(), to_p = (p - s).norm();
+      const double estimate = chord > 0. ? fm.value(v) * (to_p / chord) : to_p;
+      std::size_t j = 0;
+      while (j < count && labels[j] != l) ++j;
+      if (j == count) {
+        labels[count] = l;
+        sum[count] = 0.;
+        weight[count] = 0.;
+        ++count;
+      }
+      sum[j] += w * estimate;
+      weight[j] += w;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < count; ++j)
+      if (weight[j] > 0.) best = std::min(best, sum[j] / weight[j]);
+    return best;
+  }
+
+  /// returns the number of points that are not inside a cell of band vertices.
+  std::size_t number_of_incomplete_points() const {
+    return std::size_t(std::count(complete_.begin(), complete_.end(), std::uint8_t(0)));
+  }
+
+ private:
+  const Grid* grid_;
+  const Point_vector<m>* points_;
+  std::vector<std::size_t> point_begin_;
+  std::vector<std::uint32_t> slots_;
+  std::vector<double> weights_;
+  std::vector<std::uint8_t> complete_;
+  std::vector<std::uint32_t> vertex_begin_;
+  std::vector<std::uint32_t> vertex_points_;
+};
+
+}  // namespace internal
+
+/// \ingroup PkgMeshlessSubdivisionOracles
+/// Intrinsic farthest point simplification (Moenning and Dodgson; paper
+/// Sec. 5.2): chooses base points among `points`, one at a time, each at the
+/// input point farthest in geodesic distance from those already chosen,
+/// until `parameters.size` points are chosen or the covering radius is at
+/// most `parameters.spacing`.  Only selects input points, never moves them.
+///
+/// Algorithm.  The offset band of `points` is built as by
+/// `Fast_marching_oracle::build_band()` (the same defaults, checks and
+/// errors).  One fast march from `points[first]` gives the geodesic distance
+/// D(x) on the whole band; then, for every new point s, `add_source()` of
+/// `internal::Fast_marching` computes the distance to s alone, only where
+/// it lowers D, i.e. over the new geodesic Voronoi cell of s (the front
+/// stops by itself at its boundary), relabelling those vertices with s.  The
+/// distance of input point i to the chosen set is read from the 2^m corners
+/// of its grid cell: the smallest over the labels L of the corners of the
+/// multilinear interpolation of the ratio D / |x - s_L| over the corners of
+/// label L, times |p_i - s_L| (plain multilinear interpolation of D would cut
+/// the peaks of D, which are where the farthest points are, by up to about
+/// dx / 2); after a march, only the points attached to a vertex that the
+/// march changed are read again.  A max-heap with lazy updates (a popped
+/// entry larger than the point's current distance is pushed back with it)
+/// gives the farthest point; ties go to the larger index.  A point that no
+/// march reached (a part of the band not connected to the chosen points,
+/// with `band.expect_connected` false) is at infinite distance, hence chosen
+/// next: every part gets a point before any part gets a second one.  The
+/// discrete geodesic Voronoi diagram of the chosen points is what the
+/// marches leave in the labels: natural neighbours are the labels that meet
+/// across a band edge, filtered as in `Fast_marching_oracle`
+/// (`min_contact_fraction`, `resolve_crossing_pairs`).
+///
+/// Cost.  With N band vertices and n input points: the band, O(N) (as the
+/// oracle); the first march, O(N log N); the k-th new cell covers about 1/k
+/// of the manifold for a farthest point sequence, so all the marches
+/// together finalise about N (1 + ln size) vertices (reported in
+/// `vertex_updates`; measured 6.7 N for 2144 points, 1 + ln 2144 = 8.7),
+/// each at the cost of a heap operation on a front of the
+/// size of one cell: about O(N log(size) log(N / size)) in all, independent
+/// of the number of input points beyond the band; reading the points and
+/// the max-heap add O(n log(size) log n).  Memory: the band's grid and one
+/// labelled march (22 bytes per vertex slot), plus 4 bytes per slot and
+/// 12 2^m bytes per input point for the point-vertex attachments.  On 20000
+/// points of the unit sphere (2 million band vertices), 2144 points took
+/// 10 to 19 s on a shared 2-core machine, of which 3 to 7 s built the band.
+/// Sequential except for building the band; the result does not depend on
+/// the number of threads.
+///
+/// Guarantee.  In an exact metric, the chosen set S of covering radius r is
+/// an r-net: every input point is within r of S, and any two chosen points
+/// are at least r apart (each was the farthest point, at distance at least
+/// r, when it was chosen); hence r is at most twice the smallest covering
+/// radius that any set of |S| input points can reach (Gonzalez's
+/// 2-approximation of the k-centre problem).  Here the metric is the fast
+/// marching distance in the band, within the band's error of the geodesic
+/// distance (up to about 1% on a clean, reasonably uniform sample with the
+/// defaults): the separation of the chosen points, measured exactly, stays
+/// within about that error of r (measured: 0.994 r, with the reported r
+/// 0.24% below the exact covering radius, for 2144 of 20000 points of the
+/// unit sphere).
+///
+/// Throws `std::invalid_argument` when both `size` and `spacing` are 0, when
+/// `size` exceeds the number of points or is below d + 2, when `first` is
+/// not an index of `points`, when `spacing` is negative, NaN or infinite,
+/// when a chosen point has no band vertex within the source radius, and for
+/// the errors of `Fast_marching_oracle::build_band()` (fewer than d + 2
+/// points, NaN coordinates, duplicates, a band that does not connect the
+/// points); `std::length_error` when the band exceeds the memory budget.
+///
+/// \tparam m the ambient dimension.
+template <int m>
+Farthest_point_simplification_result farthest_point_simplification(
+    const Point_vector<m>& points,
+    const Farthest_point_simplification_parameters& parameters = Farthest_point_simplification_parameters()) {
+  typedef std::chrono::steady_clock Clock;
+  const Clock::time_point start = Clock::now();
+  const std::size_t n = points.size();
+  Fast_marching_oracle<m> oracle(parameters.band);  // checks the manifold dimension
+  const int d = parameters.band.manifold_dimension;
+  const std::size_t min_size = std::size_t(d + 2);
+  const char* what = "farthest point simplification: ";
+  if (parameters.size == 0 && parameters.spacing == 0.)
+    throw std::invalid_argument(std::string(what) +
+                                "give the number of points wanted (size) or the spacing wanted (the covering "
+                                "radius), or both; both are 0");
+  if (!(parameters.spacing >= 0.) || !std::isfinite(parameters.spacing)) {
+    std::ostringstream os;
+    os << what << "the spacing must be a finite distance >= 0 (0: stop by size), got " << parameters.spacing;
+    throw std::invalid_argument(os.str());
+  }
+  if (parameters.size > n)
+    throw std::invalid_argument(std::string(what) + "asked for " + std::to_string(parameters.size) +
+                                " points out of " + std::to_string(n));
+  if (parameters.size != 0 && parameters.size < min_size)
+    throw std::invalid_argument(std::string(what) + "asked for " + std::to_string(parameters.size) +
+                                " points; a base set of a " + std::to_string(d) + "-manifold needs at least " +
+                                std::to_string(min_size));
+  if (parameters.first >= n)
+    throw std::invalid_argument(std::string(what) + "the first point " + std::to_string(parameters.first) +
+                                " is not an index of the " + std::to_string(n) + " points");
+
+  Farthest_point_simplification_result result;
+  oracle.build_band(points);
+  const internal::Sparse_band_grid<m>& grid = oracle.grid();
+  result.grid_spacing = oracle.grid_spacing();
+  result.band_radius = oracle.band_radius();
+  result.band_vertices = grid.number_of_band_vertices();
+  result.warnings = oracle.warnings();
+  result.band_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  const double source_radius =
+      (parameters.source_radius > 0. ? parameters.source_radius : parameters.band.map_source_radius) *
+      oracle.grid_spacing();
+  const internal::Point_field_reader<m> reader(grid, points);
+  internal::Fast_marching<m> fm(grid, true);
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  std::vector<std::uint8_t> chosen(n, 0);
+  std::vector<std::uint32_t> stamp(n, 0);
+  std::uint32_t round = 0;
+  // the farthest point: (distance, index), an entry larger than the point's
+  // current distance is stale (distances only decrease)
+  std::priority_queue<std::pair<double, std::size_t>> heap;
+
+  auto source = [&](std::uint32_t label) -> const Vector<m>& { return points[result.indices[label]]; };
+  auto choose = [&](std::size_t i) {
+    const std::uint32_t label = std::uint32_t(result.indices.size());
+    if (fm.add_source(points[i], source_radius, label) == 0) {
+      std::ostringstream os;
+      os << what << "point " << i << " has no band vertex within " << source_radius
+         << ": it is off the band (noise larger than the band?); increase --band-radius or the surface band "
+            "width, or decrease --grid-spacing";
+      throw std::invalid_argument(os.str());
+    }
+    result.indices.push_back(i);
+    chosen[i] = 1;
+    distance[i] = 0.;
+    ++round;
+    result.vertex_updates += fm.finalised_vertices().size();
+    for (std::uint32_t v : fm.finalised_vertices())
+      reader.for_each_point_of(v, [&](std::size_t p) {
+        if (stamp[p] == round) return;
+        stamp[p] = round;
+        if (!chosen[p]) distance[p] = std::min(distance[p], reader.value(fm, p, source));
+      });
+  };
+  auto farthest = [&]() -> std::pair<double, std::size_t> {
+    while (!heap.empty()) {
+      const std::pair<double, std::size_t> top = heap.top();
+      if (chosen[top.second]) {
+        heap.pop();
+        continue;
+      }
+      if (top.first > distance[top.second]) {
+        heap.pop();
+        heap.push({distance[top.second], top.second});
+        continue;
+      }
+      return top;
+    }
+    return {0., n};
+  };
+
+  double reported = -1.;
+  auto report = [&](double fraction) {
+    if (!parameters.progress) return true;
+    fraction = std::min(1., std::max(0., fraction));
+    if (fraction < 1. && reported >= 0. && fraction < reported + 1e-3) return true;
+    reported = fraction;
+    return parameters.progress(fraction);
+  };
+
+  choose(parameters.first);
+  {
+    std::vector<std::pair<double, std::size_t>> all;
+    all.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      if (!chosen[i]) all.push_back({distance[i], i});
+    heap = std::priority_queue<std::pair<double, std::size_t>>(std::less<std::pair<double, std::size_t>>(),
+                                                               std::move(all));
+  }
+  for (;;) {
+    const std::pair<double, std::size_t> next = farthest();
+    const double r = next.second == n ? 0. : next.first;
+    result.covering_radii.push_back(r);
+    const std::size_t k = result.indices.size();
+    const bool by_size = parameters.size != 0 && k >= parameters.size;
+    const bool by_spacing = parameters.spacing > 0. && r <= parameters.spacing && k >= min_size;
+    if (by_size || by_spacing || next.second == n) break;
+    double fraction = parameters.size != 0 ? double(k) / double(parameters.size) : 0.;
+    if (parameters.spacing > 0.) fraction = std::max(fraction, std::pow(parameters.spacing / r, double(d)));
+    if (!report(fraction)) {
+      result.cancelled = true;
+      break;
+    }
+    heap.pop();
+    choose(next.second);
+  }
+  result.covering_radius = result.covering_radii.back();
+
+  // the natural neighbours: labels that meet across a band edge
+  const std::size_t k = result.indices.size();
+  if (k > 1) {
+    std::vector<std::uint64_t> keys;
+    const std::size_t slots = grid.number_of_slots();
+    for (std::size_t s = 0; s < slots; ++s) {
+      const std::uint32_t v = std::uint32_t(s);
+      if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+      const std::uint32_t lv = fm.label(v);
+      for (int a = 0; a < m; ++a) {
+        const std::uint32_t u = grid.neighbor(v, a, +1);
+        if (!grid.in_band(u) || !fm.is_finalised(u)) continue;
+        const std::uint32_t lu = fm.label(u);
+        if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+      }
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<std::pair<std::uint64_t, std::size_t>> contacts;
+    for (std::size_t a = 0; a < keys.size();) {
+      std::size_t b = a;
+      while (b < keys.size() && keys[b] == keys[a]) ++b;
+      contacts.push_back({keys[a], b - a});
+      a = b;
+    }
+    std::vector<std::size_t> counts;
+    for (const auto& c : contacts) counts.push_back(c.second);
+    std::size_t median = 0;
+    if (!counts.empty()) {
+      std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(counts.size() / 2), counts.end());
+      median = counts[counts.size() / 2];
+    }
+    const double min_contact = parameters.band.min_contact_fraction * double(median);
+    std::vector<std::array<std::size_t, 2>> edges;
+    for (const auto& c : contacts)
+      if (double(c.second) >= min_contact)
+        edges.push_back({std::size_t(c.first >> 32), std::size_t(c.first & 0xffffffffu)});
+    internal::Neighbor_graph graph;
+    graph.assign(k, edges);
+    if (parameters.band.resolve_crossing_pairs) {
+      Point_vector<m> base;
+      base.reserve(k);
+      for (std::size_t i : result.indices) base.push_back(points[i]);
+      auto contact = [&](std::size_t a, std::size_t b) -> std::size_t {
+        const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+        auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(key, std::size_t(0)));
+        return (it != contacts.end() && it->first == key) ? it->second : 0;
+      };
+      internal::resolve_crossing_pairs<m>(base, graph, contact);
+    }
+    for (std::size_t p = 0; p < k; ++p)
+      for (std::size_t q : graph.neighbors(p))
+        if (q > p) result.natural_neighbor_pairs.push_back({p, q});
+  }
+  if (!result.cancelled && parameters.progress) parameters.progress(1.);
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+/// \ingroup PkgMeshlessSubdivisionOracles
+/// returns the points chosen by `farthest_point_simplification(points,
+/// parameters)`, in the order chosen (copies of input points, bitwise);
+/// `result`, if given, receives the whole result (the natural-neighbour
+/// pairs index the returned points).
+template <int m>
+Point_vector<m> farthest_point_simplified(
+    const Point_vector<m>& points,
+    const Farthest_point_simplification_parameters& parameters = Farthest_point_simplification_parameters(),
+    Farthest_point_simplification_result* result = nullptr) {
+  Farthest_point_simplification_result r = farthest_point_simplification<m>(points, parameters);
+  Point_vector<m> out;
+  out.reserve(r.indices.size());
+  for (std::size_t i : r.indices) out.push_back(points[i]);
+  if (result) *result = std::move(r);
+  return out;
+}
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_FARTHEST_POINT_SIMPLIFICATION_H
