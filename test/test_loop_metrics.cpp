@@ -8,6 +8,7 @@
 #include <CGAL/Meshless_subdivision/metrics.h>
 #include <CGAL/Meshless_subdivision/pictures.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/surface_distance.h>
 
 #include <gtest/gtest.h>
 
@@ -492,4 +493,256 @@ TEST(Pictures, PngFilesAreWrittenAtomically) {
   ::rmdir(sub.c_str());
   EXPECT_FALSE(file_exists(hp));
   EXPECT_FALSE(file_exists(rp));
+}
+
+// ---------------------------------------------------------------- Loop on general shapes (AFSR)
+
+namespace {
+
+/// the signed volume bounded by the triangles (positive when oriented outward)
+double signed_volume(const MS::Triangle_mesh_data& m) {
+  double v = 0.;
+  for (const auto& t : m.triangles) v += m.points[t[0]].dot(m.points[t[1]].cross(m.points[t[2]])) / 6.;
+  return v;
+}
+
+}  // namespace
+
+TEST(AdvancingFront, SphereGivesAClosedManifoldAndLoopAgrees) {
+  const Point_vector<3> pts = MS::regular_sphere_points<3>(2144, 2);
+  MS::Advancing_front_report report;
+  const MS::Triangle_mesh_data mesh = MS::advancing_front_mesh(pts, MS::Advancing_front_parameters(), &report);
+  EXPECT_EQ(report.input_points, 2144u);
+  EXPECT_EQ(report.unreferenced_points, 0u);
+  EXPECT_EQ(report.split_vertices, 0u);
+  EXPECT_EQ(report.non_manifold_edges, 0u);
+  EXPECT_EQ(report.non_manifold_vertices, 0u);
+  ASSERT_EQ(mesh.points.size(), 2144u);
+  EXPECT_EQ(mesh.triangles.size(), 2 * 2144u - 4);
+  EXPECT_TRUE(report.topology.closed());
+  EXPECT_EQ(report.topology.border_cycles, 0u);
+  EXPECT_EQ(report.topology.components, 1u);
+  EXPECT_EQ(report.topology.euler_characteristic, 2);
+  EXPECT_EQ(report.topology.edges, 3 * 2144u - 6);
+  // every point kept where it was, in input order
+  ASSERT_EQ(report.input_index.size(), 2144u);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(report.input_index[i], i);
+    EXPECT_EQ(mesh.points[i], pts[i]);
+  }
+  // oriented outward, triangle by triangle on the sphere
+  std::size_t inward = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vector<3>& p = mesh.points[t[0]];
+    if ((mesh.points[t[1]] - p).cross(mesh.points[t[2]] - p).dot(p) < 0) ++inward;
+  }
+  EXPECT_EQ(inward, 0u);
+  EXPECT_GT(signed_volume(mesh), 4.);  // 4/3 pi = 4.19 for the unit ball
+
+  const MS::Triangle_mesh_data a = MS::loop_subdivide(mesh.points, mesh.triangles, 1, MS::Loop_implementation::cgal);
+  const MS::Triangle_mesh_data b =
+      MS::loop_subdivide(mesh.points, mesh.triangles, 1, MS::Loop_implementation::openmesh);
+  EXPECT_EQ(a.points.size(), 8570u);
+  EXPECT_EQ(b.points.size(), 8570u);
+  const double d1 = MS::point_set_distance<3>(a.points, b.points);
+  EXPECT_LT(d1, 1e-12);
+  const MS::Triangle_mesh_data a2 =
+      MS::advancing_front_loop_subdivide(pts, 2, MS::Loop_implementation::cgal);
+  const MS::Triangle_mesh_data b2 =
+      MS::advancing_front_loop_subdivide(pts, 2, MS::Loop_implementation::openmesh);
+  EXPECT_EQ(a2.points.size(), 34274u);
+  const double d2 = MS::point_set_distance<3>(a2.points, b2.points);
+  std::printf("AFSR sphere: CGAL vs OpenMesh Loop point-set distance %.3g (1 step), %.3g (2 steps)\n", d1, d2);
+  EXPECT_LT(d2, 1e-12);
+}
+
+TEST(AdvancingFront, TorusHasEulerCharacteristicZero) {
+  const Point_vector<3> pts = MS::torus_points(2000, 1., 0.4);
+  MS::Advancing_front_report report;
+  const MS::Triangle_mesh_data mesh = MS::advancing_front_mesh(pts, MS::Advancing_front_parameters(), &report);
+  std::printf("AFSR torus: %zu points, %zu triangles, %zu unreferenced, %zu border edges, chi %ld\n", pts.size(),
+              mesh.triangles.size(), report.unreferenced_points, report.topology.border_edges,
+              report.topology.euler_characteristic);
+  EXPECT_EQ(report.unreferenced_points, 0u);
+  EXPECT_TRUE(report.topology.closed());
+  EXPECT_EQ(report.topology.components, 1u);
+  EXPECT_EQ(report.topology.euler_characteristic, 0);
+  EXPECT_EQ(mesh.triangles.size(), 2 * mesh.points.size());  // F = 2V on a torus
+  EXPECT_GT(signed_volume(mesh), 0.);  // outward: 2 pi^2 R r^2 = 3.16
+  const MS::Triangle_mesh_data a = MS::loop_subdivide(mesh.points, mesh.triangles, 1, MS::Loop_implementation::cgal);
+  const MS::Triangle_mesh_data b =
+      MS::loop_subdivide(mesh.points, mesh.triangles, 1, MS::Loop_implementation::openmesh);
+  EXPECT_EQ(a.points.size(), 4 * mesh.points.size());  // V + E = V + 3V
+  EXPECT_LT(MS::point_set_distance<3>(a.points, b.points), 1e-12);
+  const MS::Triangle_mesh_topology t = MS::triangle_mesh_topology(a.points.size(), a.triangles);
+  EXPECT_EQ(t.euler_characteristic, 0);
+  EXPECT_TRUE(t.closed());
+}
+
+TEST(AdvancingFront, UnreferencedPointsAreDroppedOrRefused) {
+  // an exact duplicate: AFSR leaves one copy out (the Delaunay triangulation merges them)
+  Point_vector<3> pts = MS::regular_sphere_points<3>(500, 3);
+  pts.push_back(pts[7]);
+  MS::Advancing_front_report report;
+  const MS::Triangle_mesh_data mesh = MS::advancing_front_mesh(pts, MS::Advancing_front_parameters(), &report);
+  EXPECT_EQ(report.unreferenced_points, 1u);
+  EXPECT_EQ(mesh.points.size(), 500u);
+  ASSERT_EQ(report.input_index.size(), 500u);
+  for (std::size_t i = 0; i < mesh.points.size(); ++i) EXPECT_EQ(mesh.points[i], pts[report.input_index[i]]);
+  EXPECT_TRUE(report.topology.closed());
+  EXPECT_EQ(MS::loop_subdivide(mesh.points, mesh.triangles, 1).points.size(), 500u + 3 * 500u - 6);
+
+  MS::Advancing_front_parameters strict;
+  strict.drop_unreferenced_points = false;
+  try {
+    MS::advancing_front_mesh(pts, strict);
+    ADD_FAILURE() << "an unreferenced point was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("1 of 501 points"), std::string::npos) << e.what();
+  }
+  Point_vector<3> few = {v3(0, 0, 0), v3(1, 0, 0), v3(0, 1, 0)};
+  EXPECT_THROW(MS::advancing_front_mesh(few), std::invalid_argument);
+  Point_vector<3> bad = pts;
+  bad[3][1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(MS::advancing_front_mesh(bad), std::invalid_argument);
+}
+
+TEST(AdvancingFront, AnOpenSheetKeepsItsBorder) {
+  // a regular grid on a paraboloid patch: one border cycle, chi 1
+  Point_vector<3> pts;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) {
+      const double x = (i + 0.5 * (j % 2)) / 29. - 0.5, y = j * 0.866 / 29. - 0.4;
+      pts.push_back(v3(x, y, 0.3 * (x * x + y * y)));
+    }
+  MS::Advancing_front_report report;
+  const MS::Triangle_mesh_data mesh = MS::advancing_front_mesh(pts, MS::Advancing_front_parameters(), &report);
+  EXPECT_FALSE(report.topology.closed());
+  EXPECT_EQ(report.topology.border_cycles, 1u);
+  EXPECT_EQ(report.topology.euler_characteristic, 1);
+  EXPECT_NO_THROW(MS::loop_subdivide(mesh.points, mesh.triangles, 1));
+  MS::Advancing_front_parameters closed;
+  closed.require_closed = true;
+  EXPECT_THROW(MS::advancing_front_mesh(pts, closed), std::runtime_error);
+}
+
+// ---------------------------------------------------------------- distance to a surface
+
+TEST(SurfaceDistance, PointsAtKnownOffsetsFromACube) {
+  // the unit cube [0, 1]^3, as 12 triangles and as 6 quads (triangulated by the class)
+  const Point_vector<3> corners = {v3(0, 0, 0), v3(1, 0, 0), v3(1, 1, 0), v3(0, 1, 0),
+                                   v3(0, 0, 1), v3(1, 0, 1), v3(1, 1, 1), v3(0, 1, 1)};
+  const std::vector<std::array<std::size_t, 4>> quads = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                         {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  Triangles tris;
+  for (const auto& q : quads) {
+    tris.push_back({q[0], q[1], q[2]});
+    tris.push_back({q[0], q[2], q[3]});
+  }
+  MS::Surface_distance::Mesh quad_mesh;
+  std::vector<MS::Surface_distance::Mesh::Vertex_index> vs;
+  for (const auto& c : corners) vs.push_back(quad_mesh.add_vertex(MS::Surface_distance::Point_3(c[0], c[1], c[2])));
+  for (const auto& q : quads) ASSERT_NE(quad_mesh.add_face(vs[q[0]], vs[q[1]], vs[q[2]], vs[q[3]]),
+                                        MS::Surface_distance::Mesh::null_face());
+  const MS::Surface_distance from_triangles(corners, tris), from_quads(quad_mesh);
+  EXPECT_EQ(from_triangles.number_of_triangles(), 12u);
+  EXPECT_EQ(from_quads.number_of_triangles(), 12u);
+
+  // above a face, inside, off an edge, off a corner, on the surface
+  const Point_vector<3> q = {v3(0.5, 0.5, 1.1), v3(0.3, 0.6, -0.02), v3(0.5, 0.5, 0.5), v3(0.2, 0.25, 0.5),
+                             v3(1.3, 0.5, 1.4), v3(-0.1, -0.2, -0.2), v3(1, 0.4, 0.7)};
+  const std::vector<double> expected = {0.1, 0.02, 0.5, 0.2, 0.5, 0.3, 0.};
+  for (const MS::Surface_distance* sd : {&from_triangles, &from_quads}) {
+    EXPECT_NEAR(sd->bbox_diagonal(), std::sqrt(3.), 1e-15);
+    const std::vector<double> d = sd->distances<CGAL::Parallel_tag>(q);
+    ASSERT_EQ(d.size(), expected.size());
+    for (std::size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(d[i], expected[i], 1e-12) << "point " << i;
+    const MS::Surface_distance_statistics s = sd->statistics(q);
+    EXPECT_EQ(s.points, q.size());
+    double mean = 0., sq = 0.;
+    for (double e : expected) mean += e / double(expected.size()), sq += e * e / double(expected.size());
+    EXPECT_NEAR(s.mean, mean, 1e-12);
+    EXPECT_NEAR(s.rms, std::sqrt(sq), 1e-12);
+    EXPECT_NEAR(s.max, 0.5, 1e-12);
+    EXPECT_NEAR(s.max_percent(), 100. * 0.5 / std::sqrt(3.), 1e-10);
+    EXPECT_NEAR(s.mean_percent(), 100. * mean / std::sqrt(3.), 1e-10);
+    EXPECT_TRUE((sd->closest_point(v3(1.3, 0.5, 1.4)) - v3(1, 0.5, 1)).norm() < 1e-12);
+  }
+  EXPECT_NEAR(MS::surface_distance_statistics(q, quad_mesh).max, 0.5, 1e-12);
+  EXPECT_NEAR(MS::surface_distance_statistics(q, corners, tris).max, 0.5, 1e-12);
+  Point_vector<3> bad = q;
+  bad[2][0] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(from_triangles.distances(bad), std::invalid_argument);
+  EXPECT_THROW(MS::Surface_distance(corners, Triangles{}), std::invalid_argument);
+}
+
+TEST(SurfaceDistance, RadialOffsetsFromASphereMesh) {
+  // the AFSR mesh of 2144 points of the unit sphere; points at radius 1 + e
+  // lie e + (the mesh's sag, below 1 - cos(edge) ~ 1e-3) from it
+  const Point_vector<3> pts = MS::regular_sphere_points<3>(2144, 2);
+  const MS::Triangle_mesh_data mesh = MS::advancing_front_mesh(pts);
+  const MS::Surface_distance sd(mesh.points, mesh.triangles);
+  EXPECT_NEAR(sd.bbox_diagonal(), 2. * std::sqrt(3.), 0.02);
+  for (double e : {0.01, 0.05}) {
+    Point_vector<3> off = MS::regular_sphere_points<3>(300, 9, 4);
+    for (auto& p : off) p *= 1. + e;
+    const MS::Surface_distance_statistics s = sd.statistics<CGAL::Parallel_tag>(off);
+    EXPECT_GE(s.mean, e - 1e-12);
+    EXPECT_LE(s.max, e + 2e-3);
+  }
+  // the vertices are on the mesh
+  EXPECT_LT(sd.statistics(pts).max, 1e-12);
+}
+
+TEST(Metrics, MeanRhoHatOfTheIcosahedronIsOne) {
+  const Point_vector<3> p = icosahedron();
+  EXPECT_NEAR(MS::mean_rho_hat<3>(p, 5, false), 1., 1e-9);
+  EXPECT_NEAR(MS::mean_rho_hat<3>(p, 5, true), 1., 1e-9);
+  const Point_vector<3> r = MS::random_sphere_points<3>(500, 1);
+  const std::vector<double> each = MS::rho_hat_up_to<3>(r, 10, false);
+  double mean = 0.;
+  for (double x : each) mean += x / 10.;
+  EXPECT_NEAR(MS::mean_rho_hat<3>(r), mean, 1e-15);
+}
+
+// ---------------------------------------------------------------- compositions
+
+TEST(Pictures, CompositionsWithCaptions) {
+  const std::string path = temp_dir() + "/meshless_test_" + std::to_string(::getpid()) + "_grid.png";
+  const Point_vector<3> s = MS::regular_sphere_points<3>(400, 4, 4);
+  Point_vector<3> big = s;
+  for (auto& p : big) p *= 2.;
+  // one view for both: the small sphere takes half the picture
+  const MS::Point_view view = MS::point_view(big, MS::view_rotation(20, 10));
+  const auto a = MS::render_points_image(s, view, nullptr, 120, 100);
+  const auto b = MS::render_points_image(big, view, nullptr, 120, 100);
+  const auto h = MS::histogram_image(MS::histogram(MS::kth_neighbor_distances<3>(s, 1, false), 10), 90, 60);
+  std::size_t ink_a = 0, ink_b = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); i += 3) ink_a += a.rgb[i] != 250, ink_b += b.rgb[i] != 250;
+  EXPECT_GT(ink_b, 3 * ink_a);  // area ratio 4 at the same scale
+  EXPECT_GT(ink_a, 0u);
+
+  const auto grid = MS::compose_images({a, b, h}, {"small 1%", "BIG (x2)"}, "Title: P0 - P2", 2, 1);
+  // two columns of 120, gaps of 4; two rows under a title line
+  EXPECT_EQ(grid.width, 2 * 120 + 3 * 4);
+  EXPECT_GT(grid.height, 2 * 100);
+  // the text is drawn: dark pixels in the title strip
+  std::size_t dark = 0;
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < grid.width; ++x) dark += grid.rgb[3 * (std::size_t(y) * grid.width + x)] == 0;
+  EXPECT_GT(dark, 20u);
+  // every glyph of the font differs from the blank, the unknown ones are '?'
+  for (char c : std::string("0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ.,:;-+=_()[]/%|#<>*'!?")) {
+    const auto g = MS::internal::glyph_5x7(c);
+    EXPECT_TRUE(std::any_of(g.begin(), g.end(), [](unsigned char r) { return r != 0; })) << c;
+  }
+  EXPECT_EQ(MS::internal::glyph_5x7('~'), MS::internal::glyph_5x7('?'));
+  EXPECT_EQ(MS::internal::glyph_5x7('k'), MS::internal::glyph_5x7('K'));
+
+  MS::write_composition_png(path, {a, b}, {"a", "b"}, "two");
+  const std::string data = read_file(path);
+  EXPECT_EQ(data.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  std::remove(path.c_str());
+  EXPECT_THROW(MS::compose_images({}, {}), std::invalid_argument);
+  EXPECT_THROW(MS::write_composition_png(temp_dir() + "/no_such_dir_meshless/x.png", {a}, {}), std::runtime_error);
 }

@@ -19,13 +19,19 @@
 // OpenMesh tabulates the weights for valences below 50 only
 // (`LoopT::init_weights(50)`) and reads past the table for higher valences;
 // `loop_subdivide()` enlarges the table to the input's maximal valence.
+//
+// The base mesh of a point set on a general surface comes from CGAL's
+// advancing front surface reconstruction (`advancing_front_mesh()`),
+// oriented and checked so that `loop_subdivide()` accepts it.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_LOOP_SUBDIVISION_H
 #define CGAL_MESHLESS_SUBDIVISION_LOOP_SUBDIVISION_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 
+#include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -37,8 +43,10 @@
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
+#include <numeric>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -277,6 +285,304 @@ inline Triangle_mesh_data loop_subdivide(const Point_vector<3>& points,
 inline double loop_beta(int n) {
   const double c = 3. / 8. + 0.25 * std::cos(2. * 3.14159265358979323846 / n);
   return (5. / 8. - c * c) / n;
+}
+
+
+// ---------------------------------------------------------------------------
+// The base mesh of a point set: advancing front surface reconstruction
+
+/// The combinatorial summary of a triangle mesh (see `triangle_mesh_topology()`).
+struct Triangle_mesh_topology {
+  std::size_t vertices = 0;       ///< the points that are corners of a triangle
+  std::size_t edges = 0;          ///< the distinct undirected edges
+  std::size_t faces = 0;          ///< the triangles
+  std::size_t border_edges = 0;   ///< the edges in exactly one triangle
+  std::size_t border_cycles = 0;  ///< the connected pieces of the border (its loops, on a manifold)
+  std::size_t components = 0;     ///< the edge-connected components of the triangles
+  long euler_characteristic = 0;  ///< V - E + F
+  /// true when there is no border edge: then, on a connected orientable
+  /// manifold, the genus is (2 - euler_characteristic) / 2
+  bool closed() const { return border_edges == 0; }
+};
+
+/// What `advancing_front_mesh()` did: what advancing front surface
+/// reconstruction gave, and what was repaired.
+struct Advancing_front_report {
+  std::size_t input_points = 0;         ///< the points given
+  std::size_t afsr_triangles = 0;       ///< the triangles of the reconstruction
+  std::size_t unreferenced_points = 0;  ///< input points in no triangle (dropped, or refused)
+  std::size_t non_manifold_edges = 0;   ///< edges in more than two triangles, found while orienting
+  std::size_t non_manifold_vertices = 0;  ///< vertices whose triangles do not form one fan, found while orienting
+  std::size_t split_vertices = 0;       ///< copies of points added to cut the non-manifold vertices and edges apart
+  std::size_t reoriented_triangles = 0;  ///< triangles turned over to orient the mesh consistently (and outward)
+  Triangle_mesh_topology topology;      ///< of the returned mesh
+  /// for every vertex of the returned mesh, the index of its input point
+  /// (a split vertex repeats the index of the point it copies)
+  std::vector<std::size_t> input_index;
+};
+
+/// The settings of `advancing_front_mesh()`.
+struct Advancing_front_parameters {
+  /// AFSR's `radius_ratio_bound` (its default 5): candidate triangles next to
+  /// the front outside the beta-wedge are refused when their radius exceeds
+  /// this many times the radius of the triangle they would touch
+  double radius_ratio_bound = 5.;
+  /// AFSR's `beta` (its default 0.52): half the angle of the wedge in which
+  /// only the radius of the candidate counts
+  double beta = 0.52;
+  /// drop the input points that are in no triangle (AFSR leaves out points
+  /// it cannot attach, such as outliers and exact duplicates), reporting
+  /// how many; otherwise refuse them (`std::runtime_error`)
+  bool drop_unreferenced_points = true;
+  /// cut non-manifold vertices and edges apart by copying their points
+  /// (CGAL `orient_polygon_soup()`); the copies coincide, so the cloud of the
+  /// Loop output then has coinciding points there.  Otherwise refuse them.
+  bool split_non_manifold = false;
+  /// refuse a mesh with border edges (holes AFSR did not close)
+  bool require_closed = false;
+  /// turn every closed component so that it bounds a positive volume
+  /// (outward normals); components with a border keep AFSR's orientation
+  bool orient_outward = true;
+};
+
+/// returns the combinatorial summary of the triangles `triangles` over `n`
+/// points (indices below `n`; a point in no triangle is not counted).
+inline Triangle_mesh_topology triangle_mesh_topology(std::size_t n,
+                                                     const std::vector<std::array<std::size_t, 3>>& triangles) {
+  Triangle_mesh_topology t;
+  t.faces = triangles.size();
+  std::vector<char> used(n, 0);
+  std::unordered_map<unsigned long long, std::size_t> edge_count;  // undirected edge -> triangles
+  edge_count.reserve(3 * triangles.size());
+  const auto key = [n](std::size_t a, std::size_t b) {
+    if (a > b) std::swap(a, b);
+    return static_cast<unsigned long long>(a) * static_cast<unsigned long long>(n) + b;
+  };
+  for (const auto& f : triangles)
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (f[c] >= n) throw std::invalid_argument("triangle_mesh_topology: a triangle refers to point " +
+                                                 std::to_string(f[c]) + " of " + std::to_string(n));
+      used[f[c]] = 1;
+      ++edge_count[key(f[c], f[(c + 1) % 3])];
+    }
+  t.vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), char(1)));
+  t.edges = edge_count.size();
+  // union-find over points: components of the triangles, and of the border
+  std::vector<std::size_t> parent(n), border_parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  border_parent = parent;
+  const auto find = [](std::vector<std::size_t>& p, std::size_t x) {
+    while (p[x] != x) x = p[x] = p[p[x]];
+    return x;
+  };
+  for (const auto& f : triangles)
+    for (std::size_t c = 0; c < 3; ++c) parent[find(parent, f[c])] = find(parent, f[(c + 1) % 3]);
+  std::vector<char> on_border(n, 0);
+  for (const auto& e : edge_count)
+    if (e.second == 1) {
+      ++t.border_edges;
+      const std::size_t a = static_cast<std::size_t>(e.first / n), b = static_cast<std::size_t>(e.first % n);
+      on_border[a] = on_border[b] = 1;
+      border_parent[find(border_parent, a)] = find(border_parent, b);
+    }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (used[v] && find(parent, v) == v) ++t.components;
+    if (on_border[v] && find(border_parent, v) == v) ++t.border_cycles;
+  }
+  t.euler_characteristic = static_cast<long>(t.vertices) - static_cast<long>(t.edges) + static_cast<long>(t.faces);
+  return t;
+}
+
+namespace internal {
+
+/// counts what `orient_polygon_soup()` reports (a `PMPPolygonSoupOrientationVisitor`);
+/// the visitor is copied, so it counts through a pointer.  (CGAL compares
+/// `link_connected_polygons` with the default's: it is inherited, not redefined.)
+struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_visitor {
+  struct Counts {
+    std::size_t non_manifold_edges = 0, non_manifold_vertices = 0, duplicated = 0, reversed = 0;
+    std::size_t first_edge[2] = {0, 0};
+    std::size_t first_vertex = 0;
+  };
+  explicit Orientation_counter(Counts* c) : counts(c) {}
+  Counts* counts;
+  void non_manifold_edge(std::size_t a, std::size_t b, std::size_t) {
+    if (counts->non_manifold_edges++ == 0) counts->first_edge[0] = a, counts->first_edge[1] = b;
+  }
+  void non_manifold_vertex(std::size_t v, std::size_t) {
+    if (counts->non_manifold_vertices++ == 0) counts->first_vertex = v;
+  }
+  void duplicated_vertex(std::size_t, std::size_t) { ++counts->duplicated; }
+  void vertex_id_in_polygon_replaced(std::size_t, std::size_t, std::size_t) {}
+  void polygon_orientation_reversed(std::size_t) { ++counts->reversed; }
+};
+
+}  // namespace internal
+
+/// \ingroup PkgMeshlessSubdivisionLoop
+/// returns the triangle mesh of the point set `points` by CGAL's advancing
+/// front surface reconstruction (Cohen-Steiner and Da, `CGAL::
+/// advancing_front_surface_reconstruction()`), ready for `loop_subdivide()`:
+/// an oriented 2-manifold using every returned point, each closed component
+/// oriented outward.  What AFSR gives on real data is handled so:
+///  - points in no triangle (outliers, exact duplicates, points AFSR could
+///    not attach): dropped and counted, or refused (`drop_unreferenced_points`);
+///    `report->input_index` maps the returned points to the input;
+///  - inconsistent orientation: fixed by CGAL `orient_polygon_soup()`;
+///  - non-manifold edges and vertices (rare: AFSR grows a manifold, but its
+///    final hole filling can pinch): refused with the first one named, or
+///    cut apart by copying points (`split_non_manifold`);
+///  - borders (holes AFSR did not close): kept (Loop has border rules), or
+///    refused (`require_closed`); counted in `report->topology`.
+/// Throws `std::invalid_argument` for fewer than 4 points or a NaN or
+/// infinite coordinate, `std::runtime_error` when the reconstruction is
+/// empty or a refused defect occurs, with what to change.
+inline Triangle_mesh_data advancing_front_mesh(const Point_vector<3>& points,
+                                               const Advancing_front_parameters& parameters = Advancing_front_parameters(),
+                                               Advancing_front_report* report = nullptr) {
+  typedef CGAL::Epick::Point_3 Point_3;
+  Advancing_front_report r;
+  r.input_points = points.size();
+  if (points.size() < 4)
+    throw std::invalid_argument("advancing front reconstruction: needs at least 4 points, got " +
+                                std::to_string(points.size()));
+  std::vector<Point_3> cpts;
+  cpts.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite())
+      throw std::invalid_argument("advancing front reconstruction: point " + std::to_string(i) +
+                                  " has a NaN or infinite coordinate");
+    cpts.push_back(Point_3(points[i][0], points[i][1], points[i][2]));
+  }
+  std::vector<std::array<std::size_t, 3>> soup;
+  CGAL::advancing_front_surface_reconstruction(cpts.begin(), cpts.end(), std::back_inserter(soup),
+                                               parameters.radius_ratio_bound, parameters.beta);
+  r.afsr_triangles = soup.size();
+  if (soup.empty())
+    throw std::runtime_error("advancing front reconstruction of " + std::to_string(points.size()) +
+                             " points gave no triangle (are the points coplanar or collinear?)");
+
+  // 1. the points in use, renumbered in input order
+  std::vector<std::size_t> new_index(points.size(), std::size_t(-1));
+  for (const auto& f : soup)
+    for (std::size_t v : f) new_index[v] = 0;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (new_index[i] == 0) {
+      new_index[i] = kept++;
+      r.input_index.push_back(i);
+    }
+  r.unreferenced_points = points.size() - kept;
+  if (r.unreferenced_points > 0 && !parameters.drop_unreferenced_points) {
+    std::size_t first = 0;
+    while (new_index[first] != std::size_t(-1)) ++first;
+    throw std::runtime_error("advancing front reconstruction left " + std::to_string(r.unreferenced_points) +
+                             " of " + std::to_string(points.size()) + " points out of every triangle (the first: point " +
+                             std::to_string(first) + "; exact duplicates and outliers are left out); remove them, or "
+                             "let them be dropped (drop_unreferenced_points)");
+  }
+  std::vector<Point_3> opts;
+  opts.reserve(kept);
+  for (std::size_t i : r.input_index) opts.push_back(cpts[i]);
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(soup.size());
+  for (const auto& f : soup) polygons.push_back({new_index[f[0]], new_index[f[1]], new_index[f[2]]});
+
+  // 2. one orientation; non-manifold simplices are found (and cut) on the way
+  internal::Orientation_counter::Counts counts;
+  const bool manifold = CGAL::Polygon_mesh_processing::orient_polygon_soup(
+      opts, polygons, CGAL::parameters::visitor(internal::Orientation_counter(&counts)));
+  r.non_manifold_edges = counts.non_manifold_edges;
+  r.non_manifold_vertices = counts.non_manifold_vertices;
+  r.split_vertices = opts.size() - kept;
+  r.reoriented_triangles = counts.reversed;
+  if (!manifold && !parameters.split_non_manifold) {
+    std::string where;
+    if (counts.non_manifold_edges > 0)
+      where = ", the first the edge of input points " + std::to_string(r.input_index[counts.first_edge[0]]) +
+              " and " + std::to_string(r.input_index[counts.first_edge[1]]);
+    else if (counts.non_manifold_vertices > 0)
+      where = ", the first at input point " + std::to_string(r.input_index[counts.first_vertex]);
+    throw std::runtime_error(
+        "advancing front reconstruction gave a mesh that is not an orientable 2-manifold: " +
+        std::to_string(counts.non_manifold_edges) + " edge(s) in more than two triangles and " +
+        std::to_string(counts.non_manifold_vertices) + " vertex(es) where several fans of triangles meet" + where +
+        "; sample the surface more densely there, or cut them apart (split_non_manifold)");
+  }
+  for (std::size_t k = kept; k < opts.size(); ++k) {
+    // orient_polygon_soup() appends copies; find the point each copies
+    std::size_t orig = std::size_t(-1);
+    for (std::size_t j = 0; j < kept && orig == std::size_t(-1); ++j)
+      if (opts[j] == opts[k]) orig = j;
+    r.input_index.push_back(orig == std::size_t(-1) ? std::size_t(-1) : r.input_index[orig]);
+  }
+
+  Triangle_mesh_data out;
+  out.points.reserve(opts.size());
+  for (const Point_3& p : opts) out.points.push_back(Vector<3>(p.x(), p.y(), p.z()));
+  out.triangles.reserve(polygons.size());
+  for (const auto& f : polygons) {
+    if (f.size() != 3) throw std::logic_error("advancing front reconstruction: a polygon is not a triangle");
+    out.triangles.push_back({f[0], f[1], f[2]});
+  }
+
+  // 3. outward: every closed component bounds a positive signed volume
+  r.topology = triangle_mesh_topology(out.points.size(), out.triangles);
+  if (parameters.orient_outward) {
+    const std::size_t n = out.points.size();
+    std::vector<std::size_t> parent(n);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    const auto find = [&parent](std::size_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for (const auto& f : out.triangles) {
+      parent[find(f[0])] = find(f[1]);
+      parent[find(f[1])] = find(f[2]);
+    }
+    std::unordered_map<unsigned long long, int> edge_triangles;  // undirected edge -> its triangles
+    for (const auto& f : out.triangles)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::size_t a = f[c], b = f[(c + 1) % 3];
+        edge_triangles[static_cast<unsigned long long>(std::min(a, b)) * n + std::max(a, b)] += 1;
+      }
+    std::vector<char> has_border(n, 0);
+    for (const auto& e : edge_triangles)
+      if (e.second == 1) has_border[find(static_cast<std::size_t>(e.first / n))] = 1;
+    std::vector<double> volume(n, 0.);
+    Vector<3> centre = Vector<3>::Zero();
+    for (const auto& p : out.points) centre += p;
+    centre /= double(n);
+    for (const auto& f : out.triangles)
+      volume[find(f[0])] += (out.points[f[0]] - centre).dot((out.points[f[1]] - centre).cross(out.points[f[2]] - centre));
+    for (auto& f : out.triangles) {
+      const std::size_t c = find(f[0]);
+      if (!has_border[c] && volume[c] < 0.) {
+        std::swap(f[1], f[2]);
+        ++r.reoriented_triangles;
+      }
+    }
+  }
+  if (parameters.require_closed && !r.topology.closed())
+    throw std::runtime_error("advancing front reconstruction left " + std::to_string(r.topology.border_cycles) +
+                             " hole(s) (" + std::to_string(r.topology.border_edges) +
+                             " border edges) in the surface; sample the surface more densely or more evenly, or "
+                             "accept a border (Loop has border rules)");
+  // the mesh is now what loop_subdivide() accepts
+  internal::check_triangle_manifold(out.points.size(), out.triangles);
+  if (report) *report = std::move(r);
+  return out;
+}
+
+/// \ingroup PkgMeshlessSubdivisionLoop
+/// computes `iterations` steps of Loop subdivision of the advancing front
+/// mesh of `points` (see `advancing_front_mesh()`), with the library `impl`.
+inline Triangle_mesh_data advancing_front_loop_subdivide(
+    const Point_vector<3>& points, int iterations, Loop_implementation impl = Loop_implementation::cgal,
+    const Advancing_front_parameters& parameters = Advancing_front_parameters(),
+    Advancing_front_report* report = nullptr) {
+  const Triangle_mesh_data base = advancing_front_mesh(points, parameters, report);
+  return loop_subdivide(base.points, base.triangles, iterations, impl);
 }
 
 }  // namespace Meshless_subdivision

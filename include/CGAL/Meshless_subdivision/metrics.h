@@ -394,6 +394,17 @@ double point_set_distance(const Point_vector<m>& a, const Point_vector<m>& b) {
   return d;
 }
 
+/// returns the mean of rho_hat(k) over k = 1..`k_max` (one kd-tree pass): a
+/// single figure of the density uniformity of a point set, 1 when every
+/// point's k-th neighbour distances equal everyone's.  For a general surface
+/// use Euclidean distances (`spherical` false).
+/// \pre 1 <= k_max < pts.size()
+template <int m>
+double mean_rho_hat(const Point_vector<m>& pts, int k_max = 10, bool spherical = false) {
+  const std::vector<double> r = rho_hat_up_to<m>(pts, k_max, spherical);
+  return std::accumulate(r.begin(), r.end(), 0.) / double(r.size());
+}
+
 }  // namespace Meshless_subdivision
 }  // namespace CGAL
 
