@@ -345,7 +345,9 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   EXPECT_EQ(s1.covering_radius, 2. * ref.covering_radius);
   EXPECT_EQ(s1.natural_neighbor_pairs, ref.natural_neighbor_pairs);
   EXPECT_EQ(s2.indices, ref.indices);
-  EXPECT_NEAR(s2.covering_radius, 3.7 * ref.covering_radius, 1e-9);
+  // the march stores its values in single precision: the same to a few
+  // float roundings (measured 9e-8 relative)
+  EXPECT_NEAR(s2.covering_radius, 3.7 * ref.covering_radius, 1e-6 * 3.7 * ref.covering_radius);
   EXPECT_GE(prefix(r2.indices), 10u);
   EXPECT_GE(shared(r2.indices), 105u);  // 70%
   EXPECT_NEAR(r2.covering_radius, ref.covering_radius, 0.01 * ref.covering_radius);

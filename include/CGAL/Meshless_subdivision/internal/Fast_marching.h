@@ -94,8 +94,8 @@ class Fast_marching {
   explicit Fast_marching(const Grid& grid, bool with_labels = false, bool second_order = true)
       : grid_(&grid), with_labels_(with_labels), second_order_(second_order) {
     const std::size_t n = grid.number_of_allocated_slots();
-    value_.assign(n, std::numeric_limits<double>::infinity());
-    known_.assign(n, std::numeric_limits<double>::infinity());
+    value_.assign(n, std::numeric_limits<float>::infinity());
+    known_.assign(n, std::numeric_limits<float>::infinity());
     state_.resize(n);
     for (std::size_t v = 0; v < n; ++v) state_[v] = grid.in_band(std::uint32_t(v)) ? far : outside;
     if (with_labels_) label_.assign(n, invalid);
@@ -116,7 +116,7 @@ class Fast_marching {
       bool any = false;
       grid_->for_each_band_vertex_in_ball(sources[s], source_radius, [&](std::uint32_t v, double d2) {
         any = true;
-        const double d = std::sqrt(d2);
+        const float d = float(std::sqrt(d2));
         if (state_[v] == far) touched_.push_back(v);
         if (d < value_[v]) {
           value_[v] = d;
@@ -181,7 +181,7 @@ class Fast_marching {
     std::size_t within = 0;
     grid_->for_each_band_vertex_in_ball(source, source_radius, [&](std::uint32_t v, double d2) {
       ++within;
-      const double d = std::sqrt(d2);
+      const float d = float(std::sqrt(d2));
       if (!(d < value_[v])) return;
       if (state_[v] == far) touched_.push_back(v);
       value_[v] = d;
@@ -223,7 +223,7 @@ class Fast_marching {
   const Grid& grid() const { return *grid_; }
 
   /// returns the bytes of the workspace per slot.
-  double bytes_per_slot() const { return 8. + 8. + 1. + (with_labels_ ? 4. : 0.); }
+  double bytes_per_slot() const { return 4. + 4. + 1. + (with_labels_ ? 4. : 0.); }
 
  private:
   // `outside`: not a band vertex (never updated); `settled`: finalised by
@@ -318,8 +318,8 @@ class Fast_marching {
 
   void clear() {
     for (std::uint32_t v : touched_) {
-      value_[v] = std::numeric_limits<double>::infinity();
-      known_[v] = std::numeric_limits<double>::infinity();
+      value_[v] = std::numeric_limits<float>::infinity();
+      known_[v] = std::numeric_limits<float>::infinity();
       state_[v] = far;
       if (with_labels_) label_[v] = invalid;
     }
@@ -433,20 +433,25 @@ class Fast_marching {
     double t = solve(ax, n, h2, false);
     // the second-order terms failed: first order (the same when none was used)
     if (second && !(t >= best)) t = solve(ax, n, h2, true);
-    if (t < value_[u] && t <= max_distance) {
+    // stored in single precision (the heap key too, so that the two agree)
+    const float tf = float(t);
+    if (tf < value_[u] && t <= max_distance) {
       if (state_[u] == far) touched_.push_back(u);
-      value_[u] = t;
+      value_[u] = tf;
       state_[u] = trial;
       if (with_labels_) label_[u] = label_[best_v];  // the front that arrived first
-      heap_.push({t, u});
+      heap_.push({double(tf), u});
     }
   }
 
   const Grid* grid_;
   bool with_labels_;
   bool second_order_;
-  std::vector<double> value_;
-  std::vector<double> known_;
+  // Single precision: the values are distances of at most a few thousand dx,
+  // stored to 6e-8 of their size, far below the error of the scheme, and
+  // the workspaces (one per thread) take 8 bytes a slot less.
+  std::vector<float> value_;
+  std::vector<float> known_;
   std::vector<std::uint8_t> state_;
   std::vector<std::uint32_t> label_;
   std::vector<std::uint32_t> touched_;

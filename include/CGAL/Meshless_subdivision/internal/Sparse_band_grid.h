@@ -30,9 +30,9 @@ namespace internal {
 
 /// The memory a sparse band grid and its fast-marching workspace need per
 /// vertex slot (allocated vertex of a block), in bytes: the band flag (1),
-/// the tentative and the finalised distance (8 + 8), the state (1) and the
-/// label (4).
-constexpr double fast_marching_bytes_per_slot = 22.;
+/// the tentative and the finalised distance (4 + 4, single precision), the
+/// state (1) and the label (4).
+constexpr double fast_marching_bytes_per_slot = 14.;
 
 /// A sparse Cartesian grid of spacing `dx` in R^m restricted to a band.
 ///
