@@ -746,3 +746,66 @@ TEST(Pictures, CompositionsWithCaptions) {
   EXPECT_THROW(MS::compose_images({}, {}), std::invalid_argument);
   EXPECT_THROW(MS::write_composition_png(temp_dir() + "/no_such_dir_meshless/x.png", {a}, {}), std::runtime_error);
 }
+
+TEST(AdvancingFront, EdgeBound) {
+  const Point_vector<3> pts = MS::regular_sphere_points<3>(1000, 5);
+  // the default bound (5 mean nearest-neighbour distances) changes nothing on a regular sample
+  MS::Advancing_front_report bounded, free_report;
+  MS::Advancing_front_parameters no_bound;
+  no_bound.max_edge_factor = 0.;
+  const MS::Triangle_mesh_data a = MS::advancing_front_mesh(pts, MS::Advancing_front_parameters(), &bounded);
+  const MS::Triangle_mesh_data b = MS::advancing_front_mesh(pts, no_bound, &free_report);
+  // the same triangles (AFSR may list them in another order)
+  const auto canonical = [](Triangles t) {
+    for (auto& f : t) std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  EXPECT_EQ(canonical(a.triangles), canonical(b.triangles));
+  EXPECT_EQ(a.triangles.size(), 2 * 1000u - 4);
+  EXPECT_EQ(bounded.long_triangles_removed, 0u);
+  EXPECT_GT(bounded.max_edge_length, 0.);
+  EXPECT_EQ(free_report.max_edge_length, 0.);
+  double longest = 0.;
+  for (const auto& t : a.triangles)
+    for (std::size_t c = 0; c < 3; ++c) longest = std::max(longest, (a.points[t[c]] - a.points[t[(c + 1) % 3]]).norm());
+  EXPECT_LE(longest, bounded.max_edge_length);
+  // a bound below every edge leaves nothing
+  MS::Advancing_front_parameters tiny;
+  tiny.max_edge_factor = 0.1;
+  try {
+    MS::advancing_front_mesh(pts, tiny);
+    ADD_FAILURE() << "an empty reconstruction was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_edge_factor"), std::string::npos) << e.what();
+  }
+  MS::Advancing_front_parameters bad;
+  bad.max_edge_factor = -1.;
+  EXPECT_THROW(MS::advancing_front_mesh(pts, bad), std::invalid_argument);
+  // a bound between the short and the long edges of a sample with a sparse cap
+  // keeps the dense part's triangles and refuses the long ones
+  Point_vector<3> capped;
+  for (const auto& p : MS::regular_sphere_points<3>(3000, 6, 4))
+    if (p.z() < 0.6) capped.push_back(p);
+  capped.push_back(v3(0, 0, 1));  // the pole, far from the rest
+  MS::Advancing_front_report cap;
+  MS::Advancing_front_parameters three;
+  three.max_edge_factor = 3.;
+  const MS::Triangle_mesh_data c = MS::advancing_front_mesh(capped, three, &cap);
+  for (const auto& t : c.triangles)
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_LE((c.points[t[k]] - c.points[t[(k + 1) % 3]]).norm(), cap.max_edge_length);
+  EXPECT_EQ(cap.unreferenced_points, 1u);  // the pole
+  EXPECT_FALSE(cap.topology.closed());
+  EXPECT_GE(cap.topology.border_cycles, 1u);
+  // without the bound, AFSR spans the cap with long triangles to the pole
+  MS::Advancing_front_report open_report;
+  const MS::Triangle_mesh_data d = MS::advancing_front_mesh(capped, no_bound, &open_report);
+  double longest_free = 0.;
+  for (const auto& t : d.triangles)
+    for (std::size_t k = 0; k < 3; ++k)
+      longest_free = std::max(longest_free, (d.points[t[k]] - d.points[t[(k + 1) % 3]]).norm());
+  EXPECT_GT(longest_free, cap.max_edge_length);
+  std::printf("AFSR capped sphere: bound %.3g, %zu removed, %zu holes, chi %ld\n", cap.max_edge_length,
+              cap.long_triangles_removed, cap.topology.border_cycles, cap.topology.euler_characteristic);
+}

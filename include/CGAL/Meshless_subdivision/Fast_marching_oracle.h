@@ -547,6 +547,51 @@ class Fast_marching_oracle {
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double mean_nn = mean_nn_;
     const double connecting_radius = connecting_radius_;
+    // A point whose cell is empty on the grid (another point lies so close
+    // that it claimed all the band vertices around it), or a few points cut
+    // off from the rest because their cells are thinner than dx, lie between
+    // a nearby point and its neighbours: each such point gets that point and
+    // its natural neighbours as natural neighbours, with a warning.
+    // Subdivision can make such points where a level is very unevenly
+    // sampled; the averaging then moves them apart.
+    {
+      internal::Union_find uf(n);
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j : graph_.neighbors(i)) uf.unite(i, j);
+      std::vector<std::size_t> size(n, 0);
+      for (std::size_t i = 0; i < n; ++i) ++size[uf.find(i)];
+      const std::size_t largest = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
+      const std::size_t small = 8;  // at most this many points in a component so attached
+      std::vector<std::array<std::size_t, 2>> extra;
+      const double reach = 2. * parameters_.source_radius * dx_;
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t ci = uf.find(i);
+        if (ci == largest || size[ci] > small) continue;
+        std::size_t nearest = i;
+        double best = std::numeric_limits<double>::infinity();
+        surface_grid_.for_each_in_ball(points_[i], reach, [&](std::size_t j, double d2) {
+          if (uf.find(j) != ci && size[uf.find(j)] > small && (d2 < best || (d2 == best && j < nearest))) {
+            best = d2;
+            nearest = j;
+          }
+        });
+        if (nearest == i) continue;
+        extra.push_back({std::min(i, nearest), std::max(i, nearest)});
+        for (std::size_t q : graph_.neighbors(nearest)) extra.push_back({std::min(i, q), std::max(i, q)});
+        std::ostringstream os;
+        os << "point " << i << " lies " << std::sqrt(best) << " from point " << nearest
+           << ", closer than the grid resolves (grid spacing " << dx_ << "), and its Voronoi cell "
+           << (size[ci] == 1 ? "is empty on the grid" : "is cut off from the others")
+           << ": it takes point " << nearest << " and its natural neighbours as its own";
+        warnings_.push_back(os.str());
+      }
+      if (!extra.empty()) {
+        for (std::size_t i = 0; i < n; ++i)
+          for (std::size_t j : graph_.neighbors(i))
+            if (j > i) extra.push_back({i, j});
+        graph_.assign(n, extra);
+      }
+    }
     for (std::size_t i = 0; i < n; ++i)
       if (graph_.neighbors(i).empty()) {
         std::ostringstream os;

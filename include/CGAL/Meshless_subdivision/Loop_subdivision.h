@@ -31,9 +31,13 @@
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
+
+#include <Eigen/Geometry>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
@@ -310,6 +314,8 @@ struct Triangle_mesh_topology {
 struct Advancing_front_report {
   std::size_t input_points = 0;         ///< the points given
   std::size_t afsr_triangles = 0;       ///< the triangles of the reconstruction
+  double max_edge_length = 0.;          ///< the edge bound applied (0: none)
+  std::size_t long_triangles_removed = 0;  ///< triangles over the edge bound removed after AFSR
   std::size_t unreferenced_points = 0;  ///< input points in no triangle (dropped, or refused)
   std::size_t non_manifold_edges = 0;   ///< edges in more than two triangles, found while orienting
   std::size_t non_manifold_vertices = 0;  ///< vertices whose triangles do not form one fan, found while orienting
@@ -330,6 +336,16 @@ struct Advancing_front_parameters {
   /// AFSR's `beta` (its default 0.52): half the angle of the wedge in which
   /// only the radius of the candidate counts
   double beta = 0.52;
+  /// refuse triangles with an edge longer than this many times the mean
+  /// distance from a point to its nearest neighbour (0: no bound).  On a
+  /// sparse sample of a shape with sharp tips AFSR can otherwise span a few
+  /// huge triangles across the shape (measured: edges of 100 to 150 on a
+  /// 3000-point armadillo of diagonal 229, whose median edge is 4.5); the
+  /// bound makes AFSR's priority infinite for them (as CGAL's perimeter
+  /// example does), and any that its hole filling still makes are removed
+  /// afterwards (`Advancing_front_report::long_triangles_removed`), leaving
+  /// holes that Loop treats as borders
+  double max_edge_factor = 5.;
   /// drop the input points that are in no triangle (AFSR leaves out points
   /// it cannot attach, such as outliers and exact duplicates), reporting
   /// how many; otherwise refuse them (`std::runtime_error`)
@@ -417,6 +433,44 @@ struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_
   void polygon_orientation_reversed(std::size_t) { ++counts->reversed; }
 };
 
+/// The priority of AFSR's candidate facets: CGAL's default (the radius of the
+/// smallest Delaunay sphere), infinite (never chosen) for a facet with an
+/// edge longer than the square root of `squared_bound` (if positive).
+struct Edge_bounded_priority {
+  double squared_bound = 0.;
+  template <typename AdvancingFront, typename Cell_handle>
+  double operator()(const AdvancingFront& adv, Cell_handle& c, const int& index) const {
+    if (squared_bound > 0.)
+      for (int a = 1; a <= 3; ++a)
+        for (int b = a + 1; b <= 3; ++b)
+          if (CGAL::squared_distance(c->vertex((index + a) & 3)->point(), c->vertex((index + b) & 3)->point()) >
+              squared_bound)
+            return adv.infinity();
+    return adv.smallest_radius_delaunay_sphere(c, index);
+  }
+};
+
+/// returns the mean distance from a point of `points` to its nearest other
+/// point (CGAL's kd-tree); 0 for fewer than 2 points.
+inline double mean_nearest_neighbor_distance(const Point_vector<3>& points) {
+  typedef CGAL::Search_traits_3<CGAL::Epick> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  if (points.size() < 2) return 0.;
+  std::vector<CGAL::Epick::Point_3> cp;
+  cp.reserve(points.size());
+  for (const auto& p : points) cp.push_back(CGAL::Epick::Point_3(p[0], p[1], p[2]));
+  Search::Tree tree(cp.begin(), cp.end());
+  tree.build();
+  double sum = 0.;
+  for (const auto& q : cp) {
+    Search search(tree, q, 2);  // the point itself (or a copy), then its nearest other point
+    double d = 0.;
+    for (auto it = search.begin(); it != search.end(); ++it) d = std::max(d, std::sqrt(it->second));
+    sum += d;
+  }
+  return sum / double(points.size());
+}
+
 }  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionLoop
@@ -432,6 +486,10 @@ struct Orientation_counter : CGAL::Polygon_mesh_processing::Default_orientation_
 ///  - non-manifold edges and vertices (rare: AFSR grows a manifold, but its
 ///    final hole filling can pinch): refused with the first one named, or
 ///    cut apart by copying points (`split_non_manifold`);
+///  - huge triangles spanning the shape (AFSR on sparse samples of sharp
+///    tips): refused above `max_edge_factor` times the mean nearest-neighbour
+///    distance, through AFSR's priority, and removed if its hole filling
+///    still makes them;
 ///  - borders (holes AFSR did not close): kept (Loop has border rules), or
 ///    refused (`require_closed`); counted in `report->topology`.
 /// Throws `std::invalid_argument` for fewer than 4 points or a NaN or
@@ -454,13 +512,31 @@ inline Triangle_mesh_data advancing_front_mesh(const Point_vector<3>& points,
                                   " has a NaN or infinite coordinate");
     cpts.push_back(Point_3(points[i][0], points[i][1], points[i][2]));
   }
+  if (!(parameters.max_edge_factor >= 0.) || !std::isfinite(parameters.max_edge_factor))
+    throw std::invalid_argument("advancing front reconstruction: max_edge_factor must be a finite number >= 0");
+  r.max_edge_length = parameters.max_edge_factor > 0.
+                          ? parameters.max_edge_factor * internal::mean_nearest_neighbor_distance(points)
+                          : 0.;
   std::vector<std::array<std::size_t, 3>> soup;
   CGAL::advancing_front_surface_reconstruction(cpts.begin(), cpts.end(), std::back_inserter(soup),
+                                               internal::Edge_bounded_priority{r.max_edge_length * r.max_edge_length},
                                                parameters.radius_ratio_bound, parameters.beta);
   r.afsr_triangles = soup.size();
+  if (r.max_edge_length > 0.) {  // what the hole filling made beyond the bound
+    const double b2 = r.max_edge_length * r.max_edge_length;
+    const auto too_long = [&](const std::array<std::size_t, 3>& f) {
+      for (std::size_t c = 0; c < 3; ++c)
+        if ((points[f[c]] - points[f[(c + 1) % 3]]).squaredNorm() > b2) return true;
+      return false;
+    };
+    const std::size_t before = soup.size();
+    soup.erase(std::remove_if(soup.begin(), soup.end(), too_long), soup.end());
+    r.long_triangles_removed = before - soup.size();
+  }
   if (soup.empty())
     throw std::runtime_error("advancing front reconstruction of " + std::to_string(points.size()) +
-                             " points gave no triangle (are the points coplanar or collinear?)");
+                             " points gave no triangle (are the points coplanar or collinear?" +
+                             std::string(r.max_edge_length > 0. ? " Is max_edge_factor too small?" : "") + ")");
 
   // 1. the points in use, renumbered in input order
   std::vector<std::size_t> new_index(points.size(), std::size_t(-1));

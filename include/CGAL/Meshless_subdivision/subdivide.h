@@ -44,6 +44,9 @@ struct Subdivision_report {
   /// earlier one and were merged into it.  The paper's rule with uniform
   /// weights gives two pairs the same point when their joint neighbourhoods
   /// N_p ∪ N_q are the same set (it happens around adjacent points of valence 4).
+  /// Points that the averaging moves to the same spot (the same averaging
+  /// neighbourhood, seen on unevenly sampled real shapes) are merged too and
+  /// counted here.
   std::vector<std::size_t> merged;
 };
 
@@ -196,6 +199,8 @@ bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const We
       if (!report("neighbours")(0.)) return false;
       oracle.reset(current);
       if (!average<ConcurrencyTag>(current, oracle, weights, report("averaging"))) return false;
+      // two points with the same averaging neighbourhood move to the same spot
+      levels.merged.back() += internal::remove_coinciding_points<Oracle::dimension>(current, 0);
     }
     levels.sizes.push_back(current.size());
   }

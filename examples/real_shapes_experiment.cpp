@@ -1,0 +1,729 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The real-shape experiment (after the paper's Sec. 6, Figs. 9-12): for each
+// mesh of CGAL's data set, the dense cloud is the mesh's vertex set and the
+// original surface is the mesh.  The cloud is simplified to a base set P0 by
+// intrinsic farthest point simplification; P0 is subdivided twice by meshless
+// subdivision (fast-marching oracle, the paper's rule, uniform weights; the
+// first iteration reuses the simplification's geodesic Voronoi diagram) and
+// twice by Loop subdivision of its advancing front mesh.  The table compares
+// sizes, times, the distance of the points to the original surface (in % of
+// its bounding-box diagonal) and the uniformity rho_hat of the Euclidean
+// nearest-neighbour distances; pictures show P0, the meshless P2 and the
+// Loop P2 from one view, and the nearest-neighbour distance histograms.
+//
+//   real_shapes_experiment [--data DIR] [--output DIR] [--shapes a,b,c] [--base-size N] [--threads T] [--quiet]
+//
+// Everything is written atomically into the output directory: the table
+// (real_shapes.md, also printed on stdout), the point sets (PLY), the base
+// meshes (OFF) and the pictures (PNG).
+//
+// Exit codes: 0 success; 2 bad usage or bad input (an unknown option, a
+// missing mesh); 3 a failure while computing or writing (the table then says
+// which shape failed and why; the other shapes are still run).
+
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/IO.h>
+#include <CGAL/Meshless_subdivision/Loop_subdivision.h>
+#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
+#include <CGAL/Meshless_subdivision/metrics.h>
+#include <CGAL/Meshless_subdivision/pictures.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
+#include <CGAL/Meshless_subdivision/surface_distance.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/tags.h>
+
+#include <boost/program_options.hpp>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace MS = CGAL::Meshless_subdivision;
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const program = "real_shapes_experiment";
+
+struct Bad_input : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string fmt(const char* format, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, x);
+  return buf;
+}
+
+/// What the experiment knows of a shape of CGAL's data set: why it is in
+/// the experiment, its base-set size, and a view that shows it well.
+struct Shape_entry {
+  const char* name;
+  const char* kind;
+  std::size_t base_size;
+  double yaw, pitch;
+};
+const Shape_entry shape_table[] = {
+    {"armadillo", "scanned organic, 26002 points", 3000, 180, 0},
+    {"fandisk", "CAD part, sharp edges", 2000, 160, 30},
+    {"camel", "thin legs and neck", 2500, 90, 0},
+    {"knot1", "genus 1, nearby tubes", 1600, 0, 0},
+    {"anchor_dense", "CAD part, genus 4, sharp edges", 2000, 20, 35},
+    {"bunny00", "scanned organic, 37706 points", 3000, 0, 0},
+    {"elephant", "organic, genus 3, thin trunk", 1500, 0, 0},
+    {"diplodocus", "thin neck, tail and legs", 3000, 0, 0},
+    // its vertices lie on the edges of long thin CAD triangles: not a sample of the surface
+    {"rotor_small", "CAD, genus 1, vertices on the blade edges only", 1500, 90, 30},
+};
+const char* const default_shapes = "armadillo,fandisk,camel,knot1,anchor_dense";
+
+const Shape_entry* find_shape(const std::string& name) {
+  for (const Shape_entry& s : shape_table)
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+struct Options {
+  std::string data = "data/meshes", output = "out/real_shapes";
+  std::vector<std::string> shapes;
+  std::size_t base_size = 0;  // 0: the shape's own
+  int threads = 0;
+  bool quiet = false;
+};
+
+class Reporter {
+ public:
+  explicit Reporter(bool quiet) : quiet_(quiet) {}
+  void say(const std::string& line) const {
+    if (!quiet_) std::cerr << line << std::endl;
+  }
+  void warn(const std::string& line) const { std::cerr << program << ": warning: " << line << std::endl; }
+
+ private:
+  bool quiet_;
+};
+
+// ---------------------------------------------------------------------------
+// A documented repair: refined sets the oracle refuses
+
+/// A `DistanceOracle` around `Fast_marching_oracle<3>` that survives the
+/// refined sets the oracle refuses.  The paper's refinement rule can insert
+/// two points a small fraction of the grid spacing apart (the engine merges
+/// only exact coincidences), or a few points off the sampled surface; the
+/// discrete Voronoi cell of such a point holds no band vertex, it gets no
+/// natural neighbour, and the oracle refuses the whole set ("point i has no
+/// natural neighbour"), or a few stray points form a component of their own
+/// ("does not connect the points").  When `reset()` fails so, this adaptor
+///  1. leaves out the "twins": every point within dx / 2 of an earlier kept point;
+///  2. resets an oracle with `expect_connected = false` on the rest;
+///  3. while that oracle names a point without natural neighbour, leaves
+///     that point out too and resets again (at most `max_retries` times);
+/// and gives the points left out no natural neighbour: the engine then leaves
+/// them where the refinement put them (`average()` keeps an isolated point).
+/// Otherwise (the oracle accepts the set) it is the oracle itself.
+class Repairing_oracle {
+ public:
+  static constexpr int dimension = 3;
+  typedef MS::Fast_marching_oracle<3> Inner;
+  static constexpr int max_retries = 8;
+
+  Repairing_oracle() : relaxed_(relaxed_parameters()) {}
+
+  void reset(const MS::Point_vector<3>& points, const std::vector<std::array<std::size_t, 2>>& pairs) {
+    active_ = &inner_;
+    identity_ = true;
+    inner_.reset(points, pairs);
+  }
+  void reset(const MS::Point_vector<3>& points) {
+    active_ = &inner_;
+    identity_ = true;
+    try {
+      inner_.reset(points);
+      return;
+    } catch (const std::invalid_argument& e) {
+      if (!repairable(e.what())) throw;
+      last_error_ = e.what();
+    }
+    const double dx = inner_.grid_spacing();
+    const double tolerance = 0.5 * dx;
+    std::vector<char> out(points.size(), 0);
+    std::size_t twins = 0;
+    {
+      MS::internal::Point_kd_tree<3> tree(points);
+      for (std::size_t i = 0; i < points.size(); ++i)
+        for (std::size_t j : tree.within(points[i], tolerance))
+          if (j < i && !out[j]) {
+            out[i] = 1;
+            ++twins;
+            break;
+          }
+    }
+    std::size_t isolated = 0;
+    for (int attempt = 0;; ++attempt) {
+      std::vector<std::size_t> kept;
+      MS::Point_vector<3> sub;
+      for (std::size_t i = 0; i < points.size(); ++i)
+        if (!out[i]) {
+          kept.push_back(i);
+          sub.push_back(points[i]);
+        }
+      try {
+        relaxed_.reset(sub);
+      } catch (const std::invalid_argument& e) {
+        const std::string what = e.what();
+        const std::string head = "point ";
+        if (attempt >= max_retries || what.compare(0, head.size(), head) != 0 ||
+            what.find("has no natural neighbour") == std::string::npos)
+          throw;
+        const std::size_t k = std::stoul(what.substr(head.size()));
+        if (k >= kept.size()) throw;
+        out[kept[k]] = 1;
+        ++isolated;
+        continue;
+      }
+      // the points left out have no natural neighbour, the others those of the relaxed oracle
+      points_ = points;
+      to_inner_.assign(points.size(), none);
+      for (std::size_t k = 0; k < kept.size(); ++k) to_inner_[kept[k]] = k;
+      neighbours_.assign(points.size(), {});
+      for (std::size_t k = 0; k < kept.size(); ++k)
+        for (std::size_t j : relaxed_.natural_neighbors(k)) neighbours_[kept[k]].push_back(kept[j]);
+      active_ = &relaxed_;
+      identity_ = false;
+      ++repairs_;
+      left_out_ += twins + isolated;
+      std::ostringstream os;
+      os << twins << " points within dx/2 = " << fmt("%.3g", tolerance) << " of another and " << isolated
+         << " without natural neighbour left out of the band and not averaged";
+      last_repair_ = os.str();
+      return;
+    }
+  }
+
+  std::size_t number_of_points() const { return identity_ ? inner_.number_of_points() : points_.size(); }
+  const MS::Point_vector<3>& points() const { return identity_ ? inner_.points() : points_; }
+  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const {
+    return identity_ ? inner_.natural_neighbors(i) : neighbours_[i];
+  }
+  double geodesic_distance(std::size_t i, std::size_t j) const {
+    return identity_ ? inner_.geodesic_distance(i, j) : relaxed_.geodesic_distance(mapped(i), mapped(j));
+  }
+  MS::Vector<3> weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
+    if (identity_) return inner_.weighted_centroid(indices, weights);
+    std::vector<std::size_t> m;
+    m.reserve(indices.size());
+    for (std::size_t i : indices) m.push_back(mapped(i));
+    return relaxed_.weighted_centroid(m, weights);
+  }
+
+  /// the oracle of the last reset
+  const Inner& active() const { return *active_; }
+  /// the resets repaired, and the points left out in all
+  std::size_t repairs() const { return repairs_; }
+  std::size_t left_out() const { return left_out_; }
+  /// the refusal and the repair of the last repaired reset
+  const std::string& last_error() const { return last_error_; }
+  const std::string& last_repair() const { return last_repair_; }
+
+ private:
+  static constexpr std::size_t none = std::size_t(-1);
+  static MS::Fast_marching_oracle_parameters relaxed_parameters() {
+    MS::Fast_marching_oracle_parameters p;
+    p.expect_connected = false;
+    return p;
+  }
+  static bool repairable(const std::string& what) {
+    return what.find("has no natural neighbour") != std::string::npos ||
+           what.find("does not connect the points") != std::string::npos;
+  }
+  std::size_t mapped(std::size_t i) const {
+    const std::size_t k = to_inner_[i];
+    if (k == none) throw std::logic_error("a point without natural neighbours was used in a mask");
+    return k;
+  }
+  Inner inner_, relaxed_;
+  const Inner* active_ = &inner_;
+  bool identity_ = true;
+  MS::Point_vector<3> points_;
+  std::vector<std::size_t> to_inner_;
+  std::vector<std::vector<std::size_t>> neighbours_;
+  std::size_t repairs_ = 0, left_out_ = 0;
+  std::string last_error_, last_repair_;
+};
+
+// ---------------------------------------------------------------------------
+// One shape
+
+/// The measures of one point set.
+struct Set_measures {
+  std::size_t size = 0;
+  double seconds = 0.;  // the time that made the set from the previous level
+  MS::Surface_distance_statistics distance;
+  double rho1 = 0., rho_mean = 0.;  // rho_hat(1), and the mean of rho_hat(1..10), Euclidean
+};
+
+struct Shape_result {
+  std::string name, kind, error;
+  std::size_t dense = 0, duplicates = 0, mesh_faces = 0;
+  long euler = 0;
+  bool closed = false;
+  double diagonal = 0.;
+  double simplification_seconds = 0., covering_radius = 0., band_seconds = 0.;
+  std::size_t band_vertices = 0;
+  double afsr_seconds = 0.;
+  MS::Advancing_front_report afsr;
+  Set_measures base, meshless[2], loop[2];
+  std::size_t twins[2] = {0, 0};  // meshless points left unaveraged by Repairing_oracle, per level
+  std::vector<std::string> notes;
+};
+
+Set_measures measure(const MS::Point_vector<3>& pts, const MS::Surface_distance& surface, double seconds) {
+  Set_measures m;
+  m.size = pts.size();
+  m.seconds = seconds;
+  m.distance = surface.statistics<CGAL::Parallel_tag>(pts);
+  const std::vector<double> rho = MS::rho_hat_up_to<3>(pts, 10, false);
+  m.rho1 = rho[0];
+  m.rho_mean = 0.;
+  for (double r : rho) m.rho_mean += r / double(rho.size());
+  return m;
+}
+
+/// writes the triangle mesh as OFF, atomically.
+void write_off(const std::string& path, const MS::Point_vector<3>& points,
+               const std::vector<std::array<std::size_t, 3>>& triangles) {
+  MS::internal::write_atomically(path, [&](std::ostream& os) {
+    os.precision(17);
+    os << "OFF\n" << points.size() << ' ' << triangles.size() << " 0\n";
+    for (const auto& p : points) os << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for (const auto& t : triangles) os << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  });
+}
+
+/// returns the path of the mesh `name` under `dir` (DIR/name.off or DIR/meshes/name.off).
+std::string mesh_path(const std::string& dir, const std::string& name) {
+  for (const std::string& p : {dir + "/" + name + ".off", dir + "/meshes/" + name + ".off",
+                               dir + "/data/meshes/" + name + ".off"})
+    if (fs::is_regular_file(p)) return p;
+  throw Bad_input("no mesh '" + name + ".off' in '" + dir + "' (nor in its meshes/ or data/meshes/): give --data the "
+                  "directory of CGAL's meshes (scripts/real_shapes.sh unpacks them from libcgal-demo's data.tar.gz)");
+}
+
+void run_shape(const Options& o, const Reporter& report, const Shape_entry& entry, const std::string& path,
+               Shape_result& r) {
+  const std::string out = o.output + "/" + entry.name;
+  auto t = Clock::now();
+  // 1. the mesh: the original surface, and its vertices, the dense cloud
+  MS::Surface_distance::Mesh mesh;
+  if (!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.number_of_faces() == 0)
+    throw std::runtime_error("CGAL cannot read '" + path + "' as a polygon mesh (or it has no face)");
+  r.mesh_faces = mesh.number_of_faces();
+  r.closed = CGAL::is_closed(mesh);
+  r.euler = long(mesh.number_of_vertices()) - long(mesh.number_of_edges()) + long(mesh.number_of_faces());
+  MS::Point_vector<3> dense;
+  dense.reserve(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    dense.push_back(MS::Vector<3>(p.x(), p.y(), p.z()));
+  }
+  r.dense = dense.size();
+  r.duplicates = MS::merge_duplicate_points<3>(dense);
+  if (r.duplicates > 0)
+    r.notes.push_back(std::to_string(r.duplicates) + " repeated vertices merged before the simplification");
+  if (!r.closed) r.notes.push_back("the mesh is not closed");
+  const MS::Surface_distance surface(mesh);
+  r.diagonal = surface.bbox_diagonal();
+  report.say(std::string(entry.name) + ": " + std::to_string(r.dense) + " vertices, " + std::to_string(r.mesh_faces) +
+             " faces, " + (r.closed ? "closed" : "with border") + ", Euler characteristic " +
+             std::to_string(r.euler) + " (" + fmt("%.2f", seconds_since(t)) + " s)");
+
+  // 2. the base set: intrinsic farthest point simplification
+  const std::size_t size = o.base_size ? o.base_size : entry.base_size;
+  if (size >= r.dense)
+    throw Bad_input(std::string(entry.name) + ": --base-size " + std::to_string(size) + " is not below the " +
+                    std::to_string(r.dense) + " points of the mesh");
+  MS::Farthest_point_simplification_parameters fp;
+  fp.size = size;
+  MS::Farthest_point_simplification_result simp;
+  const MS::Point_vector<3> base = MS::farthest_point_simplified<3>(dense, fp, &simp);
+  r.simplification_seconds = simp.seconds;
+  r.band_seconds = simp.band_seconds;
+  r.covering_radius = simp.covering_radius;
+  r.band_vertices = simp.band_vertices;
+  for (const auto& w : simp.warnings) r.notes.push_back("simplification band: " + w);
+  report.say("  farthest point simplification to " + std::to_string(base.size()) + " points: covering radius " +
+             fmt("%.4g", simp.covering_radius) + " (" + fmt("%.3f", 100. * simp.covering_radius / r.diagonal) +
+             "% of the diagonal), " + std::to_string(simp.band_vertices) + " band vertices, " +
+             std::to_string(simp.natural_neighbor_pairs.size()) + " natural-neighbour pairs (" +
+             fmt("%.1f", simp.seconds) + " s)");
+  r.base = measure(base, surface, simp.seconds);
+  MS::write_points<3>(out + "_P0.ply", base);
+
+  // 3. meshless subdivision, two iterations, level by level
+  std::vector<MS::Point_vector<3>> meshless{base};
+  {
+    Repairing_oracle oracle;
+    t = Clock::now();
+    oracle.reset(base, simp.natural_neighbor_pairs);
+    const auto band = [&oracle]() {
+      return "dx " + fmt("%.4g", oracle.active().grid_spacing()) + ", r " +
+             fmt("%.4g", oracle.active().band_radius()) + ", " +
+             std::to_string(oracle.active().number_of_band_vertices()) + " band vertices";
+    };
+    report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
+    for (int level = 1; level <= 2; ++level) {
+      MS::Point_vector<3> p = meshless.back();
+      MS::Subdivision_report levels;
+      MS::Subdivision_options so;
+      so.iterations = 1;
+      so.oracle_is_reset = level == 1;  // the first reuses the simplification's Voronoi diagram
+      so.report = &levels;
+      if (level > 1) t = Clock::now();
+      const std::size_t repairs = oracle.repairs(), left_out = oracle.left_out();
+      if (!MS::subdivide<CGAL::Parallel_tag>(p, oracle, MS::Uniform_weights(), so))
+        throw std::runtime_error("the meshless subdivision was cancelled");
+      const double s = seconds_since(t);
+      for (const auto& w : oracle.active().warnings())
+        r.notes.push_back("meshless P" + std::to_string(level) + " band: " + w);
+      if (!levels.merged.empty() && levels.merged[0] > 0)
+        r.notes.push_back("meshless P" + std::to_string(level) + ": " + std::to_string(levels.merged[0]) +
+                          " coinciding refinement points merged");
+      if (oracle.repairs() > repairs) {
+        r.twins[level - 1] = oracle.left_out() - left_out;
+        r.notes.push_back("meshless P" + std::to_string(level) + ": the oracle refused the refined set (" +
+                          oracle.last_error() + "); repaired (Repairing_oracle, expect_connected = false): " +
+                          oracle.last_repair());
+        report.warn(std::string(entry.name) + ": " + r.notes.back());
+      }
+      report.say("  meshless iteration " + std::to_string(level) + ": " + std::to_string(meshless.back().size()) +
+                 " -> " + std::to_string(p.size()) + " points (" + fmt("%.1f", s) + " s; the last band: " + band() +
+                 ")");
+      r.meshless[level - 1] = measure(p, surface, s);
+      MS::write_points<3>(out + "_meshless_P" + std::to_string(level) + ".ply", p);
+      meshless.push_back(std::move(p));
+    }
+  }
+
+  // 4. Loop subdivision of the advancing front mesh of P0, two iterations
+  std::vector<MS::Point_vector<3>> loop{base};
+  {
+    t = Clock::now();
+    MS::Triangle_mesh_data m = MS::advancing_front_mesh(base, MS::Advancing_front_parameters(), &r.afsr);
+    r.afsr_seconds = seconds_since(t);
+    const auto& top = r.afsr.topology;
+    report.say("  advancing front mesh of P0: " + std::to_string(m.triangles.size()) + " triangles, " +
+               std::to_string(r.afsr.unreferenced_points) + " points left out, " + std::to_string(top.border_cycles) +
+               " holes, Euler characteristic " + std::to_string(top.euler_characteristic) + " (" +
+               fmt("%.2f", r.afsr_seconds) + " s)");
+    if (r.afsr.long_triangles_removed > 0)
+      r.notes.push_back("AFSR made " + std::to_string(r.afsr.long_triangles_removed) +
+                        " triangles with an edge over the bound " + fmt("%.4g", r.afsr.max_edge_length) +
+                        " (5 mean nearest-neighbour distances); removed");
+    if (r.afsr.unreferenced_points > 0)
+      r.notes.push_back("AFSR left " + std::to_string(r.afsr.unreferenced_points) +
+                        " base points out of its mesh (dropped for Loop)");
+    if (!top.closed())
+      r.notes.push_back("AFSR mesh has " + std::to_string(top.border_cycles) + " hole(s), " +
+                        std::to_string(top.border_edges) + " border edges (Loop's border rules apply)");
+    if (top.euler_characteristic != r.euler)
+      r.notes.push_back("AFSR mesh has Euler characteristic " + std::to_string(top.euler_characteristic) +
+                        ", the original " + std::to_string(r.euler));
+    write_off(out + "_afsr_P0.off", m.points, m.triangles);
+    for (int level = 1; level <= 2; ++level) {
+      t = Clock::now();
+      m = MS::loop_subdivide(m.points, m.triangles, 1, MS::Loop_implementation::cgal);
+      const double s = seconds_since(t);
+      report.say("  Loop iteration " + std::to_string(level) + ": " + std::to_string(m.points.size()) + " points (" +
+                 fmt("%.2f", s) + " s)");
+      r.loop[level - 1] = measure(m.points, surface, s + (level == 1 ? r.afsr_seconds : 0.));
+      MS::write_points<3>(out + "_loop_P" + std::to_string(level) + ".ply", m.points);
+      loop.push_back(m.points);
+    }
+    write_off(out + "_loop_P2.off", m.points, m.triangles);
+  }
+
+  // 5. pictures: one view for P0, meshless P2 and Loop P2; then coloured by
+  //    the distance to the surface over [0, 1% of the diagonal]; and the
+  //    nearest-neighbour distance histograms over one range
+  t = Clock::now();
+  const MS::Point_view view = MS::point_view(dense, MS::view_rotation(entry.yaw, entry.pitch));
+  const int W = 560, H = 560;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double splat = 0.45;
+  const auto render = [&](const MS::Point_vector<3>& p, const std::vector<double>* colour, double hi) {
+    return MS::render_points_image(p, view, colour, W, H, colour ? 0. : nan, colour ? hi : nan, splat);
+  };
+  const MS::Point_vector<3>& mp2 = meshless[2];
+  const MS::Point_vector<3>& lp2 = loop[2];
+  const std::vector<MS::internal::Rgb_image> plain = {render(base, nullptr, 0.), render(mp2, nullptr, 0.),
+                                                      render(lp2, nullptr, 0.)};
+  MS::internal::write_png(out + "_P0.png", plain[0], std::string(entry.name) + " P0");
+  MS::internal::write_png(out + "_meshless_P2.png", plain[1], std::string(entry.name) + " meshless P2");
+  MS::internal::write_png(out + "_loop_P2.png", plain[2], std::string(entry.name) + " Loop P2");
+  const double hi = 0.01 * r.diagonal;
+  const std::vector<double> dm = surface.distances<CGAL::Parallel_tag>(mp2), dl = surface.distances<CGAL::Parallel_tag>(lp2);
+  const std::vector<MS::internal::Rgb_image> coloured = {render(mp2, &dm, hi), render(lp2, &dl, hi)};
+  MS::write_composition_png(
+      out + "_comparison.png", {plain[0], plain[1], plain[2], coloured[0], coloured[1]},
+      {"P0: " + std::to_string(base.size()) + " points", "meshless P2: " + std::to_string(mp2.size()),
+       "Loop P2: " + std::to_string(lp2.size()), "meshless P2: distance 0-1%", "Loop P2: distance 0-1%"},
+      std::string(entry.name) + " - P0, meshless P2, Loop P2; distance to the surface, 0 (blue) to 1% of the diagonal (red)",
+      3, 2);
+  // Fig. 4: the Euclidean distance to the nearest neighbour, over [0, 2.5 x the meshless mean]
+  const std::vector<double> nb = MS::kth_neighbor_distances<3>(base, 1, false),
+                            nm = MS::kth_neighbor_distances<3>(mp2, 1, false),
+                            nl = MS::kth_neighbor_distances<3>(lp2, 1, false);
+  const double mean_m = MS::mean_std(nm).mean;
+  const MS::Histogram hm = MS::histogram(nm, 40, 0., 2.5 * mean_m), hl = MS::histogram(nl, 40, 0., 2.5 * mean_m);
+  const MS::Histogram hb = MS::histogram(nb, 40, 0., 2.5 * MS::mean_std(nb).mean);
+  MS::write_histogram_png(out + "_nn_histogram_P0.png", hb, "nearest-neighbour distance, P0");
+  MS::write_histogram_png(out + "_nn_histogram_meshless_P2.png", hm, "nearest-neighbour distance, meshless P2");
+  MS::write_histogram_png(out + "_nn_histogram_loop_P2.png", hl, "nearest-neighbour distance, Loop P2");
+  const std::string range = "0-" + fmt("%.3g", 2.5 * mean_m);
+  MS::write_composition_png(out + "_nn_histograms.png",
+                            {MS::histogram_image(hb, 480, 270), MS::histogram_image(hm, 480, 270),
+                             MS::histogram_image(hl, 480, 270)},
+                            {"P0: 0-" + fmt("%.3g", 2.5 * MS::mean_std(nb).mean), "meshless P2: " + range,
+                             "Loop P2: " + range},
+                            std::string(entry.name) + " - nearest-neighbour distance", 3, 2);
+  report.say("  pictures (" + fmt("%.1f", seconds_since(t)) + " s)");
+}
+
+// ---------------------------------------------------------------------------
+// The table
+
+std::string pct(double x) { return fmt(x < 0.0995 ? "%.3f" : "%.2f", x); }
+
+std::string table(const std::vector<Shape_result>& results) {
+  std::ostringstream os;
+  os << "# Real-shape experiment\n\n"
+     << "Dense cloud: the vertices of the mesh; original surface: the mesh.  P0: intrinsic farthest point "
+        "simplification of the dense cloud.  Meshless: two iterations, fast-marching oracle (defaults), the paper's "
+        "rule with uniform weights, the first iteration on the simplification's geodesic Voronoi diagram.  Loop: "
+        "two iterations (CGAL) of the advancing front mesh of P0.  Distances: from the points to the mesh (AABB "
+        "tree), in % of the mesh's bounding-box diagonal.  rho: rho_hat(1) of the Euclidean nearest-neighbour "
+        "distances, and the mean of rho_hat(k) over k = 1..10.  Times: wall clock, 2 threads.\n\n";
+  os << "## P2, side by side\n\n"
+     << "| shape | kind | dense | P0 | simplification (s) | meshless P2 | time (s) | mean dist (%) | max dist (%) | "
+        "rho(1) / mean rho | Loop P2 | time (s) | mean dist (%) | max dist (%) | rho(1) / mean rho |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      os << "| " << r.name << " | " << r.kind << " | failed: " << r.error << " |||||||||||||\n";
+      continue;
+    }
+    const Set_measures &m = r.meshless[1], &l = r.loop[1];
+    os << "| " << r.name << " | " << r.kind << " | " << r.dense << " | " << r.base.size << " | "
+       << fmt("%.1f", r.simplification_seconds) << " | " << m.size
+       << (r.twins[0] + r.twins[1] > 0 ? " (" + std::to_string(r.twins[0] + r.twins[1]) + " unaveraged*)" : std::string())
+       << " | "
+       << fmt("%.1f", r.meshless[0].seconds + m.seconds) << " | " << pct(m.distance.mean_percent()) << " | "
+       << pct(m.distance.max_percent()) << " | " << fmt("%.3f", m.rho1) << " / " << fmt("%.3f", m.rho_mean) << " | "
+       << l.size << " | " << fmt("%.2f", r.loop[0].seconds + l.seconds) << " | " << pct(l.distance.mean_percent())
+       << " | " << pct(l.distance.max_percent()) << " | " << fmt("%.3f", l.rho1) << " / " << fmt("%.3f", l.rho_mean)
+       << " |\n";
+  }
+  os << "\n## Level by level\n\n"
+     << "| shape | set | points | time (s) | mean dist (%) | rms dist (%) | max dist (%) | rho(1) | mean rho |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : results) {
+    if (!r.error.empty()) continue;
+    const auto row = [&](const char* set, const Set_measures& s) {
+      os << "| " << r.name << " | " << set << " | " << s.size << " | " << fmt("%.2f", s.seconds) << " | "
+         << pct(s.distance.mean_percent()) << " | " << pct(100. * s.distance.rms / s.distance.bbox_diagonal) << " | "
+         << pct(s.distance.max_percent()) << " | " << fmt("%.3f", s.rho1) << " | " << fmt("%.3f", s.rho_mean)
+         << " |\n";
+    };
+    row("P0", r.base);
+    row("meshless P1", r.meshless[0]);
+    row("meshless P2", r.meshless[1]);
+    row("Loop P1", r.loop[0]);
+    row("Loop P2", r.loop[1]);
+  }
+  os << "\n## Shapes and base meshes\n\n"
+     << "| shape | faces | closed | Euler char. | bbox diagonal | P0 covering radius (%) | band vertices | "
+        "AFSR triangles | AFSR left out | AFSR holes | AFSR Euler char. |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : results) {
+    if (!r.error.empty()) continue;
+    const auto& t = r.afsr.topology;
+    os << "| " << r.name << " | " << r.mesh_faces << " | " << (r.closed ? "yes" : "no") << " | " << r.euler << " | "
+       << fmt("%.4g", r.diagonal) << " | " << pct(100. * r.covering_radius / r.diagonal) << " | " << r.band_vertices
+       << " | " << t.faces << " | " << r.afsr.unreferenced_points << " | " << t.border_cycles << " | "
+       << t.euler_characteristic << " |\n";
+  }
+  bool any = false;
+  for (const auto& r : results)
+    for (const auto& n : r.notes) {
+      if (!any) os << "\nNotes:\n\n";
+      any = true;
+      os << "- " << r.name << ": " << n << "\n";
+    }
+  bool repaired = false;
+  for (const auto& r : results) repaired = repaired || r.twins[0] + r.twins[1] > 0;
+  if (repaired)
+    os << "\n(*) meshless points left unaveraged by the repair of the oracle's refusal of a refined set (see "
+          "Repairing_oracle in the source and the notes).\n";
+  os << "\nTargets: mean distance <= 0.2% and max distance <= 1% of the diagonal for the P2 of both methods.\n\n"
+     << "| shape | meshless mean | meshless max | Loop mean | Loop max |\n|---|---|---|---|---|\n";
+  for (const auto& r : results) {
+    if (!r.error.empty()) continue;
+    const auto ok = [](double v, double target) { return std::string(v <= target ? "met" : "missed") + " (" + pct(v) + ")"; };
+    os << "| " << r.name << " | " << ok(r.meshless[1].distance.mean_percent(), 0.2) << " | "
+       << ok(r.meshless[1].distance.max_percent(), 1.) << " | " << ok(r.loop[1].distance.mean_percent(), 0.2) << " | "
+       << ok(r.loop[1].distance.max_percent(), 1.) << " |\n";
+  }
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------
+// Command line
+
+bool parse(int argc, char** argv, Options& o) {
+  po::options_description desc("Options", 100, 50);
+  desc.add_options()
+      ("data", po::value<std::string>()->value_name("DIR"),
+       "the directory of CGAL's meshes (NAME.off in DIR, DIR/meshes or DIR/data/meshes; default data/meshes)")
+      ("output", po::value<std::string>()->value_name("DIR"), "the output directory (default out/real_shapes)")
+      ("shapes", po::value<std::string>()->value_name("A,B,C"),
+       (std::string("the shapes, comma-separated (default ") + default_shapes + ")").c_str())
+      ("base-size", po::value<std::size_t>()->value_name("N"),
+       "the size of every base set P0 (default: per shape, 1600 to 3000)")
+      ("threads", po::value<int>()->value_name("T"), "use at most T threads (default: all)")
+      ("quiet,q", "do not report the phases on stderr")
+      ("help,h", "print this help and exit");
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv)
+                  .options(desc)
+                  .style(po::command_line_style::unix_style ^ po::command_line_style::allow_guessing)
+                  .run(),
+              vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw Bad_input(std::string(e.what()) + "; run '" + program + " --help' for the options");
+  }
+  if (vm.count("help")) {
+    std::cout << "usage: " << program << " [options]\n\nThe real-shape experiment: intrinsic farthest point "
+              << "simplification of the vertices of CGAL's meshes, two iterations of meshless and of Loop "
+              << "subdivision, distances to the original mesh, uniformity, pictures.\n\n"
+              << desc << "\nShapes known:";
+    for (const Shape_entry& s : shape_table) std::cout << " " << s.name;
+    std::cout << "\n";
+    return false;
+  }
+  if (vm.count("data")) o.data = vm["data"].as<std::string>();
+  if (vm.count("output")) o.output = vm["output"].as<std::string>();
+  std::string list = vm.count("shapes") ? vm["shapes"].as<std::string>() : std::string(default_shapes);
+  std::stringstream ss(list);
+  for (std::string s; std::getline(ss, s, ',');)
+    if (!s.empty()) {
+      if (!find_shape(s)) {
+        std::string known;
+        for (const Shape_entry& e : shape_table) known += std::string(known.empty() ? "" : ", ") + e.name;
+        throw Bad_input("unknown shape '" + s + "'; the shapes known are " + known);
+      }
+      o.shapes.push_back(s);
+    }
+  if (o.shapes.empty()) throw Bad_input("--shapes names no shape");
+  if (vm.count("base-size")) {
+    o.base_size = vm["base-size"].as<std::size_t>();
+    if (o.base_size < 10) throw Bad_input("--base-size must be at least 10");
+  }
+  if (vm.count("threads")) {
+    o.threads = vm["threads"].as<int>();
+    if (o.threads < 1) throw Bad_input("--threads must be at least 1");
+  }
+  o.quiet = vm.count("quiet") > 0;
+  return true;
+}
+
+void on_signal(int sig) {
+  MS::remove_unfinished_output();
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+int run(const Options& o) {
+  const Reporter report(o.quiet);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(o.threads));
+#endif
+  // every mesh first, so that a missing one stops the run before any work
+  std::vector<std::string> paths;
+  for (const std::string& s : o.shapes) paths.push_back(mesh_path(o.data, s));
+  std::error_code ec;
+  fs::create_directories(o.output, ec);
+  if (ec || !fs::is_directory(o.output))
+    throw Bad_input("cannot create the output directory '" + o.output + "': " + ec.message());
+
+  const auto start = Clock::now();
+  std::vector<Shape_result> results;
+  bool failed = false;
+  for (std::size_t k = 0; k < o.shapes.size(); ++k) {
+    const Shape_entry& e = *find_shape(o.shapes[k]);
+    Shape_result r;
+    r.name = e.name;
+    r.kind = e.kind;
+    const auto t = Clock::now();
+    try {
+      run_shape(o, report, e, paths[k], r);
+    } catch (const Bad_input&) {
+      throw;
+    } catch (const std::exception& ex) {
+      r.error = ex.what();
+      failed = true;
+      std::cerr << program << ": " << e.name << " failed: " << ex.what() << std::endl;
+    }
+    report.say("  " + std::string(e.name) + " done in " + fmt("%.1f", seconds_since(t)) + " s");
+    results.push_back(std::move(r));
+  }
+  const std::string text = table(results) + "\nTotal time: " + fmt("%.1f", seconds_since(start)) + " s.\n";
+  MS::internal::write_atomically(o.output + "/real_shapes.md", [&](std::ostream& os) { os << text; });
+  std::cout << text << std::flush;
+  report.say("table, point sets and pictures written to " + o.output + "/");
+  return failed ? 3 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    Options o;
+    if (!parse(argc, argv, o)) return 0;
+    return run(o);
+  } catch (const Bad_input& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": error: " << e.what() << std::endl;
+    return 3;
+  }
+}
