@@ -563,7 +563,12 @@ class Fast_marching_oracle {
       const std::size_t largest = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
       const std::size_t small = 8;  // at most this many points in a component so attached
       std::vector<std::array<std::size_t, 2>> extra;
-      const double reach = 2. * parameters_.source_radius * dx_;
+      // (on one connected manifold, a few points cut off by the thin band,
+      // e.g. where it breaks up around a thin part, are attached within the
+      // band radius; otherwise only within 4 dx, so that separate parts stay
+      // apart)
+      const double reach = parameters_.expect_connected ? std::max(2. * parameters_.source_radius * dx_, r_)
+                                                        : 2. * parameters_.source_radius * dx_;
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t ci = uf.find(i);
         if (ci == largest || size[ci] > small) continue;
@@ -579,9 +584,8 @@ class Fast_marching_oracle {
         extra.push_back({std::min(i, nearest), std::max(i, nearest)});
         for (std::size_t q : graph_.neighbors(nearest)) extra.push_back({std::min(i, q), std::max(i, q)});
         std::ostringstream os;
-        os << "point " << i << " lies " << std::sqrt(best) << " from point " << nearest
-           << ", closer than the grid resolves (grid spacing " << dx_ << "), and its Voronoi cell "
-           << (size[ci] == 1 ? "is empty on the grid" : "is cut off from the others")
+        os << "point " << i << " lies " << std::sqrt(best) << " from point " << nearest << " (grid spacing " << dx_
+           << ") and its Voronoi cell " << (size[ci] == 1 ? "has no neighbour on the grid" : "is cut off from the others")
            << ": it takes point " << nearest << " and its natural neighbours as its own";
         warnings_.push_back(os.str());
       }
