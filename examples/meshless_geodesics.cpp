@@ -122,14 +122,7 @@ int run(const Options& o) {
   Progress_bar report(o.quiet);
 
   // the output first, so that no work is done for a result that cannot be written
-  try {
-    std::error_code ec;
-    if (fs::is_directory(o.output, ec))
-      throw std::invalid_argument("cannot write '" + o.output + "': it is a directory; give a file name");
-    MS::internal::check_writable_location(o.output);
-  } catch (const std::exception& e) {
-    throw Bad_input(e.what());
-  }
+  check_output_file(o.output);
   check_not_input(o.input, o.output);
 
   auto t = Clock::now();

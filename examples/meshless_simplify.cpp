@@ -125,15 +125,10 @@ int run(const Options& o) {
   Progress_bar report(o.quiet);
   try {
     MS::check_output_path<m>(o.output);
-    if (!o.indices.empty()) {
-      std::error_code ec;
-      if (fs::is_directory(o.indices, ec))
-        throw std::invalid_argument("cannot write '" + o.indices + "': it is a directory; give a file name");
-      MS::internal::check_writable_location(o.indices);
-    }
   } catch (const std::exception& e) {
     throw Bad_input(e.what());
   }
+  if (!o.indices.empty()) check_output_file(o.indices);
   check_not_input(o.input, o.output);
   if (!o.indices.empty()) {
     check_not_input(o.input, o.indices);
@@ -161,28 +156,10 @@ int run(const Options& o) {
   sp.size = o.size;
   sp.spacing = o.spacing;
   sp.first = static_cast<std::size_t>(o.first);
-  sp.band = o.band.parameters();
-  sp.progress = [&report](double f) {
-    report.update(f);
-    return true;
-  };
-  report.start("simplifying " + std::to_string(points.size()) + " points" +
-               (o.size ? " to " + std::to_string(o.size) : " to spacing " + format_number(o.spacing)));
-  MS::Farthest_point_simplification_result r;
-  try {
-    r = MS::farthest_point_simplification<m>(points, sp);
-  } catch (const std::length_error& e) {
-    report.finish();
-    throw Bad_input("'" + o.input + "': " + e.what() + o.band.memory_hint(r.grid_spacing));
-  } catch (const std::invalid_argument& e) {
-    report.finish();
-    throw Bad_input("'" + o.input + "': " + e.what());
-  } catch (const std::bad_alloc&) {
-    report.finish();
-    throw Failure("ran out of memory simplifying the input; increase --grid-spacing, or lower --memory-budget below "
-                  "the free memory");
-  }
-  report.finish();
+  const MS::Farthest_point_simplification_result r = simplify_points<m>(
+      points, sp, o.input, o.band, report,
+      "simplifying " + std::to_string(points.size()) + " points" +
+          (o.size ? " to " + std::to_string(o.size) : " to spacing " + format_number(o.spacing)));
   {
     std::ostringstream os;
     os.precision(4);

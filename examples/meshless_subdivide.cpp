@@ -418,28 +418,10 @@ std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporte
                     std::to_string(points.size()) + ", or drop --simplify");
   MS::Farthest_point_simplification_parameters sp;
   sp.size = o.simplify;
-  sp.band = o.band.parameters();
-  Progress_bar& bar = report.bar();
-  sp.progress = [&bar](double f) {
-    bar.update(f);
-    return true;
-  };
-  bar.start("simplifying " + std::to_string(points.size()) + " -> " + std::to_string(o.simplify) + " points");
-  MS::Farthest_point_simplification_result r;
-  try {
-    r = MS::farthest_point_simplification<m>(points, sp);
-  } catch (const std::length_error& e) {
-    bar.finish();
-    throw Bad_input("'" + o.input + "': " + e.what() + o.band.memory_hint(r.grid_spacing));
-  } catch (const std::invalid_argument& e) {
-    bar.finish();
-    throw Bad_input("'" + o.input + "': " + e.what());
-  } catch (const std::bad_alloc&) {
-    bar.finish();
-    throw Failure("ran out of memory simplifying the input; increase --grid-spacing, or lower --memory-budget "
-                  "below the free memory");
-  }
-  bar.finish();
+  const MS::Farthest_point_simplification_result r =
+      simplify_points<m>(points, sp, o.input, o.band, report.bar(),
+                         "simplifying " + std::to_string(points.size()) + " -> " + std::to_string(o.simplify) +
+                             " points");
   std::ostringstream os;
   os.precision(4);
   os << "  band of the input: grid spacing dx = " << r.grid_spacing << ", band radius r = " << r.band_radius << ", "

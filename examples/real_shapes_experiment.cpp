@@ -23,6 +23,8 @@
 // missing mesh); 3 a failure while computing or writing (the table then says
 // which shape failed and why; the other shapes are still run).
 
+#include "tool_support.h"
+
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/Loop_subdivision.h>
@@ -58,18 +60,9 @@
 
 namespace MS = CGAL::Meshless_subdivision;
 namespace po = boost::program_options;
-namespace fs = std::filesystem;
+using namespace tool;
 
 namespace {
-
-const char* const program = "real_shapes_experiment";
-
-struct Bad_input : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string fmt(const char* format, double x) {
   char buf[64];
@@ -552,14 +545,15 @@ std::string table(const std::vector<Shape_result>& results) {
        << " |\n";
   }
   os << "\n## Level by level\n\n"
-     << "| shape | set | points | time (s) | mean dist (%) | rms dist (%) | max dist (%) | rho(1) | mean rho |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "| shape | set | points | time (s) | mean dist (%) | rms dist (%) | 99th percentile (%) | max dist (%) | rho(1) "
+        "| mean rho |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : results) {
     if (!r.error.empty()) continue;
     const auto row = [&](const char* set, const Set_measures& s) {
       os << "| " << r.name << " | " << set << " | " << s.size << " | " << fmt("%.2f", s.seconds) << " | "
          << pct(s.distance.mean_percent()) << " | " << pct(100. * s.distance.rms / s.distance.bbox_diagonal) << " | "
-         << pct(s.distance.max_percent()) << " | " << fmt("%.3f", s.rho1) << " | " << fmt("%.3f", s.rho_mean)
+         << pct(s.distance.p99_percent()) << " | " << pct(s.distance.max_percent()) << " | " << fmt("%.3f", s.rho1) << " | " << fmt("%.3f", s.rho_mean)
          << " |\n";
     };
     row("P0", r.base);
@@ -666,12 +660,6 @@ bool parse(int argc, char** argv, Options& o) {
   return true;
 }
 
-void on_signal(int sig) {
-  MS::remove_unfinished_output();
-  std::signal(sig, SIG_DFL);
-  std::raise(sig);
-}
-
 int run(const Options& o) {
   const Reporter report(o.quiet);
 #ifdef CGAL_LINKED_WITH_TBB
@@ -719,17 +707,9 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  try {
+  return run_main("real_shapes_experiment", "use smaller base sets (--base-size)", [&] {
     Options o;
-    if (!parse(argc, argv, o)) return 0;
+    if (!parse(argc, argv, o)) return exit_success;
     return run(o);
-  } catch (const Bad_input& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
-    return 3;
-  }
+  });
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
+#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 
 #include <boost/program_options.hpp>
 
@@ -233,10 +234,13 @@ struct Band_options {
   }
 
   /// the hint that follows a grid of spacing `dx` refused for the memory budget.
+  /// (`dx` <= 0: the spacing is not known)
   std::string memory_hint(double dx) const {
     return " (the budget is --memory-budget " + format_number(memory_budget_gib) +
-           " GiB: raise it if the machine has the memory, or coarsen the grid, e.g. --grid-spacing " +
-           format_number(2. * dx) + ", twice the spacing " + format_number(dx) + " of this band)";
+           " GiB: raise it if the machine has the memory, or coarsen the grid" +
+           (dx > 0. ? ", e.g. --grid-spacing " + format_number(2. * dx) + ", twice the spacing " +
+                          format_number(dx) + " of this band)"
+                    : " with a larger --grid-spacing)");
   }
 
   /// the paragraph of --help on the defaults.
@@ -282,6 +286,18 @@ inline void check_not_input(const std::string& input, const std::string& output)
   if (same_file(input, output))
     throw Bad_input("OUTPUT '" + output + "' is the same file as INPUT '" + input +
                     "'; the tool never writes over its input: choose another output path");
+}
+
+/// refuses an output file path that is a directory or cannot be created.
+inline void check_output_file(const std::string& path) {
+  try {
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+      throw std::invalid_argument("cannot write '" + path + "': it is a directory; give a file name");
+    MS::internal::check_writable_location(path);
+  } catch (const std::exception& e) {
+    throw Bad_input(e.what());
+  }
 }
 
 /// reads the points of R^m of `path`, at least m + 1 of them.
@@ -385,6 +401,38 @@ class Progress_bar {
   double fraction_ = 0.;
   Clock::time_point started_, last_;
 };
+
+/// runs the intrinsic farthest point simplification of the points of
+/// `input` with `parameters` under the phase `phase` of `bar`, its errors
+/// turned into Bad_input (bad input, a band beyond the memory budget) or
+/// Failure (out of memory).
+template <int m>
+MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
+                                                         MS::Farthest_point_simplification_parameters parameters,
+                                                         const std::string& input, const Band_options& band,
+                                                         Progress_bar& bar, const std::string& phase) {
+  parameters.band = band.parameters();
+  parameters.progress = [&bar](double f) {
+    bar.update(f);
+    return true;
+  };
+  bar.start(phase);
+  try {
+    MS::Farthest_point_simplification_result r = MS::farthest_point_simplification<m>(points, parameters);
+    bar.finish();
+    return r;
+  } catch (const std::length_error& e) {
+    bar.finish();
+    throw Bad_input("'" + input + "': " + e.what() + band.memory_hint(0.));
+  } catch (const std::invalid_argument& e) {
+    bar.finish();
+    throw Bad_input("'" + input + "': " + e.what());
+  } catch (const std::bad_alloc&) {
+    bar.finish();
+    throw Failure("ran out of memory simplifying the input; increase --grid-spacing, or lower --memory-budget "
+                  "below the free memory");
+  }
+}
 
 inline void on_signal(int sig) {
   MS::remove_unfinished_output();

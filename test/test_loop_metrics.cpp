@@ -664,11 +664,21 @@ TEST(SurfaceDistance, PointsAtKnownOffsetsFromACube) {
     EXPECT_NEAR(s.mean, mean, 1e-12);
     EXPECT_NEAR(s.rms, std::sqrt(sq), 1e-12);
     EXPECT_NEAR(s.max, 0.5, 1e-12);
+    EXPECT_NEAR(s.p99, 0.5, 1e-12);  // ceil(0.99 * 7) = 7: the largest
     EXPECT_NEAR(s.max_percent(), 100. * 0.5 / std::sqrt(3.), 1e-10);
     EXPECT_NEAR(s.mean_percent(), 100. * mean / std::sqrt(3.), 1e-10);
     EXPECT_TRUE((sd->closest_point(v3(1.3, 0.5, 1.4)) - v3(1, 0.5, 1)).norm() < 1e-12);
   }
   EXPECT_NEAR(MS::surface_distance_statistics(q, quad_mesh).max, 0.5, 1e-12);
+  {
+    // 200 distances 0.001, 0.002, ..., 0.2: the 99th percentile is the 198th
+    std::vector<double> d(200);
+    for (std::size_t i = 0; i < d.size(); ++i) d[(i * 37) % 200] = 0.001 * double(i + 1);
+    const MS::Surface_distance_statistics s = from_triangles.statistics_of(d);
+    EXPECT_NEAR(s.p99, 0.198, 1e-12);
+    EXPECT_NEAR(s.max, 0.2, 1e-12);
+    EXPECT_NEAR(s.mean, 0.1005, 1e-12);
+  }
   EXPECT_NEAR(MS::surface_distance_statistics(q, corners, tris).max, 0.5, 1e-12);
   Point_vector<3> bad = q;
   bad[2][0] = std::numeric_limits<double>::infinity();

@@ -128,44 +128,19 @@ struct Compact_distance_map {
   std::vector<std::uint16_t> values;
   double step = 1.;  // the value of one unit of `values`
 
-  /// builds the map from the vertices `ids` (any order) and their values.
-  template <class ValueOf>
-  void assign(std::vector<std::uint32_t> ids, const ValueOf& value_of) {
-    std::sort(ids.begin(), ids.end());
-    blocks.clear();
-    masks.clear();
-    offsets.clear();
-    values.clear();
-    values.reserve(ids.size());
-    set_step(ids.begin(), ids.end(), value_of);
-    for (std::uint32_t v : ids) {
-      const std::uint32_t b = v / block_size, l = v % block_size;
-      if (blocks.empty() || blocks.back() != b) {
-        blocks.push_back(b);
-        offsets.push_back(std::uint32_t(values.size()));
-        masks.insert(masks.end(), words, 0);
-      }
-      masks[(blocks.size() - 1) * words + l / 64] |= std::uint64_t(1) << (l % 64);
-      values.push_back(quantise(value_of(v)));
-    }
-    blocks.shrink_to_fit();
-    masks.shrink_to_fit();
-    offsets.shrink_to_fit();
-    values.shrink_to_fit();
-  }
-
   /// builds the map from the blocks `blks` (increasing) that hold the
-  /// vertices `vertices` (any order), for which `present(v)` holds, and
-  /// their values: the same map as `assign()` without sorting the vertices.
+  /// `count` vertices for which `present(v)` holds, their values `value_of(v)`
+  /// lying in [0, `largest`] (for a march, the value of the vertex finalised
+  /// last).
   template <class Present, class ValueOf>
-  void assign_blocks(const std::vector<std::uint32_t>& blks, const std::vector<std::uint32_t>& vertices,
+  void assign_blocks(const std::vector<std::uint32_t>& blks, std::size_t count, double largest,
                      const Present& present, const ValueOf& value_of) {
     blocks.assign(blks.begin(), blks.end());
     blocks.shrink_to_fit();
     std::vector<std::uint64_t>(blks.size() * words, 0).swap(masks);
     std::vector<std::uint32_t>(blks.size()).swap(offsets);
-    std::vector<std::uint16_t>(vertices.size()).swap(values);
-    set_step(vertices.begin(), vertices.end(), value_of);
+    std::vector<std::uint16_t>(count).swap(values);
+    step = largest > 0. ? largest / 65535. : 1.;
     std::size_t k = 0;
     for (std::size_t j = 0; j < blks.size(); ++j) {
       offsets[j] = std::uint32_t(k);
@@ -201,12 +176,6 @@ struct Compact_distance_map {
   }
 
  private:
-  template <class Iterator, class ValueOf>
-  void set_step(Iterator begin, Iterator end, const ValueOf& value_of) {
-    double top = 0.;
-    for (Iterator it = begin; it != end; ++it) top = std::max(top, double(value_of(*it)));
-    step = top > 0. ? top / 65535. : 1.;
-  }
   std::uint16_t quantise(double x) const {
     const double q = std::floor(x / step + 0.5);
     return std::uint16_t(std::min(65535., std::max(0., q)));
@@ -492,49 +461,10 @@ class Fast_marching_oracle {
               "width, or decrease --grid-spacing";
         throw std::invalid_argument(os.str());
       }
-      std::vector<std::uint64_t> keys;
-      const std::size_t slots = grid_.number_of_slots();
-      for (std::size_t s = 0; s < slots; ++s) {
-        const std::uint32_t v = std::uint32_t(s);
-        if (!grid_.in_band(v) || !voronoi.is_finalised(v)) continue;
-        const std::uint32_t lv = voronoi.label(v);
-        for (int a = 0; a < m; ++a) {
-          const std::uint32_t u = grid_.neighbor(v, a, +1);
-          if (u == Grid::invalid || !grid_.in_band(u) || !voronoi.is_finalised(u)) continue;
-          const std::uint32_t lu = voronoi.label(u);
-          if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
-        }
-      }
-      // Each pair comes with the number of band edges across which its
-      // labels meet: a measure of the area of their common Voronoi face.
-      // Where four cells meet nearly at one Voronoi vertex, the grid lets two
-      // opposite cells touch over a few edges: such a contact is a
-      // discretisation artefact (a flip of a nearly cocircular quadrilateral)
-      // that would insert a refinement point beside two others.  Pairs whose
-      // contact is below `min_contact_fraction` of the median are dropped.
-      std::sort(keys.begin(), keys.end());
-      contacts_.clear();
-      for (std::size_t a = 0; a < keys.size();) {
-        std::size_t b = a;
-        while (b < keys.size() && keys[b] == keys[a]) ++b;
-        contacts_.push_back({keys[a], b - a});
-        a = b;
-      }
-      std::vector<std::size_t> counts;
-      for (const auto& c : contacts_) counts.push_back(c.second);
-      std::size_t median = 0;
-      if (!counts.empty()) {
-        std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
-        median = counts[counts.size() / 2];
-      }
-      const double min_contact = parameters_.min_contact_fraction * double(median);
-      std::vector<std::array<std::size_t, 2>> edges;
-      edges.reserve(contacts_.size());
-      for (const auto& c : contacts_)
-        if (double(c.second) >= min_contact)
-          edges.push_back({std::size_t(c.first >> 32), std::size_t(c.first & 0xffffffffu)});
-      graph_.assign(n, edges);
-      if (parameters_.resolve_crossing_pairs) resolve_crossing_pairs();
+      // each pair with the number of band edges across which its labels meet
+      contacts_ = internal::label_contacts(voronoi);
+      internal::natural_neighbor_graph<m>(points_, contacts_, parameters_.min_contact_fraction,
+                                          parameters_.resolve_crossing_pairs, graph_);
     }
     timer("voronoi");
   }
@@ -656,8 +586,11 @@ class Fast_marching_oracle {
       Point_vector<m> src(1, points_[i]);
       fm->run(src, parameters_.map_source_radius * dx_, extents_[i]);
       const Marching& f = *fm;
+      // (the vertices are finalised in increasing order of their values)
+      const std::vector<std::uint32_t>& done = f.finalised_vertices();
       maps_[i].assign_blocks(
-          fm->finalised_blocks(), f.finalised_vertices(), [&](std::uint32_t v) { return f.is_finalised(v); },
+          fm->finalised_blocks(), done.size(), done.empty() ? 0. : f.value(done.back()),
+          [&](std::uint32_t v) { return f.is_finalised(v); },
           [&](std::uint32_t v) { return f.value(v); });
     });
     timer("maps");
@@ -840,21 +773,6 @@ class Fast_marching_oracle {
   };
 
   // J = 1/2 sum w d^2 and V = sum w d grad d at g
-  std::size_t contact(std::size_t a, std::size_t b) const {
-    const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-    auto it = std::lower_bound(contacts_.begin(), contacts_.end(), std::make_pair(key, std::size_t(0)));
-    return (it != contacts_.end() && it->first == key) ? it->second : 0;
-  }
-
-  // Drops, in every 4-clique {p, q, a, b} of the neighbour graph, the weaker
-  // of the two diagonals of its weakest split into opposite pairs (see
-  // `Fast_marching_oracle_parameters::resolve_crossing_pairs`).  Repeats
-  // until no 4-clique is left; deterministic (pairs in increasing order).
-  void resolve_crossing_pairs() {
-    internal::resolve_crossing_pairs<m>(points_, graph_,
-                                        [this](std::size_t a, std::size_t b) { return contact(a, b); });
-  }
-
   // J(g) = 1/2 sum_k w_k d_k(g)^2 and V(g) = grad J = 1/2 sum_k w_k grad(d_k^2)
   // (eq. 9), from quadratic fits of the squared distance maps around g: the
   // squared distance is smooth at its source, where the distance has a cone,

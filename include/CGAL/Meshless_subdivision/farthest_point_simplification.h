@@ -464,52 +464,12 @@ Farthest_point_simplification_result farthest_point_simplification(
   // the natural neighbours: labels that meet across a band edge
   const std::size_t k = result.indices.size();
   if (k > 1) {
-    std::vector<std::uint64_t> keys;
-    const std::size_t slots = grid.number_of_slots();
-    for (std::size_t s = 0; s < slots; ++s) {
-      const std::uint32_t v = std::uint32_t(s);
-      if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
-      const std::uint32_t lv = fm.label(v);
-      for (int a = 0; a < m; ++a) {
-        const std::uint32_t u = grid.neighbor(v, a, +1);
-        if (!grid.in_band(u) || !fm.is_finalised(u)) continue;
-        const std::uint32_t lu = fm.label(u);
-        if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
-      }
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<std::pair<std::uint64_t, std::size_t>> contacts;
-    for (std::size_t a = 0; a < keys.size();) {
-      std::size_t b = a;
-      while (b < keys.size() && keys[b] == keys[a]) ++b;
-      contacts.push_back({keys[a], b - a});
-      a = b;
-    }
-    std::vector<std::size_t> counts;
-    for (const auto& c : contacts) counts.push_back(c.second);
-    std::size_t median = 0;
-    if (!counts.empty()) {
-      std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(counts.size() / 2), counts.end());
-      median = counts[counts.size() / 2];
-    }
-    const double min_contact = parameters.band.min_contact_fraction * double(median);
-    std::vector<std::array<std::size_t, 2>> edges;
-    for (const auto& c : contacts)
-      if (double(c.second) >= min_contact)
-        edges.push_back({std::size_t(c.first >> 32), std::size_t(c.first & 0xffffffffu)});
+    Point_vector<m> base;
+    base.reserve(k);
+    for (std::size_t i : result.indices) base.push_back(points[i]);
     internal::Neighbor_graph graph;
-    graph.assign(k, edges);
-    if (parameters.band.resolve_crossing_pairs) {
-      Point_vector<m> base;
-      base.reserve(k);
-      for (std::size_t i : result.indices) base.push_back(points[i]);
-      auto contact = [&](std::size_t a, std::size_t b) -> std::size_t {
-        const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
-        auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(key, std::size_t(0)));
-        return (it != contacts.end() && it->first == key) ? it->second : 0;
-      };
-      internal::resolve_crossing_pairs<m>(base, graph, contact);
-    }
+    internal::natural_neighbor_graph<m>(base, internal::label_contacts(fm), parameters.band.min_contact_fraction,
+                                        parameters.band.resolve_crossing_pairs, graph);
     for (std::size_t p = 0; p < k; ++p)
       for (std::size_t q : graph.neighbors(p))
         if (q > p) result.natural_neighbor_pairs.push_back({p, q});

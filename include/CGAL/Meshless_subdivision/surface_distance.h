@@ -44,11 +44,14 @@ struct Surface_distance_statistics {
   double mean = 0.;           ///< the mean distance
   double rms = 0.;            ///< the root mean square distance
   double max = 0.;            ///< the largest distance
+  double p99 = 0.;            ///< the 99th percentile of the distances (99% of the points are as close or closer)
   double bbox_diagonal = 0.;  ///< the diagonal of the surface's bounding box
   /// the mean distance in percent of the bounding-box diagonal
   double mean_percent() const { return 100. * mean / bbox_diagonal; }
   /// the largest distance in percent of the bounding-box diagonal
   double max_percent() const { return 100. * max / bbox_diagonal; }
+  /// the 99th percentile in percent of the bounding-box diagonal
+  double p99_percent() const { return 100. * p99 / bbox_diagonal; }
 };
 
 /// \ingroup PkgMeshlessSubdivisionMetrics
@@ -136,7 +139,7 @@ class Surface_distance {
     s.points = d.size();
     s.bbox_diagonal = diagonal_;
     if (d.empty()) {
-      s.mean = s.rms = s.max = std::numeric_limits<double>::quiet_NaN();
+      s.mean = s.rms = s.max = s.p99 = std::numeric_limits<double>::quiet_NaN();
       return s;
     }
     double sum = 0., sq = 0.;
@@ -147,6 +150,11 @@ class Surface_distance {
     }
     s.mean = sum / double(d.size());
     s.rms = std::sqrt(sq / double(d.size()));
+    // the smallest distance that at least 99% of the points do not exceed
+    std::vector<double> sorted(d);
+    const std::size_t k = std::size_t(std::ceil(0.99 * double(d.size()))) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+    s.p99 = sorted[k];
     return s;
   }
 

@@ -462,6 +462,38 @@ class Fast_marching {
   Heap heap_;
 };
 
+/// returns the pairs of labels of `fm`'s last march that meet across a band
+/// edge, each as the key (min << 32 | max) and the number of band edges
+/// across which they meet (a measure of the area of their common Voronoi
+/// face), sorted by key: the contacts of the discrete geodesic Voronoi
+/// diagram (paper Sec. 6.2.2).
+template <int m>
+std::vector<std::pair<std::uint64_t, std::size_t>> label_contacts(const Fast_marching<m>& fm) {
+  const Sparse_band_grid<m>& grid = fm.grid();
+  std::vector<std::uint64_t> keys;
+  const std::size_t slots = grid.number_of_slots();
+  for (std::size_t s = 0; s < slots; ++s) {
+    const std::uint32_t v = std::uint32_t(s);
+    if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+    const std::uint32_t lv = fm.label(v);
+    for (int a = 0; a < m; ++a) {
+      const std::uint32_t u = grid.neighbor(v, a, +1);
+      if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
+      const std::uint32_t lu = fm.label(u);
+      if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<std::pair<std::uint64_t, std::size_t>> contacts;
+  for (std::size_t a = 0; a < keys.size();) {
+    std::size_t b = a;
+    while (b < keys.size() && keys[b] == keys[a]) ++b;
+    contacts.push_back({keys[a], b - a});
+    a = b;
+  }
+  return contacts;
+}
+
 }  // namespace internal
 }  // namespace Meshless_subdivision
 }  // namespace CGAL

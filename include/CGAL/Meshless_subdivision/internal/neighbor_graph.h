@@ -9,8 +9,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -94,6 +96,45 @@ void resolve_crossing_pairs(const Point_vector<m>& points, Neighbor_graph& graph
           edges.push_back({p, q});
     graph.assign(n, edges);
   }
+}
+
+/// returns the number of band edges across which the cells of `a` and `b`
+/// meet, from contacts sorted by key (see `label_contacts()`); 0 if they do not.
+inline std::size_t contact_count(const std::vector<std::pair<std::uint64_t, std::size_t>>& contacts, std::size_t a,
+                                 std::size_t b) {
+  const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+  auto it = std::lower_bound(contacts.begin(), contacts.end(), std::make_pair(key, std::size_t(0)));
+  return (it != contacts.end() && it->first == key) ? it->second : 0;
+}
+
+/// builds the natural-neighbour graph of `points` from the contacts of their
+/// Voronoi cells: the pairs whose contact is at least `min_contact_fraction`
+/// of the median contact (where four cells meet nearly at one Voronoi
+/// vertex, the grid lets two opposite cells touch over a few edges, a
+/// discretisation artefact), then, if `resolve_crossing`, without the weaker
+/// diagonal of every 4-clique (`resolve_crossing_pairs()`).
+template <int m>
+void natural_neighbor_graph(const Point_vector<m>& points,
+                            const std::vector<std::pair<std::uint64_t, std::size_t>>& contacts,
+                            double min_contact_fraction, bool resolve_crossing, Neighbor_graph& graph) {
+  std::vector<std::size_t> counts;
+  counts.reserve(contacts.size());
+  for (const auto& c : contacts) counts.push_back(c.second);
+  std::size_t median = 0;
+  if (!counts.empty()) {
+    std::nth_element(counts.begin(), counts.begin() + std::ptrdiff_t(counts.size() / 2), counts.end());
+    median = counts[counts.size() / 2];
+  }
+  const double min_contact = min_contact_fraction * double(median);
+  std::vector<std::array<std::size_t, 2>> edges;
+  edges.reserve(contacts.size());
+  for (const auto& c : contacts)
+    if (double(c.second) >= min_contact)
+      edges.push_back({std::size_t(c.first >> 32), std::size_t(c.first & 0xffffffffu)});
+  graph.assign(points.size(), edges);
+  if (resolve_crossing)
+    resolve_crossing_pairs<m>(points, graph,
+                              [&](std::size_t a, std::size_t b) { return contact_count(contacts, a, b); });
 }
 
 }  // namespace internal
