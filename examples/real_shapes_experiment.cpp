@@ -70,6 +70,9 @@ std::string fmt(const char* format, double x) {
   return buf;
 }
 
+/// a percentage with three significant digits or two decimals
+std::string pct(double x) { return fmt(x < 0.0995 ? "%.3f" : "%.2f", x); }
+
 /// What the experiment knows of a shape of CGAL's data set: why it is in
 /// the experiment, its base-set size, and a view that shows it well.
 struct Shape_entry {
@@ -91,6 +94,8 @@ const Shape_entry shape_table[] = {
     // spacings from the others, the simplification picks it second and the
     // oracle finds it no natural neighbour; rotor_small: its vertices lie on
     // the edges of long thin CAD triangles, not a sample of the surface
+    {"refined_elephant", "organic, genus 3, thin trunk", 3000, 0, 0},
+    {"fandisk_large", "CAD part, sharp edges", 4000, 160, 30},
     {"anchor_dense", "CAD part, genus 4, sharp edges", 2000, 20, 35},
     {"bunny00", "scanned organic, 37706 points", 3000, 0, 0},
     {"diplodocus", "thin neck, tail and legs", 3000, 0, 0},
@@ -125,154 +130,6 @@ class Reporter {
 };
 
 // ---------------------------------------------------------------------------
-// A documented repair: refined sets the oracle refuses
-
-/// A `DistanceOracle` around `Fast_marching_oracle<3>` that survives the
-/// refined sets the oracle refuses.  The paper's refinement rule can insert
-/// two points a small fraction of the grid spacing apart (the engine merges
-/// only exact coincidences), or a few points off the sampled surface; the
-/// discrete Voronoi cell of such a point holds no band vertex, it gets no
-/// natural neighbour, and the oracle refuses the whole set ("point i has no
-/// natural neighbour"), or a few stray points form a component of their own
-/// ("does not connect the points").  When `reset()` fails so, this adaptor
-///  1. leaves out the "twins": every point within dx / 2 of an earlier kept point;
-///  2. resets an oracle with `expect_connected = false` on the rest;
-///  3. while that oracle names a point without natural neighbour, leaves
-///     that point out too and resets again (at most `max_retries` times);
-/// and gives the points left out no natural neighbour: the engine then leaves
-/// them where the refinement put them (`average()` keeps an isolated point).
-/// Otherwise (the oracle accepts the set) it is the oracle itself.
-class Repairing_oracle {
- public:
-  static constexpr int dimension = 3;
-  typedef MS::Fast_marching_oracle<3> Inner;
-  static constexpr int max_retries = 8;
-
-  Repairing_oracle() : relaxed_(relaxed_parameters()) {}
-
-  void reset(const MS::Point_vector<3>& points, const std::vector<std::array<std::size_t, 2>>& pairs) {
-    active_ = &inner_;
-    identity_ = true;
-    inner_.reset(points, pairs);
-  }
-  void reset(const MS::Point_vector<3>& points) {
-    active_ = &inner_;
-    identity_ = true;
-    try {
-      inner_.reset(points);
-      return;
-    } catch (const std::invalid_argument& e) {
-      if (!repairable(e.what())) throw;
-      last_error_ = e.what();
-    }
-    const double dx = inner_.grid_spacing();
-    const double tolerance = 0.5 * dx;
-    std::vector<char> out(points.size(), 0);
-    std::size_t twins = 0;
-    {
-      MS::internal::Point_kd_tree<3> tree(points);
-      for (std::size_t i = 0; i < points.size(); ++i)
-        for (std::size_t j : tree.within(points[i], tolerance))
-          if (j < i && !out[j]) {
-            out[i] = 1;
-            ++twins;
-            break;
-          }
-    }
-    std::size_t isolated = 0;
-    for (int attempt = 0;; ++attempt) {
-      std::vector<std::size_t> kept;
-      MS::Point_vector<3> sub;
-      for (std::size_t i = 0; i < points.size(); ++i)
-        if (!out[i]) {
-          kept.push_back(i);
-          sub.push_back(points[i]);
-        }
-      try {
-        relaxed_.reset(sub);
-      } catch (const std::invalid_argument& e) {
-        const std::string what = e.what();
-        const std::string head = "point ";
-        if (attempt >= max_retries || what.compare(0, head.size(), head) != 0 ||
-            what.find("has no natural neighbour") == std::string::npos)
-          throw;
-        const std::size_t k = std::stoul(what.substr(head.size()));
-        if (k >= kept.size()) throw;
-        out[kept[k]] = 1;
-        ++isolated;
-        continue;
-      }
-      // the points left out have no natural neighbour, the others those of the relaxed oracle
-      points_ = points;
-      to_inner_.assign(points.size(), none);
-      for (std::size_t k = 0; k < kept.size(); ++k) to_inner_[kept[k]] = k;
-      neighbours_.assign(points.size(), {});
-      for (std::size_t k = 0; k < kept.size(); ++k)
-        for (std::size_t j : relaxed_.natural_neighbors(k)) neighbours_[kept[k]].push_back(kept[j]);
-      active_ = &relaxed_;
-      identity_ = false;
-      ++repairs_;
-      left_out_ += twins + isolated;
-      std::ostringstream os;
-      os << twins << " points within dx/2 = " << fmt("%.3g", tolerance) << " of another and " << isolated
-         << " without natural neighbour left out of the band and not averaged";
-      last_repair_ = os.str();
-      return;
-    }
-  }
-
-  std::size_t number_of_points() const { return identity_ ? inner_.number_of_points() : points_.size(); }
-  const MS::Point_vector<3>& points() const { return identity_ ? inner_.points() : points_; }
-  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const {
-    return identity_ ? inner_.natural_neighbors(i) : neighbours_[i];
-  }
-  double geodesic_distance(std::size_t i, std::size_t j) const {
-    return identity_ ? inner_.geodesic_distance(i, j) : relaxed_.geodesic_distance(mapped(i), mapped(j));
-  }
-  MS::Vector<3> weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
-    if (identity_) return inner_.weighted_centroid(indices, weights);
-    std::vector<std::size_t> m;
-    m.reserve(indices.size());
-    for (std::size_t i : indices) m.push_back(mapped(i));
-    return relaxed_.weighted_centroid(m, weights);
-  }
-
-  /// the oracle of the last reset
-  const Inner& active() const { return *active_; }
-  /// the resets repaired, and the points left out in all
-  std::size_t repairs() const { return repairs_; }
-  std::size_t left_out() const { return left_out_; }
-  /// the refusal and the repair of the last repaired reset
-  const std::string& last_error() const { return last_error_; }
-  const std::string& last_repair() const { return last_repair_; }
-
- private:
-  static constexpr std::size_t none = std::size_t(-1);
-  static MS::Fast_marching_oracle_parameters relaxed_parameters() {
-    MS::Fast_marching_oracle_parameters p;
-    p.expect_connected = false;
-    return p;
-  }
-  static bool repairable(const std::string& what) {
-    return what.find("has no natural neighbour") != std::string::npos ||
-           what.find("does not connect the points") != std::string::npos;
-  }
-  std::size_t mapped(std::size_t i) const {
-    const std::size_t k = to_inner_[i];
-    if (k == none) throw std::logic_error("a point without natural neighbours was used in a mask");
-    return k;
-  }
-  Inner inner_, relaxed_;
-  const Inner* active_ = &inner_;
-  bool identity_ = true;
-  MS::Point_vector<3> points_;
-  std::vector<std::size_t> to_inner_;
-  std::vector<std::vector<std::size_t>> neighbours_;
-  std::size_t repairs_ = 0, left_out_ = 0;
-  std::string last_error_, last_repair_;
-};
-
-// ---------------------------------------------------------------------------
 // One shape
 
 /// The measures of one point set.
@@ -281,6 +138,7 @@ struct Set_measures {
   double seconds = 0.;  // the time that made the set from the previous level
   MS::Surface_distance_statistics distance;
   double rho1 = 0., rho_mean = 0.;  // rho_hat(1), and the mean of rho_hat(1..10), Euclidean
+  MS::Vector<3> farthest = MS::Vector<3>::Zero();  // the point farthest from the surface
 };
 
 struct Shape_result {
@@ -294,7 +152,6 @@ struct Shape_result {
   double afsr_seconds = 0.;
   MS::Advancing_front_report afsr;
   Set_measures base, meshless[2], loop[2];
-  std::size_t twins[2] = {0, 0};  // meshless points left unaveraged by Repairing_oracle, per level
   std::vector<std::string> notes;
 };
 
@@ -302,7 +159,9 @@ Set_measures measure(const MS::Point_vector<3>& pts, const MS::Surface_distance&
   Set_measures m;
   m.size = pts.size();
   m.seconds = seconds;
-  m.distance = surface.statistics<CGAL::Parallel_tag>(pts);
+  const std::vector<double> d = surface.distances<CGAL::Parallel_tag>(pts);
+  m.distance = surface.statistics_of(d);
+  if (!d.empty()) m.farthest = pts[std::size_t(std::max_element(d.begin(), d.end()) - d.begin())];
   const std::vector<double> rho = MS::rho_hat_up_to<3>(pts, 10, false);
   m.rho1 = rho[0];
   m.rho_mean = 0.;
@@ -383,13 +242,12 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
   // 3. meshless subdivision, two iterations, level by level
   std::vector<MS::Point_vector<3>> meshless{base};
   {
-    Repairing_oracle oracle;
+    MS::Fast_marching_oracle<3> oracle;
     t = Clock::now();
     oracle.reset(base, simp.natural_neighbor_pairs);
     const auto band = [&oracle]() {
-      return "dx " + fmt("%.4g", oracle.active().grid_spacing()) + ", r " +
-             fmt("%.4g", oracle.active().band_radius()) + ", " +
-             std::to_string(oracle.active().number_of_band_vertices()) + " band vertices";
+      return "dx " + fmt("%.4g", oracle.grid_spacing()) + ", r " + fmt("%.4g", oracle.band_radius()) + ", " +
+             std::to_string(oracle.number_of_band_vertices()) + " band vertices";
     };
     report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
     for (int level = 1; level <= 2; ++level) {
@@ -400,22 +258,13 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
       so.oracle_is_reset = level == 1;  // the first reuses the simplification's Voronoi diagram
       so.report = &levels;
       if (level > 1) t = Clock::now();
-      const std::size_t repairs = oracle.repairs(), left_out = oracle.left_out();
       if (!MS::subdivide<CGAL::Parallel_tag>(p, oracle, MS::Uniform_weights(), so))
         throw std::runtime_error("the meshless subdivision was cancelled");
       const double s = seconds_since(t);
-      for (const auto& w : oracle.active().warnings())
-        r.notes.push_back("meshless P" + std::to_string(level) + " band: " + w);
+      for (const auto& w : oracle.warnings()) r.notes.push_back("meshless P" + std::to_string(level) + " band: " + w);
       if (!levels.merged.empty() && levels.merged[0] > 0)
         r.notes.push_back("meshless P" + std::to_string(level) + ": " + std::to_string(levels.merged[0]) +
-                          " coinciding refinement points merged");
-      if (oracle.repairs() > repairs) {
-        r.twins[level - 1] = oracle.left_out() - left_out;
-        r.notes.push_back("meshless P" + std::to_string(level) + ": the oracle refused the refined set (" +
-                          oracle.last_error() + "); repaired (Repairing_oracle, expect_connected = false): " +
-                          oracle.last_repair());
-        report.warn(std::string(entry.name) + ": " + r.notes.back());
-      }
+                          " coinciding points merged");
       report.say("  meshless iteration " + std::to_string(level) + ": " + std::to_string(meshless.back().size()) +
                  " -> " + std::to_string(p.size()) + " points (" + fmt("%.1f", s) + " s; the last band: " + band() +
                  ")");
@@ -461,6 +310,18 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
       loop.push_back(m.points);
     }
     write_off(out + "_loop_P2.off", m.points, m.triangles);
+  }
+
+  // where each method's P2 is farthest from the surface
+  for (const auto& [method, set] : {std::pair<const char*, const Set_measures*>{"meshless", &r.meshless[1]},
+                                    std::pair<const char*, const Set_measures*>{"Loop", &r.loop[1]}}) {
+    const MS::Vector<3>& x = set->farthest;
+    const MS::Vector<3> c = surface.closest_point(x);
+    r.notes.push_back(std::string(method) + " P2: farthest from the surface at (" + fmt("%.4g", x[0]) + ", " +
+                      fmt("%.4g", x[1]) + ", " + fmt("%.4g", x[2]) + "), " + pct(set->distance.max_percent()) +
+                      "% of the diagonal from the surface point (" + fmt("%.4g", c[0]) + ", " + fmt("%.4g", c[1]) +
+                      ", " + fmt("%.4g", c[2]) + "); 99% of its points within " + pct(set->distance.p99_percent()) +
+                      "%");
   }
 
   // 5. pictures: one view for P0, meshless P2 and Loop P2; then coloured by
@@ -513,7 +374,6 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
 // ---------------------------------------------------------------------------
 // The table
 
-std::string pct(double x) { return fmt(x < 0.0995 ? "%.3f" : "%.2f", x); }
 
 std::string table(const std::vector<Shape_result>& results) {
   std::ostringstream os;
@@ -536,7 +396,6 @@ std::string table(const std::vector<Shape_result>& results) {
     const Set_measures &m = r.meshless[1], &l = r.loop[1];
     os << "| " << r.name << " | " << r.kind << " | " << r.dense << " | " << r.base.size << " | "
        << fmt("%.1f", r.simplification_seconds) << " | " << m.size
-       << (r.twins[0] + r.twins[1] > 0 ? " (" + std::to_string(r.twins[0] + r.twins[1]) + " unaveraged*)" : std::string())
        << " | "
        << fmt("%.1f", r.meshless[0].seconds + m.seconds) << " | " << pct(m.distance.mean_percent()) << " | "
        << pct(m.distance.max_percent()) << " | " << fmt("%.3f", m.rho1) << " / " << fmt("%.3f", m.rho_mean) << " | "
@@ -581,11 +440,6 @@ std::string table(const std::vector<Shape_result>& results) {
       any = true;
       os << "- " << r.name << ": " << n << "\n";
     }
-  bool repaired = false;
-  for (const auto& r : results) repaired = repaired || r.twins[0] + r.twins[1] > 0;
-  if (repaired)
-    os << "\n(*) meshless points left unaveraged by the repair of the oracle's refusal of a refined set (see "
-          "Repairing_oracle in the source and the notes).\n";
   os << "\nTargets: mean distance <= 0.2% and max distance <= 1% of the diagonal for the P2 of both methods.\n\n"
      << "| shape | meshless mean | meshless max | Loop mean | Loop max |\n|---|---|---|---|---|\n";
   for (const auto& r : results) {

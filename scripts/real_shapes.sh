@@ -24,7 +24,7 @@ if [ ! -f "$tarball" ]; then
 fi
 
 # the meshes of every shape the experiment knows; only these are unpacked
-meshes=(armadillo fandisk camel knot1 elephant anchor_dense bunny00 diplodocus rotor_small)
+meshes=(armadillo fandisk camel knot1 elephant refined_elephant fandisk_large anchor_dense bunny00 diplodocus rotor_small)
 data="$build/data"
 mkdir -p "$data"
 need=()
