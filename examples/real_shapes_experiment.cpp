@@ -82,26 +82,32 @@ struct Shape_entry {
   double yaw, pitch;
 };
 const Shape_entry shape_table[] = {
-    // the default five
-    {"armadillo", "scanned organic, 26002 points", 3000, 180, 0},
-    {"fandisk", "CAD part, sharp edges", 2000, 160, 30},
-    {"camel", "thin legs and neck", 2500, 90, 0},
+    // the default five.  The base sizes make the covering radius of P0 about
+    // 0.6-0.8% of the bounding-box diagonal: both methods round sharp edges
+    // and pull thin tips in by about that much (1.1-1.4 covering radii at
+    // the worst point), so the largest distance stays under 1%
+    {"armadillo", "scanned organic, 26002 points", 6000, 180, 0},
+    {"fandisk_large", "CAD part, sharp edges", 8000, 160, 30},
+    {"camel", "thin legs and neck", 7000, 90, 0},
     {"knot1", "genus 1, nearby tubes", 1600, 0, 0},
-    {"elephant", "organic, genus 3, thin trunk", 1500, 0, 0},
-    // others, on demand (--shapes).  anchor_dense: meshless P1 (2000-point
+    {"refined_elephant", "organic, genus 3, thin trunk, 44460 points", 6000, 0, 0},
+    // others, on demand (--shapes).  fandisk and elephant: coarser meshes of
+    // the same shapes (6475 and 2775 vertices), with the base sizes of the
+    // first version of the experiment (covering radius 1.6% and 1.9%: the
+    // largest distances pass 1%); anchor_dense: meshless P1 (2000-point
     // base) has points 2.4% off the surface, and the second iteration fails
     // in the projector; bunny00: a vertex in its filled bottom lies 7 mean
     // spacings from the others, the simplification picks it second and the
     // oracle finds it no natural neighbour; rotor_small: its vertices lie on
     // the edges of long thin CAD triangles, not a sample of the surface
-    {"refined_elephant", "organic, genus 3, thin trunk", 3000, 0, 0},
-    {"fandisk_large", "CAD part, sharp edges", 4000, 160, 30},
+    {"fandisk", "CAD part, sharp edges", 2000, 160, 30},
+    {"elephant", "organic, genus 3, thin trunk", 1500, 0, 0},
     {"anchor_dense", "CAD part, genus 4, sharp edges", 2000, 20, 35},
     {"bunny00", "scanned organic, 37706 points", 3000, 0, 0},
     {"diplodocus", "thin neck, tail and legs", 3000, 0, 0},
     {"rotor_small", "CAD, genus 1, vertices on the blade edges only", 1500, 90, 30},
 };
-const char* const default_shapes = "armadillo,fandisk,camel,knot1,elephant";
+const char* const default_shapes = "armadillo,fandisk_large,camel,knot1,refined_elephant";
 
 const Shape_entry* find_shape(const std::string& name) {
   for (const Shape_entry& s : shape_table)
@@ -464,7 +470,7 @@ bool parse(int argc, char** argv, Options& o) {
       ("shapes", po::value<std::string>()->value_name("A,B,C"),
        (std::string("the shapes, comma-separated (default ") + default_shapes + ")").c_str())
       ("base-size", po::value<std::size_t>()->value_name("N"),
-       "the size of every base set P0 (default: per shape, 1500 to 3000)")
+       "the size of every base set P0 (default: per shape, 1600 to 8000)")
       ("threads", po::value<int>()->value_name("T"), "use at most T threads (default: all)")
       ("quiet,q", "do not report the phases on stderr")
       ("help,h", "print this help and exit");

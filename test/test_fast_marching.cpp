@@ -9,6 +9,7 @@
 
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
@@ -284,6 +285,40 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
   // distance maps it was 9.5e-3 and 3.5e-3)
   EXPECT_LE(worst, 2.5e-3);
   EXPECT_LE(mean / count, 1e-3);
+}
+
+// A mask whose Euclidean centroid lies beyond the projector's reach (points
+// on opposite sides of the sphere: their centroid is its centre) gives a
+// point on the sphere, started from the mask point nearest to that centroid,
+// in both oracles; each such start is counted.
+TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
+  const Point_vector<3>& pts = sphere_2144();
+  Fast_marching_oracle<3> o;
+  o.reset(pts);
+  // p, its antipode q, and a neighbour of each
+  std::size_t q = 1;
+  for (std::size_t j = 0; j < pts.size(); ++j)
+    if (pts[j].dot(pts[0]) < pts[q].dot(pts[0])) q = j;
+  ASSERT_LT(pts[q].dot(pts[0]), -0.99);
+  const std::vector<std::size_t> mask = {0, o.natural_neighbors(0).front(), q, o.natural_neighbors(q).front()};
+  const std::vector<double> w = {0.3, 0.2, 0.25, 0.25};
+  Vector<3> e = Vector<3>::Zero();
+  for (std::size_t k = 0; k < mask.size(); ++k) e += w[k] * pts[mask[k]];
+  ASSERT_LT(e.norm(), 0.2);  // far inside: beyond the projector's reach
+  EXPECT_THROW(o.projector().project(e), std::runtime_error);
+  EXPECT_EQ(o.number_of_far_starts(), 0u);
+  const Vector<3> g = o.weighted_centroid(mask, w);
+  EXPECT_EQ(o.number_of_far_starts(), 1u);
+  EXPECT_NEAR(g.norm(), 1., 2e-3);
+  // the nearest mask point to e is p (weight 0.3 pulls e towards it): g stays on p's side
+  EXPECT_GT(g.dot(pts[0]), 0.9);
+  Extrinsic_oracle<3> x;
+  x.reset(pts);
+  const Vector<3> gx = x.weighted_centroid(mask, w);
+  EXPECT_NEAR(gx.norm(), 1., 2e-3);
+  EXPECT_GT(gx.dot(pts[0]), 0.9);
+  o.reset(pts);
+  EXPECT_EQ(o.number_of_far_starts(), 0u);
 }
 
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.

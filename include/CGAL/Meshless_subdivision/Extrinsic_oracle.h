@@ -89,7 +89,17 @@ class Extrinsic_oracle {
     const Point_vector<m>& p = oracle_.points();
     Vector e = Vector::Zero();
     for (std::size_t k = 0; k < indices.size(); ++k) e += weights[k] * p[indices[k]];
-    return oracle_.projector().project(e);
+    try {
+      return oracle_.projector().project(e);
+    } catch (const std::runtime_error&) {
+      if (indices.empty()) throw;
+    }
+    // e lies beyond the projector's reach (a mask that wraps around a part
+    // thinner than its own width): the mask's point nearest to e
+    std::size_t best = indices[0];
+    for (std::size_t i : indices)
+      if ((p[i] - e).squaredNorm() < (p[best] - e).squaredNorm()) best = i;
+    return oracle_.projector().project(p[best]);
   }
 
   /// returns the geodesic distances from point `i` to every point (see

@@ -598,6 +598,7 @@ class Fast_marching_oracle {
     for (const auto& mp : maps_) map_bytes_ += mp.bytes();
     projector_.reset(points_);
     descent_failures_ = 0;
+    far_starts_ = 0;
   }
 
  public:
@@ -643,7 +644,7 @@ class Fast_marching_oracle {
   Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
     Vector e = Vector::Zero();
     for (std::size_t k = 0; k < indices.size(); ++k) e += weights[k] * points_[indices[k]];
-    Vector g = projector_.project(e);
+    Vector g = projected_start(e, indices);
     double j0;
     Vector v;
     if (!energy(indices, weights, g, j0, v)) {
@@ -749,6 +750,11 @@ class Fast_marching_oracle {
   /// returns how many centroids since `reset()` were left at g_0 because a
   /// distance map did not reach it.
   std::size_t number_of_descent_failures() const { return descent_failures_; }
+  /// returns how many centroids since `reset()` started from the point of
+  /// their mask nearest to the Euclidean centroid, because that centroid lay
+  /// beyond the projector's reach (a mask that wraps around a part thinner
+  /// than its own width).
+  std::size_t number_of_far_starts() const { return far_starts_; }
   /// returns the projector.
   const Projector& projector() const { return projector_; }
   /// returns the grid.
@@ -1116,7 +1122,23 @@ class Fast_marching_oracle {
     void operator++() { ++value; }
     operator std::size_t() const { return value.load(); }
   };
-  mutable Counter descent_failures_;
+  mutable Counter descent_failures_, far_starts_;
+
+  // g_0 of Algorithm 2: the projection of the Euclidean centroid `e` of the
+  // points `indices`; when e lies beyond the projector's reach, the
+  // projection of the point of the mask nearest to e (a point of the cloud)
+  Vector projected_start(const Vector& e, const std::vector<std::size_t>& indices) const {
+    try {
+      return projector_.project(e);
+    } catch (const std::runtime_error&) {
+      if (indices.empty()) throw;
+    }
+    ++far_starts_;
+    std::size_t best = indices[0];
+    for (std::size_t i : indices)
+      if ((points_[i] - e).squaredNorm() < (points_[best] - e).squaredNorm()) best = i;
+    return projector_.project(points_[best]);
+  }
 };
 
 }  // namespace Meshless_subdivision
