@@ -265,9 +265,46 @@ class Fast_marching_oracle {
   /// them.  Throws `std::length_error` before allocating when the memory
   /// estimate exceeds the budget.  Noise larger than the band is reported
   /// in `warnings()`.
+  ///
+  /// When `expect_connected` holds and the union of balls connects the
+  /// points but the thin band around their implicit surface does not (the
+  /// geodesic Voronoi graph has a part of more than 8 points apart from the
+  /// rest: the implicit surface of an unevenly sampled thin part can leave
+  /// the band), the band is built again twice as thick, at most twice, then
+  /// as the whole union of balls; a warning says so.
   void reset(const Point_vector<m>& points) {
-    build_band(points);
-    compute_natural_neighbors();
+    const double width = parameters_.surface_band_width;
+    std::vector<std::string> widened;
+    try {
+      for (int attempt = 0;; ++attempt) {
+        build_band(points);
+        compute_natural_neighbors();
+        const std::size_t parts = parameters_.expect_connected && parameters_.surface_band_width > 0.
+                                      ? large_graph_components(attached_component_size)
+                                      : 1;
+        if (parts <= 1) break;
+        // (the half-width may exceed surface_band_width dx: noisy points widen it)
+        const double now = surface_band_half_width_ / dx_;
+        const double next = attempt < 2 ? 2. * now : 0.;
+        std::ostringstream os;
+        os.precision(3);
+        os << "the thin band (half-width " << surface_band_half_width_ << " = " << now
+           << " dx around the implicit surface) splits the geodesic Voronoi graph into " << parts
+           << " parts of more than " << attached_component_size << " points, though the balls of radius " << r_
+           << " connect them: the band is built again ";
+        if (next > 0.)
+          os << next << " dx thick";
+        else
+          os << "as the whole union of balls (surface_band_width = 0)";
+        widened.push_back(os.str());
+        parameters_.surface_band_width = next;
+      }
+    } catch (...) {
+      parameters_.surface_band_width = width;
+      throw;
+    }
+    parameters_.surface_band_width = width;
+    warnings_.insert(warnings_.begin(), widened.begin(), widened.end());
     compute_local_maps();
   }
 
@@ -491,7 +528,7 @@ class Fast_marching_oracle {
       std::vector<std::size_t> size(n, 0);
       for (std::size_t i = 0; i < n; ++i) ++size[uf.find(i)];
       const std::size_t largest = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
-      const std::size_t small = 8;  // at most this many points in a component so attached
+      const std::size_t small = attached_component_size;  // at most this many points in a component so attached
       std::vector<std::array<std::size_t, 2>> extra;
       // (on one connected manifold, a few points cut off by the thin band,
       // e.g. where it breaks up around a thin part, are attached within the
@@ -1074,6 +1111,21 @@ class Fast_marching_oracle {
           --comps;
     return comps == 1;
   }
+
+  // the components of the natural-neighbour graph of more than `small` points
+  std::size_t large_graph_components(std::size_t small) const {
+    const std::size_t n = points_.size();
+    internal::Union_find uf(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j : graph_.neighbors(i)) uf.unite(i, j);
+    std::vector<std::size_t> size(n, 0);
+    for (std::size_t i = 0; i < n; ++i) ++size[uf.find(i)];
+    return std::size_t(std::count_if(size.begin(), size.end(), [small](std::size_t c) { return c > small; }));
+  }
+
+  // components of the natural-neighbour graph of at most this many points
+  // join the cell of their nearest point (see compute_local_maps())
+  static constexpr std::size_t attached_component_size = 8;
 
   [[noreturn]] void throw_disconnected(const char* what, double radius, std::size_t comps = 0) const {
     std::ostringstream os;
