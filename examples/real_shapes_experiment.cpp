@@ -85,10 +85,11 @@ const Shape_entry shape_table[] = {
     // the default five.  The base sizes make the covering radius of P0 about
     // 0.6-0.8% of the bounding-box diagonal: both methods round sharp edges
     // and pull thin tips in by about that much (1.1-1.4 covering radii at
-    // the worst point), so the largest distance stays under 1%
+    // the worst point), so the largest distance stays under 1%.  (camel at
+    // 7000: the local maps of its second iteration would need 10.8 GiB.)
     {"armadillo", "scanned organic, 26002 points", 6000, 180, 0},
     {"fandisk_large", "CAD part, sharp edges", 8000, 160, 30},
-    {"camel", "thin legs and neck", 7000, 90, 0},
+    {"camel", "thin legs and neck", 5000, 90, 0},
     {"knot1", "genus 1, nearby tubes", 1600, 0, 0},
     {"refined_elephant", "organic, genus 3, thin trunk, 44460 points", 6000, 0, 0},
     // others, on demand (--shapes).  fandisk and elephant: coarser meshes of

@@ -322,6 +322,25 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
 }
 
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.
+// The fallback start of a far centroid skips stray points (beyond the
+// projector's support): it projects the nearest point that projects, and
+// returns the nearest point itself when none does.
+TEST(Alexa_adamson_projector, NearestProjectableOfAMask) {
+  Point_vector<3> pts = sphere_2144();
+  Alexa_adamson_projector<3> proj;
+  proj.reset(pts);
+  const Vector<3> stray = 1.6 * pts[0], stray2 = 1.7 * pts[5];
+  pts.push_back(stray);   // index 2144: not in the projector's cloud
+  pts.push_back(stray2);  // index 2145
+  EXPECT_THROW(proj.project(stray), std::runtime_error);
+  const Vector<3> e = 1.55 * pts[0];  // nearest to the stray point
+  const Vector<3> g = internal::project_nearest_of(proj, pts, {2144, 0, 1000}, e);
+  EXPECT_NEAR(g.norm(), 1., 1e-3);
+  EXPECT_LT((g - pts[0]).norm(), 0.02);  // the projection of point 0, the next nearest
+  const Vector<3> s = internal::project_nearest_of(proj, pts, {2145, 2144}, e);
+  EXPECT_EQ(s, stray);  // none projects: the nearest itself
+}
+
 TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
   const Point_vector<3>& pts = sphere_2144();
   Alexa_adamson_projector<3> proj;

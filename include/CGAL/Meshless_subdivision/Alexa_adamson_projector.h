@@ -342,6 +342,32 @@ class Alexa_adamson_projector {
   internal::Point_hash_grid<m> grid_;
 };
 
+namespace internal {
+
+/// returns the projection by `projector` of the point of `points[indices]`
+/// nearest to `e` among those that project (tried in increasing distance to
+/// e); when none does (they are all stray points, beyond the projector's
+/// support from the others), the nearest point itself.
+template <class Projector, class Points>
+typename Points::value_type project_nearest_of(const Projector& projector, const Points& points,
+                                               const std::vector<std::size_t>& indices,
+                                               const typename Points::value_type& e) {
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(indices.size());
+  for (std::size_t i : indices) order.push_back({(points[i] - e).squaredNorm(), i});
+  std::sort(order.begin(), order.end());
+  for (const auto& c : order) {
+    try {
+      return projector.project(points[c.second]);
+    } catch (const std::runtime_error&) {
+    }
+  }
+  if (order.empty()) throw std::invalid_argument("a centroid of no point");
+  return points[order.front().second];
+}
+
+}  // namespace internal
+
 }  // namespace Meshless_subdivision
 }  // namespace CGAL
 

@@ -95,11 +95,8 @@ class Extrinsic_oracle {
       if (indices.empty()) throw;
     }
     // e lies beyond the projector's reach (a mask that wraps around a part
-    // thinner than its own width): the mask's point nearest to e
-    std::size_t best = indices[0];
-    for (std::size_t i : indices)
-      if ((p[i] - e).squaredNorm() < (p[best] - e).squaredNorm()) best = i;
-    return oracle_.projector().project(p[best]);
+    // thinner than its own width): the mask's nearest point to e that projects
+    return internal::project_nearest_of(oracle_.projector(), p, indices, e);
   }
 
   /// returns the geodesic distances from point `i` to every point (see

@@ -1178,7 +1178,8 @@ class Fast_marching_oracle {
 
   // g_0 of Algorithm 2: the projection of the Euclidean centroid `e` of the
   // points `indices`; when e lies beyond the projector's reach, the
-  // projection of the point of the mask nearest to e (a point of the cloud)
+  // projection of the point of the mask nearest to e that projects (a stray
+  // point, far from the others, does not), or that point itself when none does
   Vector projected_start(const Vector& e, const std::vector<std::size_t>& indices) const {
     try {
       return projector_.project(e);
@@ -1186,10 +1187,7 @@ class Fast_marching_oracle {
       if (indices.empty()) throw;
     }
     ++far_starts_;
-    std::size_t best = indices[0];
-    for (std::size_t i : indices)
-      if ((points_[i] - e).squaredNorm() < (points_[best] - e).squaredNorm()) best = i;
-    return projector_.project(points_[best]);
+    return internal::project_nearest_of(projector_, points_, indices, e);
   }
 };
 
