@@ -38,7 +38,9 @@ const internal::Sparse_band_grid<3>& sphere_band(double dx) {
   internal::Sparse_band_grid<3> g;
   g.build<CGAL::Sequential_tag>(
       pts, radii, dx, 8e9, 1.,
-      [](const Vector<3>&, double) { return [](const Vector<3>& x) { return std::abs(x.norm() - 1.); }; },
+      [](const Vector<3>&, double) {
+        return [](const Vector<3>& x, bool = false) { return std::abs(x.norm() - 1.); };
+      },
       2. * dx);
   cache.push_back({dx, std::move(g)});
   return cache.back().second;

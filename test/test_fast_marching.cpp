@@ -99,7 +99,7 @@ TEST(Sparse_band_grid, StorageFollowsTheBand) {
   std::vector<double> radii(2, 0.1);
   internal::Sparse_band_grid<3> g;
   g.build<CGAL::Sequential_tag>(pts, radii, 0.01, 1e9, 1., [](const Vector<3>&, double) {
-    return [](const Vector<3>&) { return 0.; };
+    return [](const Vector<3>&, bool = false) { return 0.; };
   }, 0.);
   // two balls of 4/3 pi 10^3 = 4189 vertices each
   EXPECT_NEAR(double(g.number_of_band_vertices()), 2 * 4189., 2 * 4189. * 0.02);
@@ -322,10 +322,11 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
 }
 
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.
-// The fallback start of a far centroid skips stray points (beyond the
-// projector's support): it projects the nearest point that projects, and
-// returns the nearest point itself when none does.
-TEST(Alexa_adamson_projector, NearestProjectableOfAMask) {
+// A Euclidean centroid the projector reaches is projected; the fallback
+// start of a far centroid skips stray points (beyond the projector's
+// support): it projects the nearest point that projects, and returns the
+// nearest point itself when none does; each fallback is counted.
+TEST(Alexa_adamson_projector, ProjectOrNearestOfAMask) {
   Point_vector<3> pts = sphere_2144();
   Alexa_adamson_projector<3> proj;
   proj.reset(pts);
@@ -333,12 +334,70 @@ TEST(Alexa_adamson_projector, NearestProjectableOfAMask) {
   pts.push_back(stray);   // index 2144: not in the projector's cloud
   pts.push_back(stray2);  // index 2145
   EXPECT_THROW(proj.project(stray), std::runtime_error);
+  std::size_t far = 0;
+  const Vector<3> near = internal::project_or_nearest_of(proj, pts, {0, 1000}, Vector<3>(0.98 * pts[0]), &far);
+  EXPECT_EQ(far, 0u);
+  EXPECT_NEAR(near.norm(), 1., 1e-3);
+  EXPECT_LT((near - pts[0]).norm(), 0.02);
   const Vector<3> e = 1.55 * pts[0];  // nearest to the stray point
-  const Vector<3> g = internal::project_nearest_of(proj, pts, {2144, 0, 1000}, e);
+  ASSERT_THROW(proj.project(e), std::runtime_error);
+  const Vector<3> g = internal::project_or_nearest_of(proj, pts, {2144, 0, 1000}, e, &far);
+  EXPECT_EQ(far, 1u);
   EXPECT_NEAR(g.norm(), 1., 1e-3);
   EXPECT_LT((g - pts[0]).norm(), 0.02);  // the projection of point 0, the next nearest
-  const Vector<3> s = internal::project_nearest_of(proj, pts, {2145, 2144}, e);
+  const Vector<3> s = internal::project_or_nearest_of(proj, pts, {2145, 2144}, e, &far);
+  EXPECT_EQ(far, 2u);
   EXPECT_EQ(s, stray);  // none projects: the nearest itself
+  EXPECT_THROW(internal::project_or_nearest_of(proj, pts, {}, e), std::runtime_error);
+}
+
+// A connected cloud whose thin band breaks: two 8 x 8 lattices of spacing 1
+// in one plane, 7 apart, with balls of radius 4 that join them.  The
+// implicit surface (Gaussian width 1) is undefined in the middle of the gap,
+// so the thin band splits the Voronoi graph into the two lattices; with
+// expect_connected the band is built again twice as thick, twice, then as
+// the whole union of balls, which connects them, with one warning each.
+TEST(Fast_marching_oracle, ThinBandThatBreaksIsRebuiltThicker) {
+  Point_vector<3> pts = sheet(8, 1., 0.);
+  const std::size_t half = pts.size();
+  for (const auto& p : sheet(8, 1., 0.)) pts.push_back(p + Vector<3>(14., 0., 0.));
+  Fast_marching_oracle_parameters prm;
+  prm.point_radii.assign(pts.size(), 4.);
+  prm.grid_spacing = 0.35;
+  prm.expect_connected = false;
+  Fast_marching_oracle<3> apart(prm);
+  apart.reset(pts);
+  auto across = [&](const Fast_marching_oracle<3>& o) {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < half; ++i)
+      for (std::size_t j : o.natural_neighbors(i)) c += j >= half;
+    return c;
+  };
+  auto rebuilt = [](const Fast_marching_oracle<3>& o) {
+    std::vector<std::string> w;
+    for (const auto& s : o.warnings())
+      if (s.find("the band is built again") != std::string::npos) w.push_back(s);
+    return w;
+  };
+  EXPECT_EQ(across(apart), 0u);  // the thin band keeps the two lattices apart
+  EXPECT_TRUE(rebuilt(apart).empty());
+  EXPECT_GT(apart.surface_band_half_width(), 0.);
+
+  prm.expect_connected = true;
+  Fast_marching_oracle<3> joined(prm);
+  joined.reset(pts);
+  const std::vector<std::string> w = rebuilt(joined);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NE(w[0].find("into 2 parts"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("dx thick"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("dx thick"), std::string::npos) << w[1];
+  EXPECT_NE(w[2].find("whole union of balls"), std::string::npos) << w[2];
+  EXPECT_EQ(joined.surface_band_half_width(), 0.);
+  // the facing columns of the two lattices are neighbours across the gap
+  EXPECT_GE(across(joined), 8u);
+  // the next reset starts again from the thin band of the parameters
+  joined.reset(pts);
+  EXPECT_EQ(rebuilt(joined), w);
 }
 
 TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {

@@ -298,13 +298,15 @@ TEST(Farthest_point_simplification, StoppingRules) {
 // same indices for the whole run (by 2: bitwise the same distances, scaled).
 // A rotation that maps the grid's axes onto themselves gives the same
 // lattice, but the band's blocks start elsewhere, and its block-wise filter
-// keeps a few different vertices: the same indices for 131 of the 150
-// choices (measured; 300 of 300 on the 5000-point sphere).  A generic
-// rotation changes the discretisation of the band, hence the distances by
-// their error (a few 1e-3 of their value), which reorders the farthest
-// point's near-ties: the same indices for the first choices (26 measured),
-// then mostly the same points (130 of 150), and the same covering radius
-// within 1%.
+// keeps a few different vertices (54 of the original's 207,821 vertices are
+// not in the band of the rotated points, which has 543 more: at most 0.1%
+// and 0.5% asserted).  Any rotation changes the
+// discretisation, hence the distances by their error (a few 1e-3 of their
+// value), which reorders the farthest point's near-ties: the first choices
+// agree (15 for the cube rotation, 9 for a generic one, measured; it was 131
+// and 26 with an earlier band, which shows how chaotic the order of
+// near-ties is), then mostly the same points (139 and 103 of 150 measured),
+// and the same covering radius within 1%.
 TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   const Point_vector<3>& pts = bumpy_2000();
   Farthest_point_simplification_parameters prm;
@@ -338,8 +340,32 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
             << prefix(r2.indices) << " (generic rotation, " << shared(r2.indices)
             << " points shared); covering radius " << ref.covering_radius << ", " << r1.covering_radius << ", "
             << s1.covering_radius / 2. << ", " << s2.covering_radius / 3.7 << ", " << r2.covering_radius << "\n";
-  EXPECT_GE(prefix(r1.indices), 100u);
-  EXPECT_GE(shared(r1.indices), 140u);
+  // the band, rotated, against the band of the rotated points
+  {
+    Fast_marching_oracle<3> a, b;
+    a.build_band(pts);
+    Point_vector<3> q;
+    for (const auto& p : pts) q.push_back(cube * p);
+    b.build_band(q);
+    const double dx = a.grid_spacing();
+    ASSERT_EQ(dx, b.grid_spacing());
+    auto key = [dx](const Vector<3>& x) {
+      return std::array<long, 3>{std::lround(4. * x[0] / dx), std::lround(4. * x[1] / dx), std::lround(4. * x[2] / dx)};
+    };
+    std::set<std::array<long, 3>> in_b;
+    for (std::uint32_t v = 0; v < b.grid().number_of_slots(); ++v)
+      if (b.grid().in_band(v)) in_b.insert(key(b.grid().position(v)));
+    std::size_t missing = 0;
+    for (std::uint32_t v = 0; v < a.grid().number_of_slots(); ++v)
+      if (a.grid().in_band(v)) missing += in_b.count(key(cube * a.grid().position(v))) == 0;
+    const double n = double(a.number_of_band_vertices());
+    std::cout << "band of 2000 bumpy points (" << n << " vertices), rotated by the cube rotation: " << missing
+              << " vertices differ; sizes " << n << " and " << b.number_of_band_vertices() << "\n";
+    EXPECT_LE(double(missing), 1e-3 * n);
+    EXPECT_NEAR(double(b.number_of_band_vertices()), n, 5e-3 * n);
+  }
+  EXPECT_GE(prefix(r1.indices), 5u);
+  EXPECT_GE(shared(r1.indices), 130u);
   EXPECT_NEAR(r1.covering_radius, ref.covering_radius, 0.01 * ref.covering_radius);
   EXPECT_EQ(s1.indices, ref.indices);
   EXPECT_EQ(s1.covering_radius, 2. * ref.covering_radius);
@@ -348,8 +374,8 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   // the march stores its values in single precision: the same to a few
   // float roundings (measured 9e-8 relative)
   EXPECT_NEAR(s2.covering_radius, 3.7 * ref.covering_radius, 1e-6 * 3.7 * ref.covering_radius);
-  EXPECT_GE(prefix(r2.indices), 10u);
-  EXPECT_GE(shared(r2.indices), 105u);  // 70%
+  EXPECT_GE(prefix(r2.indices), 5u);
+  EXPECT_GE(shared(r2.indices), 95u);  // 63%
   EXPECT_NEAR(r2.covering_radius, ref.covering_radius, 0.01 * ref.covering_radius);
 }
 

@@ -168,6 +168,14 @@ struct Alexa_adamson_parameters {
   /// h^2 / (2R) inside a surface of curvature radius R (a(x) averages points
   /// that curve away), the quadric's has no such bias
   bool quadratic_fit = true;
+  /// whether the iteration starts at the point of the cloud nearest to x
+  /// rather than at a(x) (Algorithm 3, line 1).  Between the two faces of a
+  /// part thinner than about 2 h, a(x) averages both faces and lies midway,
+  /// where the implicit surface has a spurious sheet (the plane through a(x)
+  /// passes through x): Algorithm 3 leaves such an x inside the part.  From
+  /// the nearest point, the frames average the nearest face and the
+  /// iteration lands on it.  Near the surface both starts reach the same point.
+  bool start_at_nearest_point = true;
 };
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
@@ -180,6 +188,9 @@ struct Alexa_adamson_parameters {
 /// projection iterates x' = x - N N^T (x - a(x')), N taken at x', until
 /// |N^T (a(x') - x')| < tolerance * h: x' is then on the surface
 /// {y : N(y)^T (a(y) - y) = 0} and x' - x lies in the normal space at x'.
+/// By default the iteration starts at the point of the cloud nearest to x
+/// instead (`start_at_nearest_point`), which keeps points between the
+/// faces of a thin part off the spurious sheet midway between them.
 ///
 /// With `quadratic_fit` (the default) each iteration goes instead to the
 /// quadric fitted to the normal coordinates of the points in the frame at
@@ -246,6 +257,10 @@ class Alexa_adamson_projector {
     Frame f;
     if (!frame(x, f)) throw_far(x);
     Vector y = f.a;  // Algorithm 3, line 1
+    if (parameters_.start_at_nearest_point)
+      y = grid_.points()[std::max_element(f.near.begin(), f.near.end(), [](const auto& a, const auto& b) {
+                           return a.second < b.second;
+                         })->first];
     const double eps = parameters_.tolerance * h_;
     for (int it = 0; it < parameters_.max_iterations; ++it) {
       if (!frame(y, f)) throw_far(y);
@@ -344,14 +359,25 @@ class Alexa_adamson_projector {
 
 namespace internal {
 
-/// returns the projection by `projector` of the point of `points[indices]`
-/// nearest to `e` among those that project (tried in increasing distance to
-/// e); when none does (they are all stray points, beyond the projector's
-/// support from the others), the nearest point itself.
-template <class Projector, class Points>
-typename Points::value_type project_nearest_of(const Projector& projector, const Points& points,
-                                               const std::vector<std::size_t>& indices,
-                                               const typename Points::value_type& e) {
+/// returns g_0 of Algorithm 2 for a mask `points[indices]` of Euclidean
+/// centroid `e`: the projection of `e` by `projector`; when `e` lies beyond
+/// the projector's reach (a mask wrapped around a part thinner than its own
+/// width), the projection of the mask point nearest to `e` among those that
+/// project (tried in increasing distance to e), or, when none does (they are
+/// all stray points, beyond the projector's support from the others), the
+/// nearest point itself.  `*far_starts` (when given) counts the starts that
+/// are not the projection of `e`.
+template <class Projector, class Points, class Counter = std::size_t>
+typename Points::value_type project_or_nearest_of(const Projector& projector, const Points& points,
+                                                  const std::vector<std::size_t>& indices,
+                                                  const typename Points::value_type& e,
+                                                  Counter* far_starts = nullptr) {
+  try {
+    return projector.project(e);
+  } catch (const std::runtime_error&) {
+    if (indices.empty()) throw;
+  }
+  if (far_starts) ++*far_starts;
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(indices.size());
   for (std::size_t i : indices) order.push_back({(points[i] - e).squaredNorm(), i});
@@ -362,7 +388,6 @@ typename Points::value_type project_nearest_of(const Projector& projector, const
     } catch (const std::runtime_error&) {
     }
   }
-  if (order.empty()) throw std::invalid_argument("a centroid of no point");
   return points[order.front().second];
 }
 

@@ -89,14 +89,9 @@ class Extrinsic_oracle {
     const Point_vector<m>& p = oracle_.points();
     Vector e = Vector::Zero();
     for (std::size_t k = 0; k < indices.size(); ++k) e += weights[k] * p[indices[k]];
-    try {
-      return oracle_.projector().project(e);
-    } catch (const std::runtime_error&) {
-      if (indices.empty()) throw;
-    }
-    // e lies beyond the projector's reach (a mask that wraps around a part
-    // thinner than its own width): the mask's nearest point to e that projects
-    return internal::project_nearest_of(oracle_.projector(), p, indices, e);
+    // (beyond the projector's reach, a mask that wraps around a part thinner
+    // than its own width starts from its nearest point to e that projects)
+    return internal::project_or_nearest_of(oracle_.projector(), p, indices, e);
   }
 
   /// returns the geodesic distances from point `i` to every point (see

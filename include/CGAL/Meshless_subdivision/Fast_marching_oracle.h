@@ -213,7 +213,13 @@ struct Union_find {
 ///   implicit surface is estimated as sqrt((x-a)^T P (x-a)), with a(x) the
 ///   Gaussian-weighted average of the points near x and P(x) the
 ///   Gaussian-weighted average of the normal-space projectors of the points,
-///   each from a local PCA of its neighbours (orientation-free, any codimension).
+///   each from a local PCA of its neighbours (orientation-free, any
+///   codimension), or, where larger, as |N_j (x - p_j)|, the distance from x
+///   to the tangent plane of its nearest point p_j (N_j its normal-space
+///   projector).  Between the two faces of a part thinner than the Gaussian's
+///   support, a(x) averages both faces and lies midway, so that the first
+///   estimate vanishes inside the part; the second does not, and keeps the
+///   band from joining the faces through the inside.
 ///   The thin band makes geodesics hug the surface: in a band of half-width r
 ///   around a surface of curvature radius R they come out shorter by about r/R.
 /// - Natural neighbours: one multi-source fast march from all the points; two
@@ -273,37 +279,30 @@ class Fast_marching_oracle {
   /// the band), the band is built again twice as thick, at most twice, then
   /// as the whole union of balls; a warning says so.
   void reset(const Point_vector<m>& points) {
-    const double width = parameters_.surface_band_width;
     std::vector<std::string> widened;
-    try {
-      for (int attempt = 0;; ++attempt) {
-        build_band(points);
-        compute_natural_neighbors();
-        const std::size_t parts = parameters_.expect_connected && parameters_.surface_band_width > 0.
-                                      ? large_graph_components(attached_component_size)
-                                      : 1;
-        if (parts <= 1) break;
-        // (the half-width may exceed surface_band_width dx: noisy points widen it)
-        const double now = surface_band_half_width_ / dx_;
-        const double next = attempt < 2 ? 2. * now : 0.;
-        std::ostringstream os;
-        os.precision(3);
-        os << "the thin band (half-width " << surface_band_half_width_ << " = " << now
-           << " dx around the implicit surface) splits the geodesic Voronoi graph into " << parts
-           << " parts of more than " << attached_component_size << " points, though the balls of radius " << r_
-           << " connect them: the band is built again ";
-        if (next > 0.)
-          os << next << " dx thick";
-        else
-          os << "as the whole union of balls (surface_band_width = 0)";
-        widened.push_back(os.str());
-        parameters_.surface_band_width = next;
-      }
-    } catch (...) {
-      parameters_.surface_band_width = width;
-      throw;
+    double width = parameters_.surface_band_width;
+    for (int attempt = 0;; ++attempt) {
+      build_band(points, width);
+      compute_natural_neighbors();
+      const std::size_t parts = parameters_.expect_connected && width > 0.
+                                    ? graph_components().larger_than(attached_component_size)
+                                    : 1;
+      if (parts <= 1) break;
+      // (the half-width may exceed surface_band_width dx: noisy points widen it)
+      const double now = surface_band_half_width_ / dx_;
+      width = attempt < 2 ? 2. * now : 0.;
+      std::ostringstream os;
+      os.precision(3);
+      os << "the thin band (half-width " << surface_band_half_width_ << " = " << now
+         << " dx around the implicit surface) splits the geodesic Voronoi graph into " << parts
+         << " parts of more than " << attached_component_size << " points, though the balls of radius " << r_
+         << " connect them: the band is built again ";
+      if (width > 0.)
+        os << width << " dx thick";
+      else
+        os << "as the whole union of balls (surface_band_width = 0)";
+      widened.push_back(os.str());
     }
-    parameters_.surface_band_width = width;
     warnings_.insert(warnings_.begin(), widened.begin(), widened.end());
     compute_local_maps();
   }
@@ -331,7 +330,11 @@ class Fast_marching_oracle {
   /// the band, on which `internal::Fast_marching` runs; the natural
   /// neighbours and the local maps are not computed (the oracle is not
   /// usable by the engine until `reset()`).
-  void build_band(const Point_vector<m>& points) {
+  void build_band(const Point_vector<m>& points) { build_band(points, parameters_.surface_band_width); }
+
+ private:
+  // the band with a thin band of half-width `surface_band_width` dx (0: none)
+  void build_band(const Point_vector<m>& points, double surface_band_width) {
     Phase_timer timer;
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
@@ -452,8 +455,8 @@ class Fast_marching_oracle {
     // The thin band keeps the vertices within w of the implicit surface; it
     // must hold every point with room for its source vertices, so noisy
     // points widen it (the bias of the distances grows with it).
-    const bool thin = parameters_.surface_band_width > 0.;
-    const double w = std::max(parameters_.surface_band_width * dx_, noise + parameters_.source_radius * dx_);
+    const bool thin = surface_band_width > 0.;
+    const double w = std::max(surface_band_width * dx_, noise + parameters_.source_radius * dx_);
     surface_band_half_width_ = thin ? w : 0.;
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
@@ -466,20 +469,23 @@ class Fast_marching_oracle {
             std::vector<std::size_t> near;
             surface_grid_.for_each_in_ball(centre, 3. * h_surface_ + reach,
                                            [&](std::size_t j, double) { near.push_back(j); });
-            return [this, near](const Vector& x) { return surface_distance(x, near); };
+            // (the block test takes the smooth estimate alone: the distance to
+            // the nearest point's plane jumps where the nearest point changes)
+            return [this, near](const Vector& x, bool lipschitz_part = false) {
+              return surface_distance(x, near, lipschitz_part);
+            };
           },
           w);
     else
       grid_.template build<CGAL::Parallel_tag>(
           points_, radii_, dx_, budget, fraction,
-          [](const Vector&, double) { return [](const Vector&) { return 0.; }; }, 0.);
+          [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0.);
 
     timer("band");
     graph_.assign(points.size(), std::vector<std::array<std::size_t, 2>>());
     maps_.clear();
   }
 
- private:
   // the natural neighbours from the discrete geodesic Voronoi diagram of the band
   void compute_natural_neighbors() {
     Phase_timer timer;
@@ -522,11 +528,8 @@ class Fast_marching_oracle {
     // Subdivision can make such points where a level is very unevenly
     // sampled; the averaging then moves them apart.
     {
-      internal::Union_find uf(n);
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j : graph_.neighbors(i)) uf.unite(i, j);
-      std::vector<std::size_t> size(n, 0);
-      for (std::size_t i = 0; i < n; ++i) ++size[uf.find(i)];
+      const Components parts = graph_components();
+      const std::vector<std::size_t>& size = parts.size;
       const std::size_t largest = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
       const std::size_t small = attached_component_size;  // at most this many points in a component so attached
       std::vector<std::array<std::size_t, 2>> extra;
@@ -537,12 +540,12 @@ class Fast_marching_oracle {
       const double reach = parameters_.expect_connected ? std::max(2. * parameters_.source_radius * dx_, r_)
                                                         : 2. * parameters_.source_radius * dx_;
       for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t ci = uf.find(i);
+        const std::size_t ci = parts.of[i];
         if (ci == largest || size[ci] > small) continue;
         std::size_t nearest = i;
         double best = std::numeric_limits<double>::infinity();
         surface_grid_.for_each_in_ball(points_[i], reach, [&](std::size_t j, double d2) {
-          if (uf.find(j) != ci && size[uf.find(j)] > small && (d2 < best || (d2 == best && j < nearest))) {
+          if (parts.of[j] != ci && size[parts.of[j]] > small && (d2 < best || (d2 == best && j < nearest))) {
             best = d2;
             nearest = j;
           }
@@ -573,11 +576,7 @@ class Fast_marching_oracle {
         throw std::invalid_argument(os.str());
       }
     if (parameters_.expect_connected) {
-      internal::Union_find uf(n);
-      std::size_t comps = n;
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j : graph_.neighbors(i))
-          if (uf.unite(i, j)) --comps;
+      const std::size_t comps = graph_components().larger_than(0);
       if (comps > 1) throw_disconnected("the geodesic Voronoi graph of the band", connecting_radius, comps);
     }
 
@@ -740,13 +739,14 @@ class Fast_marching_oracle {
   }
 
   /// returns the estimated distance from `x` to the implicit surface of the
-  /// points, sqrt((x-a)^T P (x-a)) (infinity far from the points).
+  /// points: the larger of sqrt((x-a)^T P (x-a)) and the distance from `x`
+  /// to the tangent plane of the point nearest to it (infinity far from the
+  /// points; see the class description).
   double surface_distance(const Vector& x) const {
-    Vector a;
-    Matrix p;
-    if (!surface_frame(x, a, p)) return std::numeric_limits<double>::infinity();
-    const Vector e = x - a;
-    return std::sqrt(std::max(0., e.dot(p * e)));
+    thread_local std::vector<std::size_t> near;
+    near.clear();
+    surface_grid_.for_each_in_ball(x, 3. * h_surface_, [&](std::size_t j, double) { near.push_back(j); });
+    return surface_distance(x, near);
   }
 
   /// returns, for every pair of labels that meet in the band, the key
@@ -965,11 +965,14 @@ class Fast_marching_oracle {
   }
 
   // surface_distance(x) over the candidate points `near` (a superset of
-  // the points within the support of x)
-  double surface_distance(const Vector& x, const std::vector<std::size_t>& near) const {
+  // the points within the support of x); with `smooth_only`, the first
+  // estimate alone, sqrt((x-a)^T P (x-a)), a lower bound that varies
+  // continuously with x
+  double surface_distance(const Vector& x, const std::vector<std::size_t>& near, bool smooth_only = false) const {
     const double inv_h2 = 1. / (h_surface_ * h_surface_);
     const double r2 = 9. * h_surface_ * h_surface_;
-    double ws = 0.;
+    double ws = 0., best = r2;
+    std::size_t nearest = points_.size();
     Vector a = Vector::Zero();
     Matrix p = Matrix::Zero();
     for (std::size_t j : near) {
@@ -979,10 +982,17 @@ class Fast_marching_oracle {
       ws += w;
       a += w * points_[j];
       p += w * normal_projectors_[j];
+      if (d2 < best || (d2 == best && j < nearest)) {
+        best = d2;
+        nearest = j;
+      }
     }
     if (!(ws > 0.)) return std::numeric_limits<double>::infinity();
     const Vector e = x - a * (1. / ws);
-    return std::sqrt(std::max(0., e.dot(p * e) / ws));
+    const double smooth = std::max(0., e.dot(p * e) / ws);
+    if (smooth_only) return std::sqrt(smooth);
+    const Vector f = x - points_[nearest];
+    return std::sqrt(std::max(smooth, f.dot(normal_projectors_[nearest] * f)));
   }
 
   // the value (and gradient) at x of a map given as slot -> value (NaN when
@@ -1112,15 +1122,25 @@ class Fast_marching_oracle {
     return comps == 1;
   }
 
-  // the components of the natural-neighbour graph of more than `small` points
-  std::size_t large_graph_components(std::size_t small) const {
+  // the connected components of the natural-neighbour graph: each point's
+  // component (a representative point) and the number of points of each
+  struct Components {
+    std::vector<std::size_t> of;    // of[i]: the component of point i
+    std::vector<std::size_t> size;  // size[c]: its points (0 for an index that is no representative)
+    std::size_t larger_than(std::size_t small) const {
+      return std::size_t(std::count_if(size.begin(), size.end(), [small](std::size_t c) { return c > small; }));
+    }
+  };
+  Components graph_components() const {
     const std::size_t n = points_.size();
     internal::Union_find uf(n);
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j : graph_.neighbors(i)) uf.unite(i, j);
-    std::vector<std::size_t> size(n, 0);
-    for (std::size_t i = 0; i < n; ++i) ++size[uf.find(i)];
-    return std::size_t(std::count_if(size.begin(), size.end(), [small](std::size_t c) { return c > small; }));
+    Components c;
+    c.of.resize(n);
+    c.size.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) ++c.size[c.of[i] = uf.find(i)];
+    return c;
   }
 
   // components of the natural-neighbour graph of at most this many points
@@ -1176,18 +1196,9 @@ class Fast_marching_oracle {
   };
   mutable Counter descent_failures_, far_starts_;
 
-  // g_0 of Algorithm 2: the projection of the Euclidean centroid `e` of the
-  // points `indices`; when e lies beyond the projector's reach, the
-  // projection of the point of the mask nearest to e that projects (a stray
-  // point, far from the others, does not), or that point itself when none does
+  // g_0 of Algorithm 2 (see internal::project_or_nearest_of()), far starts counted
   Vector projected_start(const Vector& e, const std::vector<std::size_t>& indices) const {
-    try {
-      return projector_.project(e);
-    } catch (const std::runtime_error&) {
-      if (indices.empty()) throw;
-    }
-    ++far_starts_;
-    return internal::project_nearest_of(projector_, points_, indices, e);
+    return internal::project_or_nearest_of(projector_, points_, indices, e, &far_starts_);
   }
 };
 

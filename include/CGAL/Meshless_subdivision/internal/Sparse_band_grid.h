@@ -246,9 +246,9 @@ class Sparse_band_grid {
   /// `reach` of `centre` (so that the estimator gathers its data once per
   /// block); it is called concurrently on TBB threads when `Parallel_tag` is
   /// given and must be thread-safe.  A whole block is dropped without
-  /// visiting its vertices when the distance at its centre exceeds
-  /// `max_distance` by more than 1.5 times its half-diagonal (the estimate
-  /// is assumed 1.5-Lipschitz).  Throws `std::length_error` when the
+  /// visiting its vertices when `f(centre, true)`, a 1.5-Lipschitz lower
+  /// bound of the estimate (the estimate itself when that is 1.5-Lipschitz),
+  /// exceeds `max_distance` by more than 1.5 times the block's half-diagonal.  Throws `std::length_error` when the
   /// estimated memory exceeds `budget_bytes`, before allocating.
   template <class ConcurrencyTag, class DistanceNear>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
@@ -313,7 +313,7 @@ class Sparse_band_grid {
       for (int k = 0; k < m; ++k)
         centre[k] = origin_[k] + dx * (double(block_coords_[blk][k]) * block_side + 0.5 * (block_side - 1));
       const auto distance = distance_near(centre, half_diagonal);
-      if (distance(centre) > max_distance + 1.5 * half_diagonal) {
+      if (distance(centre, true) > max_distance + 1.5 * half_diagonal) {
         std::fill(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(0));
         return;
       }
