@@ -244,6 +244,50 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
   }
 }
 
+// Two sheets 0.25 apart (2.5 spacings, as the fandisk's fin) with the
+// default band, whose balls (radius 0.19) fill the gap.  Midway between
+// them the weighted average of the points lies midway too, so the distance
+// to the plane through it vanishes there and the band joined the sheets
+// through the gap (all 400 points had a neighbour across, measured); the
+// distance to the nearest point's tangent plane keeps the band off the
+// middle: only the four corners, where the band wraps around the sheets'
+// rim, have a neighbour across.  The projection of a point midway lands near
+// a sheet (0.024 off, the pull of the other sheet's weights); Algorithm 3's
+// start at a(x) stays midway.
+TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
+  const double gap = 0.25;
+  Point_vector<3> pts = sheet(20, 0.1, 0.);
+  const std::size_t half = pts.size();
+  for (const auto& p : sheet(20, 0.1, gap)) pts.push_back(p);
+  Fast_marching_oracle_parameters prm;
+  prm.expect_connected = false;
+  Fast_marching_oracle<3> o(prm);
+  o.reset(pts);
+  ASSERT_GT(o.band_radius(), 0.5 * gap);  // the union of balls crosses the gap
+  EXPECT_GT(o.surface_distance(Vector<3>(0.95, 0.95, 0.5 * gap)), o.surface_band_half_width());
+  auto on_rim = [](const Vector<3>& p) {
+    return std::min({p.x(), p.y(), 1.9 - p.x(), 1.9 - p.y()}) < 0.05;
+  };
+  std::size_t across = 0, through = 0;
+  for (std::size_t i = 0; i < half; ++i)
+    for (std::size_t j : o.natural_neighbors(i))
+      if (j >= half) {
+        ++across;
+        through += !on_rim(pts[i]) || !on_rim(pts[j]);
+      }
+  EXPECT_EQ(through, 0u);
+  EXPECT_LE(across, 4u);
+  for (const Vector<3>& x : {Vector<3>(0.95, 0.95, 0.12), Vector<3>(1.02, 0.97, 0.13), Vector<3>(0.5, 1.3, 0.125)}) {
+    const Vector<3> g = o.projector().project(x);
+    EXPECT_LT(std::min(std::abs(g.z()), std::abs(g.z() - gap)), 0.03) << g.transpose();
+  }
+  Alexa_adamson_parameters a3;
+  a3.start_at_nearest_point = false;
+  Alexa_adamson_projector<3> algorithm3(a3);
+  algorithm3.reset(pts);
+  EXPECT_NEAR(algorithm3.project(Vector<3>(0.95, 0.95, 0.125)).z(), 0.125, 0.01);
+}
+
 // The centroid of natural neighbourhoods (averaging and refinement sets) is
 // within 1e-2 (max) and 5e-3 (mean) of the exact weighted Karcher mean on
 // the 2144-point sphere with the default grid (dx = 0.0166).  The target was
