@@ -96,9 +96,9 @@ const Shape_entry shape_table[] = {
     // the same shapes (6475 and 2775 vertices), with the base sizes of the
     // first version of the experiment (covering radius 1.6% and 1.9%: the
     // largest distances pass 1%); anchor_dense: meshless P2 (2000-point
-    // base, covering radius about 1.6 times its mean spacing) has points 2.2%
-    // off the surface, Loop's 1.4%; bunny00: a vertex in its filled bottom lies 7 mean
-    // spacings from the others, the simplification picks it second and the
+    // base) has points 2.2% off the surface, Loop's 1.4%; bunny00: a vertex
+    // in its filled bottom lies 7 mean spacings from the others, the
+    // simplification picks it second and the
     // oracle finds it no natural neighbour; rotor_small: its vertices lie on
     // the edges of long thin CAD triangles, not a sample of the surface
     {"fandisk", "CAD part, sharp edges", 2000, 160, 30},
