@@ -98,9 +98,9 @@ const Shape_entry shape_table[] = {
     // largest distances pass 1%); anchor_dense: meshless P2 (2000-point
     // base) has points 2.2% off the surface, Loop's 1.4%; bunny00: a vertex
     // in its filled bottom lies 7 mean spacings from the others, the
-    // simplification picks it second and the
-    // oracle finds it no natural neighbour; rotor_small: its vertices lie on
-    // the edges of long thin CAD triangles, not a sample of the surface
+    // simplification picks it second and the oracle finds it no natural
+    // neighbour; rotor_small: its vertices lie on the edges of long thin CAD
+    // triangles, not a sample of the surface
     {"fandisk", "CAD part, sharp edges", 2000, 160, 30},
     {"elephant", "organic, genus 3, thin trunk", 1500, 0, 0},
     {"anchor_dense", "CAD part, genus 4, sharp edges", 2000, 20, 35},
