@@ -248,7 +248,7 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
 // default band, whose balls (radius 0.19) fill the gap.  Midway between
 // them the weighted average of the points lies midway too, so the distance
 // to the plane through it vanishes there and the band joined the sheets
-// through the gap (all 400 points had a neighbour across, measured); the
+// through the gap (400 pairs across, measured, for 400 points a sheet); the
 // distance to the nearest point's tangent plane keeps the band off the
 // middle: only the four corners, where the band wraps around the sheets'
 // rim, have a neighbour across.  The projection of a point midway lands near
