@@ -13,7 +13,8 @@
 // nearest-neighbour distances; pictures show P0, the meshless P2 and the
 // Loop P2 from one view, and the nearest-neighbour distance histograms.
 //
-//   real_shapes_experiment [--data DIR] [--output DIR] [--shapes a,b,c] [--base-size N] [--threads T] [--quiet]
+//   real_shapes_experiment [--data DIR] [--output DIR] [--shapes a,b,c] [--base-size N] [--threads T]
+//                          [--memory-budget GIB] [--quiet]
 //
 // Everything is written atomically into the output directory: the table
 // (real_shapes.md, also printed on stdout), the point sets (PLY), the base
@@ -121,6 +122,7 @@ struct Options {
   std::vector<std::string> shapes;
   std::size_t base_size = 0;  // 0: the shape's own
   int threads = 0;
+  double memory_budget_gib = 0.;  // 0: the oracle's default
   bool quiet = false;
 };
 
@@ -231,6 +233,7 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
                     std::to_string(r.dense) + " points of the mesh");
   MS::Farthest_point_simplification_parameters fp;
   fp.size = size;
+  if (o.memory_budget_gib > 0.) fp.band.memory_budget_gib = o.memory_budget_gib;
   MS::Farthest_point_simplification_result simp;
   const MS::Point_vector<3> base = MS::farthest_point_simplified<3>(dense, fp, &simp);
   r.simplification_seconds = simp.seconds;
@@ -249,7 +252,9 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
   // 3. meshless subdivision, two iterations, level by level
   std::vector<MS::Point_vector<3>> meshless{base};
   {
-    MS::Fast_marching_oracle<3> oracle;
+    MS::Fast_marching_oracle_parameters op;
+    if (o.memory_budget_gib > 0.) op.memory_budget_gib = o.memory_budget_gib;
+    MS::Fast_marching_oracle<3> oracle(op);
     t = Clock::now();
     oracle.reset(base, simp.natural_neighbor_pairs);
     const auto band = [&oracle]() {
@@ -473,6 +478,8 @@ bool parse(int argc, char** argv, Options& o) {
       ("base-size", po::value<std::size_t>()->value_name("N"),
        "the size of every base set P0 (default: per shape, 1600 to 8000)")
       ("threads", po::value<int>()->value_name("T"), "use at most T threads (default: all)")
+      ("memory-budget", po::value<double>()->value_name("GIB"),
+       "the memory budget of the bands and distance maps, in GiB (default 8)")
       ("quiet,q", "do not report the phases on stderr")
       ("help,h", "print this help and exit");
   po::variables_map vm;
@@ -516,6 +523,10 @@ bool parse(int argc, char** argv, Options& o) {
   if (vm.count("threads")) {
     o.threads = vm["threads"].as<int>();
     if (o.threads < 1) throw Bad_input("--threads must be at least 1");
+  }
+  if (vm.count("memory-budget")) {
+    o.memory_budget_gib = vm["memory-budget"].as<double>();
+    if (!(o.memory_budget_gib > 0.)) throw Bad_input("--memory-budget must be positive");
   }
   o.quiet = vm.count("quiet") > 0;
   return true;

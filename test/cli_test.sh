@@ -2,7 +2,8 @@
 # Copyright (c) 2026 The Meshless subdivision authors.
 # SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 #
-# Drives meshless_subdivide, meshless_simplify and meshless_geodesics as a user does: good runs
+# Drives meshless_subdivide, meshless_simplify and meshless_geodesics as a user does (and checks
+# the option errors of real_shapes_experiment): good runs
 # (the sphere oracle, the default fast-marching oracle and the extrinsic one
 # on points of the unit sphere, geodesic distances against great circles),
 # and bad input and usage that must be refused with exit 2, a message on
@@ -427,6 +428,26 @@ else
   expect_refusal "meshless_simplify on NaN" 2 "NaN" "$work/nan.xyz" "$o" --size 10
   expect_refusal "meshless_simplify --band-radius 0.001" 2 "radius" "$work/sphere_fm.xyz" "$o" --size 10 --band-radius 0.001
   expect_refusal "meshless_simplify OUTPUT == INPUT" 2 "same file" "$work/sphere_fm.xyz" "$work/sphere_fm.xyz" --size 10
+fi
+
+# the real-shape experiment's own options: refused before any work, nothing written
+experiment="$bin/real_shapes_experiment"
+if [ -x "$experiment" ]; then
+  while IFS='|' read -r args word; do
+    # shellcheck disable=SC2086
+    "$experiment" --data "$work" --output "$work/rs_out" $args > "$work/stdout" 2> "$work/stderr"
+    rc=$?
+    if [ "$rc" -eq 2 ] && grep -q -F -e "$word" "$work/stderr" && [ ! -e "$work/rs_out" ]; then
+      pass "real_shapes_experiment $args: exit 2, '$(grep -m 1 'error:' "$work/stderr" | cut -c 1-160)'"
+    else
+      fail "real_shapes_experiment $args" "exit $rc, expected 2 and '$word'; stderr: $(head -c 300 "$work/stderr")"
+    fi
+  done <<'CASES'
+--memory-budget 0|--memory-budget
+--memory-budget -2|--memory-budget
+--base-size 5|--base-size
+--shapes nosuch|unknown shape 'nosuch'
+CASES
 fi
 
 echo "$passed passed, $failed failed"

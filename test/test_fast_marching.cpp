@@ -167,6 +167,11 @@ TEST(Fast_marching_oracle, FlatTorusInR4) {
             << o.number_of_band_vertices() << ", " << o.bytes_per_band_vertex()
             << " bytes/vertex: mean relative error " << s.mean << ", max " << s.max << ", bias " << s.bias << "\n";
   EXPECT_LE(s.mean, 0.03);
+  // the memory estimate checked against the budget covers the maps, without
+  // refusing levels that fit (1.14 x measured)
+  std::cout << "local maps: " << o.local_map_bytes() << " bytes, estimated " << o.local_map_bytes_estimate() << "\n";
+  EXPECT_GE(o.local_map_bytes_estimate(), double(o.local_map_bytes()));
+  EXPECT_LE(o.local_map_bytes_estimate(), 1.5 * double(o.local_map_bytes()));
   // every point has neighbours; the lattice has 6 each
   double degree = 0.;
   for (std::size_t i = 0; i < pts.size(); ++i) degree += double(o.natural_neighbors(i).size());
@@ -202,6 +207,10 @@ TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
   EXPECT_GE(recall, 0.97);
   EXPECT_LE(extra, 0.05);
   EXPECT_TRUE(o.warnings().empty());
+  // the memory estimate of the maps covers them (1.15 x measured on the 8570 sphere)
+  std::cout << "local maps: " << o.local_map_bytes() << " bytes, estimated " << o.local_map_bytes_estimate() << "\n";
+  EXPECT_GE(o.local_map_bytes_estimate(), double(o.local_map_bytes()));
+  EXPECT_LE(o.local_map_bytes_estimate(), 1.5 * double(o.local_map_bytes()));
 }
 
 // Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood

@@ -276,13 +276,14 @@ class Fast_marching_oracle {
   /// points but the thin band around their implicit surface does not (the
   /// geodesic Voronoi graph has a part of more than 8 points apart from the
   /// rest: the implicit surface of an unevenly sampled thin part can leave
-  /// the band), the band is built again twice as thick, at most twice, then
+  /// the band), the band's grid is built again twice as thick, at most twice, then
   /// as the whole union of balls; a warning says so.
   void reset(const Point_vector<m>& points) {
     std::vector<std::string> widened;
     double width = parameters_.surface_band_width;
+    estimate_surface(points);
     for (int attempt = 0;; ++attempt) {
-      build_band(points, width);
+      build_grid(width);  // a retry keeps the surface estimate: only the grid changes
       compute_natural_neighbors();
       const std::size_t parts = parameters_.expect_connected && width > 0.
                                     ? graph_components().larger_than(attached_component_size)
@@ -335,6 +336,13 @@ class Fast_marching_oracle {
  private:
   // the band with a thin band of half-width `surface_band_width` dx (0: none)
   void build_band(const Point_vector<m>& points, double surface_band_width) {
+    estimate_surface(points);
+    build_grid(surface_band_width);
+  }
+
+  // the first part of the band: the checks of the points, the density, the
+  // defaults, the implicit surface (the local PCA) and the noise estimate
+  void estimate_surface(const Point_vector<m>& points) {
     Phase_timer timer;
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
@@ -450,8 +458,14 @@ class Fast_marching_oracle {
          << r_ << ": the noise is larger than the band and the distances lose their meaning; increase --band-radius";
       warnings_.push_back(os.str());
     }
+    timer("surface");
+  }
 
-    // the band
+  // the second part of the band: the sparse grid of the union of balls,
+  // with a thin band of half-width `surface_band_width` dx (0: none)
+  void build_grid(double surface_band_width) {
+    Phase_timer timer;
+    const double noise = noise_;
     // The thin band keeps the vertices within w of the implicit surface; it
     // must hold every point with room for its source vertices, so noisy
     // points widen it (the bias of the distances grows with it).
@@ -482,7 +496,7 @@ class Fast_marching_oracle {
           [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0.);
 
     timer("band");
-    graph_.assign(points.size(), std::vector<std::array<std::size_t, 2>>());
+    graph_.assign(points_.size(), std::vector<std::array<std::size_t, 2>>());
     maps_.clear();
   }
 
@@ -581,11 +595,25 @@ class Fast_marching_oracle {
     }
 
     // the local distance maps
+    // The memory estimate: the map of i holds the band vertices within
+    // geodesic distance e_i of p_i.  In the thin band (half-width w) they
+    // fill a slab over a d-ball of radius e_i: ball_d(e_i) ball_{m-d}(w) / dx^m
+    // vertices, at about 2.5 bytes each (2 for the value, the rest for the
+    // blocks' masks and offsets).  On camel's 19,653-point first level this
+    // predicts 4,900 vertices a map on average against 5,181 stored, and 2.52
+    // bytes a vertex were stored; 3 bytes are counted.  (The earlier
+    // estimate, Voronoi cells of the mean nearest-neighbour distance times
+    // 4.5 bytes, came out 3.5 times the memory used there, and refused
+    // levels that fit.)  Without the thin band: per_point vertices per
+    // Voronoi cell over ball_d(e_i) / cell cells, 4.5 bytes each.
     extents_.assign(n, 0.);
     double estimate = 0.;
     const double per_point = double(grid_.number_of_band_vertices()) / double(n);
     const double cell = std::pow(mean_nn, d) * (d == 2 ? 0.866 : 1.);
-    const double ball = d == 1 ? 2. : (d == 2 ? 3.14159 : (d == 3 ? 4.18879 : std::pow(2., d)));
+    const auto unit_ball = [](int k) { return std::pow(3.14159265358979, 0.5 * k) / std::tgamma(0.5 * k + 1.); };
+    const double ball = unit_ball(d);
+    const double w = surface_band_half_width_;
+    const double slab = w > 0. ? unit_ball(m - d) * std::pow(w / dx_, m - d) / std::pow(dx_, d) : 0.;
     for (std::size_t i = 0; i < n; ++i) {
       // the map of i serves the centroids of the pairs {j, q} with j = i or
       // j in N_i, which lie about the midpoints of j and q
@@ -596,9 +624,11 @@ class Fast_marching_oracle {
         e = std::max(e, (points_[j] - points_[i]).norm() + half);
       }
       extents_[i] = parameters_.map_extent_factor * e + parameters_.map_margin * dx_;
-      estimate += 4.5 * per_point * std::max(1., ball * std::pow(extents_[i], d) / cell);
+      const double area = ball * std::pow(extents_[i], d);
+      estimate += w > 0. ? 3. * std::max(per_point, slab * area) : 4.5 * per_point * std::max(1., area / cell);
     }
     const double grid_bytes = grid_.bytes_per_band_vertex() * double(grid_.number_of_band_vertices());
+    map_bytes_estimate_ = estimate;
     if (estimate + grid_bytes > budget) {
       std::ostringstream os;
       os.precision(3);
@@ -774,6 +804,9 @@ class Fast_marching_oracle {
   double bytes_per_band_vertex() const { return grid_.bytes_per_band_vertex(); }
   /// returns the bytes of all the local distance maps.
   std::size_t local_map_bytes() const { return map_bytes_; }
+  /// returns the estimate of `local_map_bytes()` that was checked against
+  /// the memory budget before the maps were computed.
+  double local_map_bytes_estimate() const { return map_bytes_estimate_; }
   /// returns the number of grid vertices stored in all the local maps.
   std::size_t number_of_local_map_vertices() const {
     std::size_t s = 0;
@@ -947,20 +980,40 @@ class Fast_marching_oracle {
     return v - nrm * (nrm.transpose() * v);
   }
 
-  bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
+  // The sums behind the implicit surface at x: over the points p_j within
+  // the support 3 h of x, the Gaussian weights w_j = exp(-|p_j - x|^2 / h^2),
+  // their sums of w_j p_j and of w_j P_j (the normal-space projectors), and
+  // the nearest point (the smallest index among equally near ones).
+  struct Surface_sums {
+    double weight = 0.;
+    Vector a = Vector::Zero();
+    Matrix p = Matrix::Zero();
+    std::size_t nearest = std::numeric_limits<std::size_t>::max();
+    double nearest_d2 = std::numeric_limits<double>::infinity();
+  };
+
+  // adds point j, at squared distance d2 from x, to the sums (nothing beyond the support)
+  void add_to_surface_sums(Surface_sums& s, std::size_t j, double d2) const {
+    if (d2 > 9. * h_surface_ * h_surface_) return;
     const double inv_h2 = 1. / (h_surface_ * h_surface_);
-    double ws = 0.;
-    a.setZero();
-    p.setZero();
-    surface_grid_.for_each_in_ball(x, 3. * h_surface_, [&](std::size_t j, double d2) {
-      const double w = std::exp(-d2 * inv_h2);
-      ws += w;
-      a += w * points_[j];
-      p += w * normal_projectors_[j];
-    });
-    if (!(ws > 0.)) return false;
-    a /= ws;
-    p /= ws;
+    const double w = std::exp(-d2 * inv_h2);
+    s.weight += w;
+    s.a += w * points_[j];
+    s.p += w * normal_projectors_[j];
+    if (d2 < s.nearest_d2 || (d2 == s.nearest_d2 && j < s.nearest)) {
+      s.nearest_d2 = d2;
+      s.nearest = j;
+    }
+  }
+
+  // a(x) and the averaged normal projector P(x); false far from the points
+  bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
+    Surface_sums s;
+    surface_grid_.for_each_in_ball(x, 3. * h_surface_,
+                                   [&](std::size_t j, double d2) { add_to_surface_sums(s, j, d2); });
+    if (!(s.weight > 0.)) return false;
+    a = s.a / s.weight;
+    p = s.p / s.weight;
     return true;
   }
 
@@ -969,30 +1022,14 @@ class Fast_marching_oracle {
   // estimate alone, sqrt((x-a)^T P (x-a)), a lower bound that varies
   // continuously with x
   double surface_distance(const Vector& x, const std::vector<std::size_t>& near, bool smooth_only = false) const {
-    const double inv_h2 = 1. / (h_surface_ * h_surface_);
-    const double r2 = 9. * h_surface_ * h_surface_;
-    double ws = 0., best = r2;
-    std::size_t nearest = points_.size();
-    Vector a = Vector::Zero();
-    Matrix p = Matrix::Zero();
-    for (std::size_t j : near) {
-      const double d2 = (points_[j] - x).squaredNorm();
-      if (d2 > r2) continue;
-      const double w = std::exp(-d2 * inv_h2);
-      ws += w;
-      a += w * points_[j];
-      p += w * normal_projectors_[j];
-      if (d2 < best || (d2 == best && j < nearest)) {
-        best = d2;
-        nearest = j;
-      }
-    }
-    if (!(ws > 0.)) return std::numeric_limits<double>::infinity();
-    const Vector e = x - a * (1. / ws);
-    const double smooth = std::max(0., e.dot(p * e) / ws);
+    Surface_sums s;
+    for (std::size_t j : near) add_to_surface_sums(s, j, (points_[j] - x).squaredNorm());
+    if (!(s.weight > 0.)) return std::numeric_limits<double>::infinity();
+    const Vector e = x - s.a * (1. / s.weight);
+    const double smooth = std::max(0., e.dot(s.p * e) / s.weight);
     if (smooth_only) return std::sqrt(smooth);
-    const Vector f = x - points_[nearest];
-    return std::sqrt(std::max(smooth, f.dot(normal_projectors_[nearest] * f)));
+    const Vector f = x - points_[s.nearest];
+    return std::sqrt(std::max(smooth, f.dot(normal_projectors_[s.nearest] * f)));
   }
 
   // the value (and gradient) at x of a map given as slot -> value (NaN when
@@ -1177,6 +1214,7 @@ class Fast_marching_oracle {
   std::vector<Map> maps_;
   std::vector<double> extents_;
   std::size_t map_bytes_ = 0;
+  double map_bytes_estimate_ = 0.;
   std::vector<std::string> warnings_;
   // a copyable atomic counter
   struct Counter {
