@@ -87,7 +87,9 @@ const Shape_entry shape_table[] = {
     // 0.6-0.8% of the bounding-box diagonal: both methods round sharp edges
     // and pull thin tips in by about that much (1.1-1.4 covering radii at
     // the worst point), so the largest distance stays under 1%.  (camel at
-    // 7000: the local maps of its second iteration would need 10.8 GiB.)
+    // 7000, with --memory-budget 16: 46 min on one thread, peak 6.4 GB
+    // resident, meshless P2 max 1.07%, Loop 0.94%; the worst meshless point
+    // is still midway between two legs.)
     {"armadillo", "scanned organic, 26002 points", 6000, 180, 0},
     {"fandisk_large", "CAD part, sharp edges", 8000, 160, 30},
     {"camel", "thin legs and neck", 5000, 90, 0},
