@@ -481,7 +481,9 @@ bool parse(int argc, char** argv, Options& o) {
        "the size of every base set P0 (default: per shape, 1600 to 8000)")
       ("threads", po::value<int>()->value_name("T"), "use at most T threads (default: all)")
       ("memory-budget", po::value<double>()->value_name("GIB"),
-       "the memory budget of the bands and distance maps, in GiB (default 8)")
+       ("the memory budget of the bands and distance maps, in GiB (default " +
+        fmt("%g", MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")")
+           .c_str())
       ("quiet,q", "do not report the phases on stderr")
       ("help,h", "print this help and exit");
   po::variables_map vm;

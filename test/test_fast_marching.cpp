@@ -207,7 +207,7 @@ TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
   EXPECT_GE(recall, 0.97);
   EXPECT_LE(extra, 0.05);
   EXPECT_TRUE(o.warnings().empty());
-  // the memory estimate of the maps covers them (1.15 x measured on the 8570 sphere)
+  // the memory estimate of the maps covers them (1.17 x measured here)
   std::cout << "local maps: " << o.local_map_bytes() << " bytes, estimated " << o.local_map_bytes_estimate() << "\n";
   EXPECT_GE(o.local_map_bytes_estimate(), double(o.local_map_bytes()));
   EXPECT_LE(o.local_map_bytes_estimate(), 1.5 * double(o.local_map_bytes()));

@@ -331,14 +331,12 @@ class Fast_marching_oracle {
   /// the band, on which `internal::Fast_marching` runs; the natural
   /// neighbours and the local maps are not computed (the oracle is not
   /// usable by the engine until `reset()`).
-  void build_band(const Point_vector<m>& points) { build_band(points, parameters_.surface_band_width); }
+  void build_band(const Point_vector<m>& points) {
+    estimate_surface(points);
+    build_grid(parameters_.surface_band_width);
+  }
 
  private:
-  // the band with a thin band of half-width `surface_band_width` dx (0: none)
-  void build_band(const Point_vector<m>& points, double surface_band_width) {
-    estimate_surface(points);
-    build_grid(surface_band_width);
-  }
 
   // the first part of the band: the checks of the points, the density, the
   // defaults, the implicit surface (the local PCA) and the noise estimate
@@ -465,12 +463,11 @@ class Fast_marching_oracle {
   // with a thin band of half-width `surface_band_width` dx (0: none)
   void build_grid(double surface_band_width) {
     Phase_timer timer;
-    const double noise = noise_;
     // The thin band keeps the vertices within w of the implicit surface; it
     // must hold every point with room for its source vertices, so noisy
     // points widen it (the bias of the distances grows with it).
     const bool thin = surface_band_width > 0.;
-    const double w = std::max(surface_band_width * dx_, noise + parameters_.source_radius * dx_);
+    const double w = std::max(surface_band_width * dx_, noise_ + parameters_.source_radius * dx_);
     surface_band_half_width_ = thin ? w : 0.;
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
