@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -471,6 +472,55 @@ TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
   EXPECT_LE(worst_angle, 1e-2);
 }
 
+
+// A thin tube (radius R = 2 spacings, 12 points around, h = 0.72 R), and
+// points outside it at D = 0.5 R, R and 1.5 R from its surface: each lands
+// on the tube (within 0.05 R) at the foot of its normal (within 0.05 rad).
+// The step to the quadric's point above x's tangent coordinates moves the
+// iterate by a factor -D/R: at D = R it does not contract (a point
+// measured 0.91 R off the tube) and beyond R it diverges out of the cloud's
+// reach, which this test checks as well (the nearest-point step is what
+// passes).
+TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
+  const double R = 2.;
+  Point_vector<3> pts;
+  for (int ring = -12; ring <= 12; ++ring)
+    for (int k = 0; k < 12; ++k) {
+      const double t = 2. * M_PI * (k + 0.5 * (ring & 1)) / 12.;
+      pts.push_back(Vector<3>(R * std::cos(t), 0.8 * ring, R * std::sin(t)));
+    }
+  for (bool nearest : {true, false}) {
+    Alexa_adamson_parameters prm;
+    prm.nearest_point_on_quadric = nearest;
+    Alexa_adamson_projector<3> proj(prm);
+    proj.reset(pts);
+    for (double D : {0.5, 1., 1.5}) {
+      double worst = 0., worst_angle = 0.;
+      for (double y = 0.; y < 1.6; y += 0.2)
+        for (double phi = 0.; phi < 2. * M_PI; phi += 0.2) {
+          const Vector<3> x((R + D * R) * std::cos(phi), y, (R + D * R) * std::sin(phi));
+          Vector<3> g;
+          try {
+            g = proj.project(x);
+          } catch (const std::runtime_error&) {
+            worst = std::numeric_limits<double>::infinity();
+            continue;
+          }
+          worst = std::max(worst, std::abs(std::hypot(g.x(), g.z()) - R) / R);
+          double da = std::abs(std::atan2(g.z(), g.x()) - std::atan2(std::sin(phi), std::cos(phi)));
+          worst_angle = std::max(worst_angle, std::min(da, 2. * M_PI - da));
+        }
+      std::cout << "tube, h/R " << proj.bandwidth() / R << ", nearest-point step " << nearest << ", D/R " << D
+                << ": worst |r - R|/R " << worst << ", worst angle " << worst_angle << "\n";
+      if (nearest) {
+        EXPECT_LE(worst, 0.05) << "D/R " << D;
+        EXPECT_LE(worst_angle, 0.05) << "D/R " << D;
+      } else if (D >= 1.) {
+        EXPECT_GT(worst, 0.5) << "D/R " << D;
+      }
+    }
+  }
+}
 TEST(Fast_marching_oracle, BadInput) {
   const Point_vector<3>& pts = sphere_2144();
   {  // a band too thin to connect the points names a radius

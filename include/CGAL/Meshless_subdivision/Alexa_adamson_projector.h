@@ -176,6 +176,15 @@ struct Alexa_adamson_parameters {
   /// the nearest point, the frames average the nearest face and the
   /// iteration lands on it.  Near the surface both starts reach the same point.
   bool start_at_nearest_point = true;
+  /// whether, with `quadratic_fit`, each step goes to the point of the
+  /// quadric nearest to x (a few Newton steps from the tangent coordinates
+  /// of x'), rather than to the quadric's point above the tangent
+  /// coordinates of x.  The latter moves x' around a surface of curvature
+  /// radius R by a factor -D/R of its offset from the foot of x (D: the
+  /// distance from x to the surface): it diverges, oscillating, when x is
+  /// farther than R from the surface, as between two thin parts.  The
+  /// nearest point has no such limit on the convex side of the surface.
+  bool nearest_point_on_quadric = true;
 };
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
@@ -194,9 +203,15 @@ struct Alexa_adamson_parameters {
 ///
 /// With `quadratic_fit` (the default) each iteration goes instead to the
 /// quadric fitted to the normal coordinates of the points in the frame at
-/// a(x'), above the tangent coordinates of x, until x' moves less than
-/// tolerance * h: the same frame, without the h^2/(2R) inward bias of
-/// the plane through a(x').
+/// a(x'), until x' moves less than tolerance * h: the same frame, without
+/// the h^2/(2R) inward bias of the plane through a(x').  The step goes to
+/// the quadric's point nearest to x (`nearest_point_on_quadric`, the
+/// default), so that x' - x is normal to the fitted surface and the
+/// iteration converges from any distance on the convex side of a surface;
+/// the quadric's point above the tangent coordinates of x (the plane step's
+/// choice) moves x' around a surface of curvature radius R by -D/R times its
+/// offset (D: the distance from x to the surface), which does not contract
+/// from D >= R, as between the thin legs of a shape whose radius is about h.
 ///
 /// By default h = 1.5 times the mean nearest-neighbour distance of the
 /// points: wide enough that a(x) averages over a few rings of neighbours
@@ -271,9 +286,11 @@ class Alexa_adamson_projector {
         continue;
       }
       Vector s;
-      if (!fit_height(f, x, s)) {  // too few points for the quadric: the plane
+      Eigen::MatrixXd coef;
+      if (!fit_quadric(f, coef))  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
-      }
+      else
+        s = parameters_.nearest_point_on_quadric ? nearest_on_quadric(f, coef, x, y) : quadric_above(f, coef, x);
       const double moved = (s - y).norm();
       y = s;
       if (moved < eps) break;
@@ -311,38 +328,117 @@ class Alexa_adamson_projector {
     return true;
   }
 
+  // the monomials 1, u_i / h, u_i u_l / h^2 (i <= l) of tangent coordinates u
+  void monomials(const Eigen::VectorXd& u, Eigen::VectorXd& row) const {
+    const int d = parameters_.manifold_dimension;
+    row.resize(1 + d + d * (d + 1) / 2);
+    row[0] = 1.;
+    int k = 1;
+    for (int i = 0; i < d; ++i) row[k++] = u[i] / h_;
+    for (int i = 0; i < d; ++i)
+      for (int l = i; l < d; ++l) row[k++] = u[i] * u[l] / (h_ * h_);
+  }
+
   // the weighted least-squares fit, in the frame at a(y), of the normal
   // coordinates of the points as a quadratic function of their tangent
-  // coordinates; `s` receives the fitted surface point above the tangent
-  // coordinates of x
-  bool fit_height(const Frame& f, const Vector& x, Vector& s) const {
+  // coordinates: `coef` (one column per normal coordinate) multiplies the
+  // monomials; false when the points are too few or degenerate
+  bool fit_quadric(const Frame& f, Eigen::MatrixXd& coef) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     const int q = 1 + d + d * (d + 1) / 2;
     if (f.near.size() < static_cast<std::size_t>(2 * q)) return false;
     const auto n = f.basis.leftCols(c);
     const auto t = f.basis.rightCols(d);
     Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(q, q), atb = Eigen::MatrixXd::Zero(q, c);
-    Eigen::VectorXd row(q);
-    auto monomials = [&](const Eigen::VectorXd& u) {
-      row[0] = 1.;
-      int k = 1;
-      for (int i = 0; i < d; ++i) row[k++] = u[i] / h_;
-      for (int i = 0; i < d; ++i)
-        for (int l = i; l < d; ++l) row[k++] = u[i] * u[l] / (h_ * h_);
-    };
+    Eigen::VectorXd row;
     for (const auto& e : f.near) {
       const Vector dd = grid_.points()[e.first] - f.a;
-      monomials(t.transpose() * dd);
+      monomials(t.transpose() * dd, row);
       ata.noalias() += e.second * row * row.transpose();
       atb.noalias() += e.second * row * (n.transpose() * dd).transpose();
     }
     Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
     if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-10)) return false;
-    const Eigen::MatrixXd coef = ldlt.solve(atb);
-    const Eigen::VectorXd ux = t.transpose() * (x - f.a);
-    monomials(ux);
-    s = f.a + t * ux + n * (coef.transpose() * row);
-    return s.allFinite();
+    coef = ldlt.solve(atb);
+    return coef.allFinite();
+  }
+
+  // the point of the quadric above the tangent coordinates of x
+  Vector quadric_above(const Frame& f, const Eigen::MatrixXd& coef, const Vector& x) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    const Eigen::VectorXd ux = f.basis.rightCols(d).transpose() * (x - f.a);
+    Eigen::VectorXd row;
+    monomials(ux, row);
+    return f.a + f.basis.rightCols(d) * ux + f.basis.leftCols(c) * (coef.transpose() * row);
+  }
+
+  // the point of the quadric nearest to x: Newton's method on
+  // F(u) = |u - u_x|^2 / 2 + |H(u) - v_x|^2 / 2 in the frame's tangent (u)
+  // and normal (H(u), the quadric's height) coordinates, from the tangent
+  // coordinates of y, with Gauss-Newton steps where the Hessian is not
+  // positive (near a focal point of the quadric) and a line search on F
+  Vector nearest_on_quadric(const Frame& f, const Eigen::MatrixXd& coef, const Vector& x, const Vector& y) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    const auto n = f.basis.leftCols(c);
+    const auto t = f.basis.rightCols(d);
+    const Eigen::VectorXd ux = t.transpose() * (x - f.a), vx = n.transpose() * (x - f.a);
+    // H(u) = coef^T row(u); its Jacobian J (c x d) and the Hessians of its components
+    Eigen::VectorXd row;
+    auto height = [&](const Eigen::VectorXd& u) {
+      monomials(u, row);
+      return Eigen::VectorXd(coef.transpose() * row);
+    };
+    auto objective = [&](const Eigen::VectorXd& u) {
+      return 0.5 * ((u - ux).squaredNorm() + (height(u) - vx).squaredNorm());
+    };
+    const double h2 = h_ * h_;
+    Eigen::VectorXd u = t.transpose() * (y - f.a);
+    double fu = objective(u);
+    for (int it = 0; it < 30; ++it) {
+      const Eigen::VectorXd r = height(u) - vx;
+      Eigen::MatrixXd jac(c, d);
+      std::vector<Eigen::MatrixXd> hess(c, Eigen::MatrixXd::Zero(d, d));
+      for (int k = 0; k < c; ++k) {
+        for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
+        int idx = 1 + d;
+        for (int i = 0; i < d; ++i)
+          for (int l = i; l < d; ++l, ++idx) {
+            const double a = coef(idx, k) / h2;
+            if (i == l) {
+              jac(k, i) += 2. * a * u[i];
+              hess[k](i, i) += 2. * a;
+            } else {
+              jac(k, i) += a * u[l];
+              jac(k, l) += a * u[i];
+              hess[k](i, l) += a;
+              hess[k](l, i) += a;
+            }
+          }
+      }
+      const Eigen::VectorXd grad = (u - ux) + jac.transpose() * r;
+      Eigen::MatrixXd gn = Eigen::MatrixXd::Identity(d, d) + jac.transpose() * jac;
+      Eigen::MatrixXd full = gn;
+      for (int k = 0; k < c; ++k) full += r[k] * hess[k];
+      Eigen::VectorXd step;
+      Eigen::LLT<Eigen::MatrixXd> llt(full);
+      if (llt.info() == Eigen::Success)
+        step = -llt.solve(grad);
+      else
+        step = -gn.llt().solve(grad);
+      bool moved = false;
+      for (double s = 1.; s > 1e-3; s *= 0.5) {
+        const Eigen::VectorXd u1 = u + s * step;
+        const double f1 = objective(u1);
+        if (f1 <= fu) {
+          u = u1;
+          fu = f1;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved || step.norm() < 1e-12 * h_) break;
+    }
+    return f.a + t * u + n * height(u);
   }
 
   [[noreturn]] void throw_far(const Vector& x) const {
