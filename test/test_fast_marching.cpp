@@ -479,8 +479,8 @@ TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
 // The step to the quadric's point above x's tangent coordinates moves the
 // iterate by a factor -D/R: at D = R it does not contract (a point
 // measured 0.91 R off the tube) and beyond R it diverges out of the cloud's
-// reach, which this test checks as well (the nearest-point step is what
-// passes).
+// reach, which this test checks as well (the nearest-point step,
+// `nearest_point_on_quadric`, an option off by default, is what passes).
 TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
   const double R = 2.;
   Point_vector<3> pts;

@@ -184,7 +184,10 @@ struct Alexa_adamson_parameters {
   /// distance from x to the surface): it diverges, oscillating, when x is
   /// farther than R from the surface, as between two thin parts.  The
   /// nearest point has no such limit on the convex side of the surface.
-  bool nearest_point_on_quadric = true;
+  /// Off by default: on camel it made the result worse (see the user
+  /// manual), because the spurious sheets of the implicit surface inside
+  /// legs of radius about h then catch more points.
+  bool nearest_point_on_quadric = false;
 };
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
@@ -203,15 +206,16 @@ struct Alexa_adamson_parameters {
 ///
 /// With `quadratic_fit` (the default) each iteration goes instead to the
 /// quadric fitted to the normal coordinates of the points in the frame at
-/// a(x'), until x' moves less than tolerance * h: the same frame, without
-/// the h^2/(2R) inward bias of the plane through a(x').  The step goes to
-/// the quadric's point nearest to x (`nearest_point_on_quadric`, the
-/// default), so that x' - x is normal to the fitted surface and the
-/// iteration converges from any distance on the convex side of a surface;
-/// the quadric's point above the tangent coordinates of x (the plane step's
-/// choice) moves x' around a surface of curvature radius R by -D/R times its
-/// offset (D: the distance from x to the surface), which does not contract
-/// from D >= R, as between the thin legs of a shape whose radius is about h.
+/// a(x'), above the tangent coordinates of x, until x' moves less than
+/// tolerance * h: the same frame, without the h^2/(2R) inward bias of the
+/// plane through a(x').  That step moves x' around a surface of curvature
+/// radius R by -D/R times its offset (D: the distance from x to the
+/// surface), which does not contract from D >= R, as between the thin legs
+/// of a shape whose radius is about h.  With `nearest_point_on_quadric`
+/// the step goes to the quadric's point nearest to x instead, so that
+/// x' - x is normal to the fitted surface and the iteration converges from
+/// any distance on the convex side of a surface (not the default: see
+/// the parameter).
 ///
 /// By default h = 1.5 times the mean nearest-neighbour distance of the
 /// points: wide enough that a(x) averages over a few rings of neighbours
