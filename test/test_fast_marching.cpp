@@ -472,7 +472,6 @@ TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
   EXPECT_LE(worst_angle, 1e-2);
 }
 
-
 // A thin tube (radius R = 2 spacings, 12 points around, h = 0.72 R), and
 // points outside it at D = 0.5 R, R and 1.5 R from its surface: each lands
 // on the tube (within 0.05 R) at the foot of its normal (within 0.05 rad).
@@ -521,6 +520,7 @@ TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
     }
   }
 }
+
 TEST(Fast_marching_oracle, BadInput) {
   const Point_vector<3>& pts = sphere_2144();
   {  // a band too thin to connect the points names a radius

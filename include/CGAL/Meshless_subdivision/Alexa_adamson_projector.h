@@ -386,7 +386,7 @@ class Alexa_adamson_projector {
     const auto n = f.basis.leftCols(c);
     const auto t = f.basis.rightCols(d);
     const Eigen::VectorXd ux = t.transpose() * (x - f.a), vx = n.transpose() * (x - f.a);
-    // H(u) = coef^T row(u); its Jacobian J (c x d) and the Hessians of its components
+    // H(u) = coef^T row(u), with Jacobian J (c x d)
     Eigen::VectorXd row;
     auto height = [&](const Eigen::VectorXd& u) {
       monomials(u, row);
@@ -398,31 +398,26 @@ class Alexa_adamson_projector {
     const double h2 = h_ * h_;
     Eigen::VectorXd u = t.transpose() * (y - f.a);
     double fu = objective(u);
+    Eigen::MatrixXd jac(c, d), curvature(d, d);
     for (int it = 0; it < 30; ++it) {
       const Eigen::VectorXd r = height(u) - vx;
-      Eigen::MatrixXd jac(c, d);
-      std::vector<Eigen::MatrixXd> hess(c, Eigen::MatrixXd::Zero(d, d));
+      // J, and sum_k r_k Hess(H_k) (constant Hessians: H is quadratic)
+      curvature.setZero();
       for (int k = 0; k < c; ++k) {
         for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
         int idx = 1 + d;
         for (int i = 0; i < d; ++i)
           for (int l = i; l < d; ++l, ++idx) {
             const double a = coef(idx, k) / h2;
-            if (i == l) {
-              jac(k, i) += 2. * a * u[i];
-              hess[k](i, i) += 2. * a;
-            } else {
-              jac(k, i) += a * u[l];
-              jac(k, l) += a * u[i];
-              hess[k](i, l) += a;
-              hess[k](l, i) += a;
-            }
+            jac(k, i) += a * u[l];  // d(u_i u_l)/du_i = u_l (2 u_i when l = i)
+            jac(k, l) += a * u[i];
+            curvature(i, l) += r[k] * a;
+            curvature(l, i) += r[k] * a;
           }
       }
       const Eigen::VectorXd grad = (u - ux) + jac.transpose() * r;
-      Eigen::MatrixXd gn = Eigen::MatrixXd::Identity(d, d) + jac.transpose() * jac;
-      Eigen::MatrixXd full = gn;
-      for (int k = 0; k < c; ++k) full += r[k] * hess[k];
+      const Eigen::MatrixXd gn = Eigen::MatrixXd::Identity(d, d) + jac.transpose() * jac;
+      const Eigen::MatrixXd full = gn + curvature;
       Eigen::VectorXd step;
       Eigen::LLT<Eigen::MatrixXd> llt(full);
       if (llt.info() == Eigen::Success)

@@ -337,7 +337,6 @@ class Fast_marching_oracle {
   }
 
  private:
-
   // the first part of the band: the checks of the points, the density, the
   // defaults, the implicit surface (the local PCA) and the noise estimate
   void estimate_surface(const Point_vector<m>& points) {
