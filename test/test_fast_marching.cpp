@@ -263,7 +263,9 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
 // middle: only the four corners, where the band wraps around the sheets'
 // rim, have a neighbour across.  The projection of a point midway lands near
 // a sheet (0.024 off, the pull of the other sheet's weights); Algorithm 3's
-// start at a(x) stays midway.
+// start at a(x) stays midway (0.125 from both sheets, 1.25 spacings from
+// every point) unless the reach check (1.2 spacings) projects it again,
+// which lands it 0.024 off a sheet as well.
 TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   const double gap = 0.25;
   Point_vector<3> pts = sheet(20, 0.1, 0.);
@@ -293,9 +295,16 @@ TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   }
   Alexa_adamson_parameters a3;
   a3.start_at_nearest_point = false;
+  a3.reach = 0.;
   Alexa_adamson_projector<3> algorithm3(a3);
   algorithm3.reset(pts);
   EXPECT_NEAR(algorithm3.project(Vector<3>(0.95, 0.95, 0.125)).z(), 0.125, 0.01);
+  a3.reach = Alexa_adamson_parameters().reach;
+  Alexa_adamson_projector<3> checked(a3);
+  checked.reset(pts);
+  const Vector<3> g = checked.project(Vector<3>(0.95, 0.95, 0.125));
+  std::cout << "thin slab: Algorithm 3's start with the reach check lands at z = " << g.z() << "\n";
+  EXPECT_LT(std::min(std::abs(g.z()), std::abs(g.z() - gap)), 0.03) << g.transpose();
 }
 
 // The centroid of natural neighbourhoods (averaging and refinement sets) is
@@ -473,13 +482,17 @@ TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
 }
 
 // A thin tube (radius R = 2 spacings, 12 points around, h = 0.72 R), and
-// points outside it at D = 0.5 R, R and 1.5 R from its surface: each lands
-// on the tube (within 0.05 R) at the foot of its normal (within 0.05 rad).
-// The step to the quadric's point above x's tangent coordinates moves the
-// iterate by a factor -D/R: at D = R it does not contract (a point
-// measured 0.91 R off the tube) and beyond R it diverges out of the cloud's
-// reach, which this test checks as well (the nearest-point step,
-// `nearest_point_on_quadric`, an option off by default, is what passes).
+// points outside it at D = 0.5 R, R and 1.5 R from its surface.  With the
+// nearest-point step (`nearest_point_on_quadric`, without the reach check)
+// each lands on the tube (within 0.05 R) at the foot of its normal (within
+// 0.05 rad).  The default step, to the quadric's point above x's tangent
+// coordinates, moves the iterate by a factor -D/R: without the reach check
+// it does not contract at D = R (a point measured 0.91 R off the tube) and
+// beyond R it diverges out of the cloud's support, which this test checks
+// as well.  With the defaults, the reach check sees those ends far from
+// every point and projects again (first with the nearest-point step): all
+// land within 0.05 R, the drift along the tube up to 0.20 rad measured at
+// D = R (iterations that oscillated onto the tube, within reach).
 TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
   const double R = 2.;
   Point_vector<3> pts;
@@ -488,9 +501,11 @@ TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
       const double t = 2. * M_PI * (k + 0.5 * (ring & 1)) / 12.;
       pts.push_back(Vector<3>(R * std::cos(t), 0.8 * ring, R * std::sin(t)));
     }
-  for (bool nearest : {true, false}) {
+  enum Setting { nearest_step, default_step, defaults };
+  for (Setting setting : {nearest_step, default_step, defaults}) {
     Alexa_adamson_parameters prm;
-    prm.nearest_point_on_quadric = nearest;
+    prm.nearest_point_on_quadric = setting == nearest_step;
+    if (setting != defaults) prm.reach = 0.;
     Alexa_adamson_projector<3> proj(prm);
     proj.reset(pts);
     for (double D : {0.5, 1., 1.5}) {
@@ -509,13 +524,17 @@ TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
           double da = std::abs(std::atan2(g.z(), g.x()) - std::atan2(std::sin(phi), std::cos(phi)));
           worst_angle = std::max(worst_angle, std::min(da, 2. * M_PI - da));
         }
-      std::cout << "tube, h/R " << proj.bandwidth() / R << ", nearest-point step " << nearest << ", D/R " << D
+      const char* name[] = {"nearest-point step", "default step without reach check", "defaults"};
+      std::cout << "tube, h/R " << proj.bandwidth() / R << ", " << name[setting] << ", D/R " << D
                 << ": worst |r - R|/R " << worst << ", worst angle " << worst_angle << "\n";
-      if (nearest) {
+      if (setting == nearest_step) {
         EXPECT_LE(worst, 0.05) << "D/R " << D;
         EXPECT_LE(worst_angle, 0.05) << "D/R " << D;
-      } else if (D >= 1.) {
-        EXPECT_GT(worst, 0.5) << "D/R " << D;
+      } else if (setting == default_step) {
+        if (D >= 1.) EXPECT_GT(worst, 0.5) << "D/R " << D;
+      } else {
+        EXPECT_LE(worst, 0.05) << "D/R " << D;
+        EXPECT_LE(worst_angle, 0.3) << "D/R " << D;
       }
     }
   }

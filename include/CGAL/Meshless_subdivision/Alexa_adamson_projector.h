@@ -188,6 +188,19 @@ struct Alexa_adamson_parameters {
   /// manual), because the spurious sheets of the implicit surface inside
   /// legs of radius about h then catch more points.
   bool nearest_point_on_quadric = false;
+  /// a projection should land within `reach` times the mean distance from a
+  /// point to its nearest neighbour of a point of the cloud (0: no check).
+  /// A sampled surface is within its covering radius (about 0.7 mean
+  /// spacings for a farthest point sampling) of a sample, but the implicit
+  /// surface has sheets away from every sample: across the gap between two
+  /// thin parts, where the iteration does not contract (see
+  /// `nearest_point_on_quadric`), and near the axis of a part whose radius
+  /// is about h (a leg sampled by rings of 8 points), where the Gaussian
+  /// sees the whole cross-section.  A projection that lands farther is done
+  /// again with the nearest-point step, then from the foot of x on the
+  /// tangent plane at the point nearest to x; the first that lands within
+  /// reach is kept (when none does, the one nearest to a point of the cloud).
+  double reach = 1.2;
 };
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
@@ -217,6 +230,15 @@ struct Alexa_adamson_parameters {
 /// any distance on the convex side of a surface (not the default: see
 /// the parameter).
 ///
+/// A projection should end within `reach` (1.2) mean nearest-neighbour
+/// distances of a point of the cloud, as almost every point of the sampled
+/// surface is; one that ends farther, on a sheet of the implicit surface
+/// away from the points (across a gap between thin parts, near the axis of
+/// a part sampled by a few points around), or that leaves the cloud's
+/// support, is done again: with the nearest-point step, then from the foot
+/// of x on the tangent plane at its nearest point.  When neither ends within
+/// reach (a sparse spot of the cloud), the end nearest to a point is kept.
+///
 /// By default h = 1.5 times the mean nearest-neighbour distance of the
 /// points: wide enough that a(x) averages over a few rings of neighbours
 /// (a smooth surface, a stable covariance), narrow enough that a(x) stays
@@ -242,12 +264,16 @@ class Alexa_adamson_projector {
       throw std::invalid_argument("the Alexa-Adamson projector needs at least " +
                                   std::to_string(parameters_.manifold_dimension + 1) + " points");
     h_ = parameters_.bandwidth;
-    if (!(h_ > 0.)) {
+    spacing_ = 0.;
+    if (!(h_ > 0.) || parameters_.reach > 0.) {
       internal::K_nearest_neighbors<m> knn;
       knn.compute(points, 1);
       double s = 0.;
       for (double d : knn.distance) s += d;
-      h_ = parameters_.bandwidth_factor * s / double(points.size());
+      spacing_ = s / double(points.size());
+    }
+    if (!(h_ > 0.)) {
+      h_ = parameters_.bandwidth_factor * spacing_;
       if (!(h_ > 0.)) throw std::invalid_argument("the points are all the same point");
     }
     grid_.build(points, parameters_.support * h_);
@@ -255,6 +281,9 @@ class Alexa_adamson_projector {
 
   /// returns the Gaussian width h.
   double bandwidth() const { return h_; }
+  /// returns the mean distance from a point to its nearest neighbour (0 when
+  /// neither the bandwidth nor the reach needs it).
+  double spacing() const { return spacing_; }
   /// returns the points of the last `reset()`.
   const Point_vector<m>& points() const { return grid_.points(); }
 
@@ -272,14 +301,81 @@ class Alexa_adamson_projector {
   /// returns the projection of `x` onto the implicit surface.
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {
+    const bool nearest_step = parameters_.quadratic_fit && parameters_.nearest_point_on_quadric;
+    if (!(parameters_.reach > 0.)) return iterate(x, nearest_step);
+    const double reach = parameters_.reach * spacing_;
+    Vector best;
+    double best_d = std::numeric_limits<double>::infinity();
+    try {
+      best = iterate(x, nearest_step);
+      if (has_point_within(best, reach)) return best;
+      best_d = nearest_distance(best);
+    } catch (const std::runtime_error&) {  // the iteration left the cloud's support
+    }
+    // the iteration ended on a sheet of the implicit surface away from the
+    // points, or left them: again with the nearest-point step (when the step
+    // was the other), then from x's foot on the tangent plane at the point
+    // nearest to x.  (Not from that point itself: where the surface is far
+    // from the points, a sparse spot, it would land on the point.)
+    Frame f;
+    if (!frame(x, f)) throw_far(x);
+    const Vector q = grid_.points()[nearest_in(f)];
+    if (!frame(q, f)) throw_far(q);
+    const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
+    const std::array<Vector, 2> starts = {x, Vector(x - n * (n.transpose() * (x - q)))};
+    for (int k = (parameters_.quadratic_fit && !nearest_step) ? 0 : 1; k < 2; ++k) {
+      Vector z;
+      try {
+        z = iterate(starts[k], k == 0 || nearest_step);
+      } catch (const std::runtime_error&) {
+        continue;
+      }
+      if (has_point_within(z, reach)) return z;
+      const double dz = nearest_distance(z);
+      if (dz < best_d) {
+        best = z;
+        best_d = dz;
+      }
+    }
+    if (!(best_d < std::numeric_limits<double>::infinity())) throw_far(x);
+    return best;
+  }
+
+ private:
+  struct Frame {
+    Vector a;
+    Matrix basis;  // the eigenvectors, by increasing eigenvalue: the normal space first
+    std::vector<std::pair<std::size_t, double>> near;
+  };
+
+  // the index of the point of largest weight (the nearest) in a frame
+  static std::size_t nearest_in(const Frame& f) {
+    return std::max_element(f.near.begin(), f.near.end(), [](const auto& a, const auto& b) {
+             return a.second < b.second;
+           })->first;
+  }
+
+  bool has_point_within(const Vector& y, double radius) const {
+    bool found = false;
+    grid_.for_each_in_ball(y, radius, [&](std::size_t, double) { found = true; });
+    return found;
+  }
+
+  // the distance from y to the nearest point within the support (infinity: none)
+  double nearest_distance(const Vector& y) const {
+    double d2 = std::numeric_limits<double>::infinity();
+    grid_.for_each_in_ball(y, parameters_.support * h_, [&](std::size_t, double e2) { d2 = std::min(d2, e2); });
+    return std::sqrt(d2);
+  }
+
+  // Algorithm 3, with the changes of the parameters (the quadric's nearest
+  // point as the step when `nearest_step`), from x
+  Vector iterate(const Vector& x, bool nearest_step) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     Frame f;
     if (!frame(x, f)) throw_far(x);
     Vector y = f.a;  // Algorithm 3, line 1
-    if (parameters_.start_at_nearest_point)
-      y = grid_.points()[std::max_element(f.near.begin(), f.near.end(), [](const auto& a, const auto& b) {
-                           return a.second < b.second;
-                         })->first];
+    if (parameters_.start_at_nearest_point) y = grid_.points()[nearest_in(f)];
     const double eps = parameters_.tolerance * h_;
     for (int it = 0; it < parameters_.max_iterations; ++it) {
       if (!frame(y, f)) throw_far(y);
@@ -294,20 +390,13 @@ class Alexa_adamson_projector {
       if (!fit_quadric(f, coef))  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
       else
-        s = parameters_.nearest_point_on_quadric ? nearest_on_quadric(f, coef, x, y) : quadric_above(f, coef, x);
+        s = nearest_step ? nearest_on_quadric(f, coef, x, y) : quadric_above(f, coef, x);
       const double moved = (s - y).norm();
       y = s;
       if (moved < eps) break;
     }
     return y;
   }
-
- private:
-  struct Frame {
-    Vector a;
-    Matrix basis;  // the eigenvectors, by increasing eigenvalue: the normal space first
-    std::vector<std::pair<std::size_t, double>> near;
-  };
 
   bool frame(const Vector& x, Frame& f) const {
     double wsum = 0.;
@@ -449,6 +538,7 @@ class Alexa_adamson_projector {
 
   Alexa_adamson_parameters parameters_;
   double h_ = 0.;
+  double spacing_ = 0.;
   internal::Point_hash_grid<m> grid_;
 };
 
