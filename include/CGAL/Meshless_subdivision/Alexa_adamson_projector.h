@@ -320,10 +320,13 @@ class Alexa_adamson_projector {
     Frame f;
     if (!frame(x, f)) throw_far(x);
     const Vector q = grid_.points()[nearest_in(f)];
-    if (!frame(q, f)) throw_far(q);
-    const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
-    const std::array<Vector, 2> starts = {x, Vector(x - n * (n.transpose() * (x - q)))};
-    for (int k = (parameters_.quadratic_fit && !nearest_step) ? 0 : 1; k < 2; ++k) {
+    std::array<Vector, 2> starts = {x, x};
+    const bool has_foot = frame(q, f);  // false: q is a stray point, without the neighbours of a tangent plane
+    if (has_foot) {
+      const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
+      starts[1] = x - n * (n.transpose() * (x - q));
+    }
+    for (int k = (parameters_.quadratic_fit && !nearest_step) ? 0 : 1; k < (has_foot ? 2 : 1); ++k) {
       Vector z;
       try {
         z = iterate(starts[k], k == 0 || nearest_step);
