@@ -263,9 +263,9 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
 // middle: only the four corners, where the band wraps around the sheets'
 // rim, have a neighbour across.  The projection of a point midway lands near
 // a sheet (0.024 off, the pull of the other sheet's weights); Algorithm 3's
-// start at a(x) stays midway (0.125 from both sheets, 1.25 spacings from
-// every point) unless the reach check (1.2 spacings) projects it again,
-// which lands it 0.024 off a sheet as well.
+// start at a(x) stays midway (0.125 from both sheets, 0.144 or 1.44
+// spacings from the nearest point) unless the reach check (1.2 spacings)
+// projects it again, which lands it 0.024 off a sheet as well.
 TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   const double gap = 0.25;
   Point_vector<3> pts = sheet(20, 0.1, 0.);

@@ -306,39 +306,35 @@ class Alexa_adamson_projector {
     const double reach = parameters_.reach * spacing_;
     Vector best;
     double best_d = std::numeric_limits<double>::infinity();
-    try {
-      best = iterate(x, nearest_step);
-      if (has_point_within(best, reach)) return best;
-      best_d = nearest_distance(best);
-    } catch (const std::runtime_error&) {  // the iteration left the cloud's support
-    }
+    // the iteration from `start`; true when it ends within reach of a point
+    // (it is then `best`), else `best` keeps the end nearest to a point
+    auto ends_within_reach = [&](const Vector& start, bool step) {
+      Vector z;
+      try {
+        z = iterate(start, step);
+      } catch (const std::runtime_error&) {  // the iteration left the cloud's support
+        return false;
+      }
+      const double dz = nearest_distance(z, std::max(reach, parameters_.support * h_));
+      if (dz < best_d || dz <= reach) {
+        best = z;
+        best_d = dz;
+      }
+      return dz <= reach;
+    };
+    if (ends_within_reach(x, nearest_step)) return best;
     // the iteration ended on a sheet of the implicit surface away from the
     // points, or left them: again with the nearest-point step (when the step
     // was the other), then from x's foot on the tangent plane at the point
     // nearest to x.  (Not from that point itself: where the surface is far
     // from the points, a sparse spot, it would land on the point.)
+    if (parameters_.quadratic_fit && !nearest_step && ends_within_reach(x, true)) return best;
     Frame f;
     if (!frame(x, f)) throw_far(x);
     const Vector q = grid_.points()[nearest_in(f)];
-    std::array<Vector, 2> starts = {x, x};
-    const bool has_foot = frame(q, f);  // false: q is a stray point, without the neighbours of a tangent plane
-    if (has_foot) {
+    if (frame(q, f)) {  // else q is a stray point, without the neighbours of a tangent plane
       const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
-      starts[1] = x - n * (n.transpose() * (x - q));
-    }
-    for (int k = (parameters_.quadratic_fit && !nearest_step) ? 0 : 1; k < (has_foot ? 2 : 1); ++k) {
-      Vector z;
-      try {
-        z = iterate(starts[k], k == 0 || nearest_step);
-      } catch (const std::runtime_error&) {
-        continue;
-      }
-      if (has_point_within(z, reach)) return z;
-      const double dz = nearest_distance(z);
-      if (dz < best_d) {
-        best = z;
-        best_d = dz;
-      }
+      if (ends_within_reach(Vector(x - n * (n.transpose() * (x - q))), nearest_step)) return best;
     }
     if (!(best_d < std::numeric_limits<double>::infinity())) throw_far(x);
     return best;
@@ -358,16 +354,10 @@ class Alexa_adamson_projector {
            })->first;
   }
 
-  bool has_point_within(const Vector& y, double radius) const {
-    bool found = false;
-    grid_.for_each_in_ball(y, radius, [&](std::size_t, double) { found = true; });
-    return found;
-  }
-
-  // the distance from y to the nearest point within the support (infinity: none)
-  double nearest_distance(const Vector& y) const {
+  // the distance from y to the nearest point within `radius` (infinity: none)
+  double nearest_distance(const Vector& y, double radius) const {
     double d2 = std::numeric_limits<double>::infinity();
-    grid_.for_each_in_ball(y, parameters_.support * h_, [&](std::size_t, double e2) { d2 = std::min(d2, e2); });
+    grid_.for_each_in_ball(y, radius, [&](std::size_t, double e2) { d2 = std::min(d2, e2); });
     return std::sqrt(d2);
   }
 
