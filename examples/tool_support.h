@@ -218,11 +218,17 @@ struct Band_options {
   /// the settings of the fast-marching oracle.
   MS::Fast_marching_oracle_parameters parameters() const {
     MS::Fast_marching_oracle_parameters p;
+    apply(p);
+    return p;
+  }
+
+  /// sets the settings of these options in `p`, leaving the others as they
+  /// are (a simplification's band keeps its own defaults).
+  void apply(MS::Fast_marching_oracle_parameters& p) const {
     p.grid_spacing = grid_spacing;
     p.band_radius = band_radius;
     p.memory_budget_gib = memory_budget_gib;
     p.manifold_dimension = manifold_dimension;
-    return p;
   }
 
   /// the Alexa-Adamson projector for a manifold of this dimension.
@@ -411,7 +417,7 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
                                                          MS::Farthest_point_simplification_parameters parameters,
                                                          const std::string& input, const Band_options& band,
                                                          Progress_bar& bar, const std::string& phase) {
-  parameters.band = band.parameters();
+  band.apply(parameters.band);
   parameters.progress = [&bar](double f) {
     bar.update(f);
     return true;

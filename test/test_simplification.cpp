@@ -247,6 +247,44 @@ TEST(Farthest_point_simplification, Sphere20000To2144) {
   EXPECT_LE(extra, 0.05);
 }
 
+// A dense cloud in rows much closer along a row than the rows are apart
+// (a mesh's vertices along long thin triangles): a cylinder of radius 1
+// sampled on 24 lines along its axis, 0.05 apart on a line, 0.26 between
+// lines.  The 8 nearest neighbours of a point lie on its own line and the
+// plane fitted to them is undetermined around it; the 20 of the dense
+// cloud's default band reach the next lines.  The estimated distance to the
+// implicit surface of points 0.05 off the cylinder, outside and inside,
+// measured: within 0.0063 of 0.05 with 20 neighbours, off by up to 0.065
+// with 8.
+TEST(Farthest_point_simplification, DenseCloudBandFitsPointsInRows) {
+  Point_vector<3> pts;
+  for (int a = 0; a < 24; ++a)
+    for (int k = 0; k <= 40; ++k) {
+      const double t = 2. * 3.14159265358979 * a / 24.;
+      pts.push_back(Vector<3>(std::cos(t), std::sin(t), 0.05 * k));
+    }
+  auto worst_error = [&](const Fast_marching_oracle_parameters& prm) {
+    Fast_marching_oracle<3> o(prm);
+    o.build_band(pts);
+    double worst = 0.;
+    for (int a = 0; a < 40; ++a)
+      for (double z : {0.6, 1.0, 1.4})
+        for (double off : {0.05, -0.05}) {
+          const double t = 2. * 3.14159265358979 * (a + 0.3) / 40.;
+          const Vector<3> x((1. + off) * std::cos(t), (1. + off) * std::sin(t), z);
+          worst = std::max(worst, std::abs(o.surface_distance(x) - 0.05));
+        }
+    return worst;
+  };
+  const Fast_marching_oracle_parameters dense = Farthest_point_simplification_parameters().band;
+  EXPECT_EQ(dense.pca_neighbors, 20);
+  const double with_dense = worst_error(dense), with_oracle = worst_error(Fast_marching_oracle_parameters());
+  std::cout << "rows: surface distance error " << with_dense << " (dense-cloud band), " << with_oracle
+            << " (the oracle's 8 neighbours)\n";
+  EXPECT_LT(with_dense, 0.01);
+  EXPECT_GT(with_oracle, 0.03);  // the rows do defeat 8 neighbours
+}
+
 // The stopping rules on 2000 points of the sphere: the size is exact; a
 // spacing stops at the first covering radius at most that spacing, with
 // the same sequence (a prefix of the sized run); both together stop at the

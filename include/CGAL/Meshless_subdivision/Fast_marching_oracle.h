@@ -70,7 +70,10 @@ struct Fast_marching_oracle_parameters {
   /// relative to the mean nearest-neighbour distance
   double surface_bandwidth_factor = 1.;
   /// the neighbours of a point (itself excluded) in the local PCA of its
-  /// normal space (used by the thin band and the descent's tangent steps)
+  /// normal space (used by the thin band and the descent's tangent steps);
+  /// more where the points lie in rows much closer along a row than the rows
+  /// are apart (the default of a simplification's dense cloud is 20: see
+  /// `Farthest_point_simplification_parameters::dense_cloud_band()`)
   int pca_neighbors = 8;
   /// the radius, in units of dx, within which the band vertices around a
   /// source get their exact Euclidean distance

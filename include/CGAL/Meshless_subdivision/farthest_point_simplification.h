@@ -62,8 +62,31 @@ struct Farthest_point_simplification_parameters {
   /// distance, ...; `band.source_radius` widens the thin band around noisy
   /// points as in the oracle, the marches start from `source_radius` above);
   /// `min_contact_fraction` and `resolve_crossing_pairs` filter the natural
-  /// neighbours as in the oracle
-  Fast_marching_oracle_parameters band;
+  /// neighbours as in the oracle.  One default differs from the oracle's:
+  /// see `dense_cloud_band()`.
+  Fast_marching_oracle_parameters band = dense_cloud_band();
+
+  /// returns the default band of a dense input cloud: the oracle's defaults
+  /// with `pca_neighbors` = 20 instead of 8.  A dense cloud is often the
+  /// vertex set of a mesh, whose vertices can lie in rows much closer along
+  /// a row than the rows are apart (long thin triangles: on camel's legs the
+  /// vertices are 0.004 apart around a leg and 0.027 along it).  The 8
+  /// nearest neighbours of such a vertex lie on its own row, and the plane
+  /// fitted to them stands across the surface, so the thin band's distance
+  /// to the nearest point's tangent plane no longer keeps the band out of
+  /// the gaps between thin parts, and base points across a gap (two legs
+  /// side by side) become natural neighbours.  20 neighbours reach the next
+  /// rows: on a cylinder sampled along 24 lines, 0.05 apart on a line, the
+  /// distance to the implicit surface of points 0.05 off it comes out 0.05
+  /// within 0.0063 with 20 neighbours and within 0.065 with 8
+  /// (`test_simplification`); on camel, 10 pairs across the legs' gaps
+  /// become 2.  The base sets and the levels of the engine, sampled about
+  /// evenly, keep the oracle's 8.
+  static Fast_marching_oracle_parameters dense_cloud_band() {
+    Fast_marching_oracle_parameters p;
+    p.pca_neighbors = 20;
+    return p;
+  }
   /// optional: called after each choice (the first one included, at most
   /// about a thousand times in all) with the fraction done, in
   /// [0, 1] (the larger of chosen / size and, for the spacing, (spacing /

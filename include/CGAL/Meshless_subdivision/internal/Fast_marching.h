@@ -174,7 +174,7 @@ class Fast_marching {
     // the vertices of the previous march stay finalised, but may be lowered
     for (std::uint32_t v : accepted_) state_[v] = settled;
     for (const Entry& e : frozen_)
-      if (state_[e.id] == settled) state_[e.id] = settled_source;
+      if (state_[e.id()] == settled) state_[e.id()] = settled_source;
     accepted_.clear();
     heap_.clear();
     frozen_.clear();
@@ -230,11 +230,26 @@ class Fast_marching {
   // an earlier march of the incremental mode (a later one may lower it);
   // `settled_source`: the same for a vertex frozen by an earlier source
   enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4, settled = 5, settled_source = 6 };
+  // A heap entry: the bits of the value (a non-negative float, whose bits
+  // order as the values do) above the slot, so that one comparison of
+  // 64-bit integers orders by (value, slot), and 8 bytes an entry.
   struct Entry {
-    double key;
-    std::uint32_t id;
+    std::uint64_t bits;
+    Entry() = default;
+    Entry(float key, std::uint32_t id) {
+      std::uint32_t k;
+      std::memcpy(&k, &key, sizeof k);
+      bits = (std::uint64_t(k) << 32) | id;
+    }
+    float key() const {
+      const std::uint32_t k = std::uint32_t(bits >> 32);
+      float f;
+      std::memcpy(&f, &k, sizeof f);
+      return f;
+    }
+    std::uint32_t id() const { return std::uint32_t(bits); }
   };
-  static bool less(const Entry& a, const Entry& b) { return a.key < b.key || (a.key == b.key && a.id < b.id); }
+  static bool less(const Entry& a, const Entry& b) { return a.bits < b.bits; }
   // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per
   // pop), stored so that the 4 children of a node share one cache line
   class Heap {
@@ -299,11 +314,11 @@ class Fast_marching {
     }
 
    private:
-    // e[1..4] at buf_[4..7]: with buf_ on a 64-byte boundary and 16-byte
-    // entries, every group of 4 children fills one cache line
+    // e[1..4] at buf_[4..7]: with buf_ on a 64-byte boundary and 8-byte
+    // entries, every group of 4 children fills half a cache line
     static constexpr std::size_t pad = 3;
     void grow(std::size_t cap) {
-      cap = (cap + 3) & ~std::size_t(3);
+      cap = (cap + 7) & ~std::size_t(7);  // whole cache lines
       Entry* b = static_cast<Entry*>(std::aligned_alloc(64, cap * sizeof(Entry)));
       if (!b) throw std::bad_alloc();
       if (buf_) std::copy(buf_, buf_ + pad + n_, b);
@@ -314,7 +329,7 @@ class Fast_marching {
     Entry* buf_ = nullptr;
     std::size_t n_ = 0, cap_ = 0;
   };
-  static_assert(sizeof(Entry) == 16, "16-byte heap entries");
+  static_assert(sizeof(Entry) == 8, "8-byte heap entries");
 
   void clear() {
     for (std::uint32_t v : touched_) {
@@ -344,11 +359,11 @@ class Fast_marching {
         top = heap_.pop();
       else
         break;
-      const std::uint32_t v = top.id;
+      const std::uint32_t v = top.id();
       // stale: the vertex was finalised by a smaller entry (its value only
       // decreases, and the smallest entry pops first)
       if (state_[v] == finalised) continue;
-      const double key = top.key;
+      const double key = top.key();
       if (key > max_distance) break;  // (only frozen sources: updates beyond are not pushed)
       state_[v] = finalised;
       known_[v] = key;
@@ -440,7 +455,7 @@ class Fast_marching {
       value_[u] = tf;
       state_[u] = trial;
       if (with_labels_) label_[u] = label_[best_v];  // the front that arrived first
-      heap_.push({double(tf), u});
+      heap_.push(Entry(tf, u));
     }
   }
 
