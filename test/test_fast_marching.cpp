@@ -22,7 +22,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <functional>
 #include <limits>
+#include <queue>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -89,6 +91,92 @@ TEST(Fast_marching, GodunovUpdate) {
   EXPECT_NEAR(internal::godunov_update<3>(a1, c, k1, 3, 1.), 1., 1e-15);  // one axis only
   double a2[2] = {1., 0.}, c2[2] = {1., 1.}, k2[2] = {1., 0.};
   EXPECT_NEAR(internal::godunov_update<3>(a2, c2, k2, 2, 1.), (1. + std::sqrt(1.)) / 2., 1e-15);
+}
+
+// The march's bucket queue returns its entries in the order of (value, slot)
+// exactly as a heap does, under the march's use: pushes interleaved with
+// pops, never (or, here, sometimes) below the last value popped; equal
+// values told apart by slot; values far beyond the ring of buckets (the
+// overflow) and in the same bucket as the current one; emptied and reused.
+TEST(Fast_marching, BucketQueueGivesTheHeapOrder) {
+  typedef internal::Marching_entry Entry;
+  internal::Monotone_bucket_queue q(0.01);
+  std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<std::uint64_t>> ref;
+  std::uint64_t seed = 12345;
+  auto next = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * (1. / 9007199254740992.);
+  };
+  std::size_t popped = 0, overflowed = 0, below = 0;
+  for (int round = 0; round < 3; ++round) {
+    float last = 0.f;
+    ASSERT_TRUE(q.empty());
+    for (int step = 0; step < 20000; ++step) {
+      const int pushes = int(next() * 4.);
+      for (int k = 0; k < pushes; ++k) {
+        const double u = next();
+        // mostly within 0.05 of the last value (5 buckets), sometimes far
+        // beyond the ring of 64 buckets, sometimes just below the last value
+        double v = u < 0.05 ? last + 0.7 + 3. * next() : u < 0.08 ? last - 0.001 * next() : last + 0.05 * next();
+        if (u < 0.05) ++overflowed;
+        if (u >= 0.05 && u < 0.08) ++below;
+        if (next() < 0.1) v = last;  // equal values, told apart by the slot
+        const Entry e(float(std::max(0., v)), std::uint32_t(next() * 1000.));
+        q.push(e);
+        ref.push(e.bits);
+      }
+      if (next() < 0.7 && !ref.empty()) {
+        ASSERT_EQ(q.size(), ref.size());
+        ASSERT_EQ(q.top().bits, ref.top());
+        const Entry e = q.pop();
+        ASSERT_EQ(e.bits, ref.top()) << "at pop " << popped;
+        ref.pop();
+        last = e.key();
+        ++popped;
+      }
+    }
+    while (!ref.empty()) {  // drain: through the ring and the overflow
+      ASSERT_FALSE(q.empty());
+      ASSERT_EQ(q.pop().bits, ref.top());
+      ref.pop();
+      ++popped;
+    }
+    EXPECT_TRUE(q.empty());
+    if (round == 1) q.clear();
+  }
+  EXPECT_GT(overflowed, 1000u);
+  EXPECT_GT(below, 1000u);
+  EXPECT_GT(popped, 50000u);
+}
+
+// The hash grid behind the implicit surface and the projector reports every
+// point within the radius exactly once, as a brute-force scan does (cells
+// whose hashes collide must not report each other's points: with the hash
+// as the key, 1.5% of the visits here were duplicates).
+TEST(Point_hash_grid, ReportsEveryPointInTheBallOnce) {
+  const Point_vector<3> p = random_sphere_points<3>(20000, 5);
+  internal::Point_hash_grid<3> g;
+  g.build(p, 0.05);
+  const Point_vector<3> q = random_sphere_points<3>(1000, 7);
+  std::size_t visits = 0, expected = 0;
+  for (const auto& x0 : q)
+    for (double r : {0.01, 0.05, 0.07, 0.15}) {
+      const Vector<3> x = 1.01 * x0;
+      std::vector<std::size_t> got;
+      g.for_each_in_ball(x, r, [&](std::size_t j, double d2) {
+        got.push_back(j);
+        EXPECT_DOUBLE_EQ(d2, (p[j] - x).squaredNorm());
+      });
+      std::vector<std::size_t> brute;
+      for (std::size_t j = 0; j < p.size(); ++j)
+        if ((p[j] - x).squaredNorm() <= r * r) brute.push_back(j);
+      visits += got.size();
+      expected += brute.size();
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got, brute) << "query at " << x.transpose() << ", radius " << r;
+    }
+  EXPECT_GT(expected, 100000u);
+  EXPECT_EQ(visits, expected);
 }
 
 // A plane wave is exact for the first-order scheme; the band stores only

@@ -94,7 +94,7 @@ class Point_hash_grid {
     points_ = points;
     cell_ = cell;
     cells_.clear();
-    for (std::size_t i = 0; i < points.size(); ++i) cells_[key(coords(points[i]))].push_back(i);
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[coords(points[i])].push_back(i);
   }
   /// returns the cell side.
   double cell() const { return cell_; }
@@ -103,15 +103,20 @@ class Point_hash_grid {
   /// calls `f(index, squared_distance)` for every point within `radius` of `x`.
   template <class F>
   void for_each_in_ball(const Vector<m>& x, double radius, const F& f) const {
-    const std::array<std::int64_t, m> c = coords(x);
-    const std::int64_t reach = std::int64_t(std::ceil(radius / cell_));
-    std::array<std::int64_t, m> d;
-    d.fill(-reach);
+    // the cells that meet the ball's bounding box, in lexicographic order
+    // (axis 0 fastest: the order of the points given to f, on which sums
+    // over them depend, is that of the cells)
+    // (with a margin against rounding at the box's faces)
+    std::array<std::int64_t, m> lo, hi, q;
+    const double box = radius * (1. + 1e-9) + 1e-12 * cell_;
+    for (int i = 0; i < m; ++i) {
+      lo[i] = std::int64_t(std::floor((x[i] - box) / cell_));
+      hi[i] = std::int64_t(std::floor((x[i] + box) / cell_));
+    }
+    q = lo;
     const double r2 = radius * radius;
     for (;;) {
-      std::array<std::int64_t, m> q;
-      for (int i = 0; i < m; ++i) q[i] = c[i] + d[i];
-      auto it = cells_.find(key(q));
+      auto it = cells_.find(q);
       if (it != cells_.end())
         for (std::size_t j : it->second) {
           const double d2 = (points_[j] - x).squaredNorm();
@@ -119,8 +124,8 @@ class Point_hash_grid {
         }
       int i = 0;
       for (; i < m; ++i) {
-        if (++d[i] <= reach) break;
-        d[i] = -reach;
+        if (++q[i] <= hi[i]) break;
+        q[i] = lo[i];
       }
       if (i == m) return;
     }
@@ -132,15 +137,23 @@ class Point_hash_grid {
     for (int i = 0; i < m; ++i) c[i] = std::int64_t(std::floor(x[i] / cell_));
     return c;
   }
-  static std::uint64_t key(const std::array<std::int64_t, m>& c) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (int i = 0; i < m; ++i) h = (h ^ std::uint64_t(c[i])) * 1099511628211ull;
-    return h;
-  }
-  // a hash collision of two cells only merges their lists: the distance test sorts it out
+  // The cells are keyed by their coordinates, not by a hash of them: two
+  // cells whose hashes collide keep lists of their own (with a hash as the
+  // key, a query that visited both would report their points twice).
+  struct Cell_hash {
+    std::size_t operator()(const std::array<std::int64_t, m>& c) const {
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int i = 0; i < m; ++i) {
+        h ^= std::uint64_t(c[i]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        h *= 0xff51afd7ed558ccdull;
+        h ^= h >> 33;
+      }
+      return std::size_t(h);
+    }
+  };
   Point_vector<m> points_;
   double cell_ = 1.;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
+  std::unordered_map<std::array<std::int64_t, m>, std::vector<std::size_t>, Cell_hash> cells_;
 };
 
 }  // namespace internal

@@ -54,15 +54,229 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
   return t;
 }
 
+// An entry of the march's queue: the bits of the value (a non-negative float, whose bits
+// order as the values do) above the slot, so that one comparison of
+// 64-bit integers orders by (value, slot), and 8 bytes an entry.
+struct Marching_entry {
+  std::uint64_t bits;
+  Marching_entry() = default;
+  Marching_entry(float key, std::uint32_t id) {
+    std::uint32_t k;
+    std::memcpy(&k, &key, sizeof k);
+    bits = (std::uint64_t(k) << 32) | id;
+  }
+  float key() const {
+    const std::uint32_t k = std::uint32_t(bits >> 32);
+    float f;
+    std::memcpy(&f, &k, sizeof f);
+    return f;
+  }
+  std::uint32_t id() const { return std::uint32_t(bits); }
+};
+
+inline bool less(const Marching_entry& a, const Marching_entry& b) { return a.bits < b.bits; }
+// a 4-ary min-heap (shallower than a binary heap: fewer cache misses per
+// pop), stored so that the 4 children of a node share one cache line
+class Quaternary_heap {
+ public:
+  Quaternary_heap() = default;
+  Quaternary_heap(const Quaternary_heap&) = delete;
+  Quaternary_heap& operator=(const Quaternary_heap&) = delete;
+  ~Quaternary_heap() { std::free(buf_); }
+  bool empty() const { return n_ == 0; }
+  const Marching_entry& top() const { return buf_[pad]; }
+  void clear() { n_ = 0; }
+  void reserve(std::size_t n) {
+    if (n + pad > cap_) grow(n + pad);
+  }
+  void push(const Marching_entry& x) {
+    if (n_ + pad >= cap_) grow(2 * cap_ + 64);
+    sift_up(n_++, x);
+  }
+  // moves x up from the hole at i to its place (the root at e[0]; the
+  // children of i at e[4i+1..4i+4])
+  void sift_up(std::size_t i, const Marching_entry& x) {
+    Marching_entry* e = buf_ + pad;
+    while (i > 0) {
+      const std::size_t p = (i - 1) >> 2;
+      if (!less(x, e[p])) break;
+      e[i] = e[p];
+      i = p;
+    }
+    e[i] = x;
+  }
+  Marching_entry pop() {
+    // bottom-up: move the hole to a leaf along the smallest children (no
+    // comparison with the last entry on the way down), then sift the
+    // last entry up from there (it rarely moves: it came from the bottom)
+    Marching_entry* e = buf_ + pad;
+    const Marching_entry top = e[0];
+    const std::size_t n = --n_;
+    if (n == 0) return top;
+    const Marching_entry x = e[n];
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t c = 4 * i + 1;
+      if (c + 3 < n) {  // four children
+        const std::size_t b01 = less(e[c + 1], e[c]) ? c + 1 : c;
+        const std::size_t b23 = less(e[c + 3], e[c + 2]) ? c + 3 : c + 2;
+        const std::size_t b = less(e[b23], e[b01]) ? b23 : b01;
+        e[i] = e[b];
+        i = b;
+        continue;
+      }
+      if (c < n) {
+        std::size_t b = c;
+        for (std::size_t j = c + 1; j < n; ++j)
+          if (less(e[j], e[b])) b = j;
+        e[i] = e[b];
+        i = b;
+      }
+      break;
+    }
+    sift_up(i, x);
+    return top;
+  }
+
+ private:
+  // e[1..4] at buf_[4..7]: with buf_ on a 64-byte boundary and 8-byte
+  // entries, every group of 4 children fills half a cache line
+  static constexpr std::size_t pad = 3;
+  void grow(std::size_t cap) {
+    cap = (cap + 7) & ~std::size_t(7);  // whole cache lines
+    Marching_entry* b = static_cast<Marching_entry*>(std::aligned_alloc(64, cap * sizeof(Marching_entry)));
+    if (!b) throw std::bad_alloc();
+    if (buf_) std::copy(buf_, buf_ + pad + n_, b);
+    std::free(buf_);
+    buf_ = b;
+    cap_ = cap;
+  }
+  Marching_entry* buf_ = nullptr;
+  std::size_t n_ = 0, cap_ = 0;
+};
+static_assert(sizeof(Marching_entry) == 8, "8-byte heap entries");
+
+/// The priority queue of the march: the entries in the order of (value,
+/// slot), exactly as a heap would give them, for a monotone use (an entry
+/// pushed is never smaller than the last one popped, as in fast marching,
+/// whose tentative values are never below the value just finalised; an
+/// entry pushed below it is still returned next).  The values are cut into
+/// buckets of width `w`: the entries of later buckets are only appended to
+/// their bucket's array; the current bucket is sorted once when the march
+/// reaches it, and the few entries pushed into it meanwhile go to a small
+/// heap.  The bucket of a value, floor(value / w), does not decrease with
+/// the value, so the buckets taken in turn give the global order.  A ring
+/// of `ring` buckets holds the values within `ring` w of the current one
+/// (the front of a march spans about dx); farther entries wait in an
+/// overflow array, placed each time the ring turns.
+///
+/// With w = dx / 16 a bucket holds a few hundred entries of a front of
+/// thousands: pushing is an append, and sorting a small contiguous array
+/// costs less than sifting every entry through a heap of the whole front.
+class Monotone_bucket_queue {
+ public:
+  typedef Marching_entry Entry;
+  /// creates an empty queue with buckets of width `width`.
+  explicit Monotone_bucket_queue(double width = 1.) : inv_width_(1. / width) {}
+  Monotone_bucket_queue(const Monotone_bucket_queue&) = delete;
+  Monotone_bucket_queue& operator=(const Monotone_bucket_queue&) = delete;
+  /// sets the width of the buckets (the queue must be empty).
+  void set_width(double width) { inv_width_ = 1. / width; }
+  bool empty() const { return count_ == 0; }
+  std::size_t size() const { return count_; }
+  /// returns the smallest entry (the queue must not be empty).
+  const Entry& top() {
+    settle();
+    if (pos_ < run_.size() && (small_.empty() || less(run_[pos_], small_.top()))) return run_[pos_];
+    return small_.top();
+  }
+  /// removes and returns the smallest entry (the queue must not be empty).
+  Entry pop() {
+    settle();
+    --count_;
+    if (pos_ < run_.size() && (small_.empty() || less(run_[pos_], small_.top()))) return run_[pos_++];
+    return small_.pop();
+  }
+  void push(const Entry& x) {
+    const std::uint64_t b = bucket(x);
+    if (count_++ == 0) {  // empty: the ring starts at this bucket (which may receive smaller entries)
+      run_.clear();
+      pos_ = 0;
+      loaded_ = false;
+      current_ = b;
+      buckets_[b & mask].push_back(x);
+      return;
+    }
+    if (b <= current_) {
+      if (loaded_)
+        small_.push(x);
+      else
+        buckets_[current_ & mask].push_back(x);  // (sorted when the march reaches it)
+      return;
+    }
+    if (b - current_ >= ring)
+      overflow_.push_back(x);
+    else
+      buckets_[b & mask].push_back(x);
+  }
+  void clear() {
+    for (auto& v : buckets_) v.clear();
+    run_.clear();
+    overflow_.clear();
+    small_.clear();
+    count_ = pos_ = 0;
+    loaded_ = false;
+  }
+
+ private:
+  static constexpr std::uint64_t ring = 64, mask = ring - 1;
+  std::uint64_t bucket(const Entry& x) const {
+    const double b = double(x.key()) * inv_width_;
+    return b < 1.8e19 ? std::uint64_t(b) : std::uint64_t(1.8e19);
+  }
+  // makes the current bucket the first that holds an entry
+  void settle() {
+    if (loaded_ && (pos_ < run_.size() || !small_.empty())) return;
+    if (loaded_) advance();
+    while (buckets_[current_ & mask].empty()) advance();
+    run_.clear();
+    run_.swap(buckets_[current_ & mask]);
+    std::sort(run_.begin(), run_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
+    pos_ = 0;
+    loaded_ = true;
+  }
+  void advance() {
+    ++current_;
+    if ((current_ & mask) == 0 && !overflow_.empty()) {  // the ring turns: place the entries now within reach
+      std::size_t k = 0;
+      for (const Entry& x : overflow_) {
+        const std::uint64_t b = bucket(x);
+        if (b - current_ < ring)
+          buckets_[b & mask].push_back(x);
+        else
+          overflow_[k++] = x;
+      }
+      overflow_.resize(k);
+    }
+  }
+  double inv_width_;
+  std::vector<Entry> buckets_[ring];
+  std::vector<Entry> run_, overflow_;
+  Quaternary_heap small_;
+  std::size_t count_ = 0, pos_ = 0;
+  std::uint64_t current_ = 0;
+  bool loaded_ = false;
+};
+
 /// Fast marching on the band vertices of a `Sparse_band_grid`: Godunov
 /// upwind updates from finalised neighbours only (second order along the
-/// axes with two finalised upwind neighbours, else first order), a 4-ary
-/// min-heap with lazy deletion (a vertex is pushed again when its value
-/// decreases; the older entries, larger, pop after it and are skipped; an
-/// indexed heap with decrease-key would cost a 4-byte position per slot and
-/// a random write per swap).  The heap orders by (value, slot): the
-/// finalisation order, hence the result, does not depend on the heap's
-/// layout.
+/// axes with two finalised upwind neighbours, else first order), a
+/// priority queue with lazy deletion (a vertex is pushed again when its
+/// value decreases; the older entries, larger, pop after it and are skipped;
+/// an indexed heap with decrease-key would cost a 4-byte position per slot
+/// and a random write per swap).  The queue (`Monotone_bucket_queue`, with
+/// buckets of dx / 16) orders by (value, slot) exactly as a heap would: the
+/// finalisation order, hence the result, does not depend on its layout.
 ///
 /// Sources need not be grid vertices: every band vertex within
 /// `source_radius` of a source gets its exact Euclidean distance to the
@@ -100,6 +314,7 @@ class Fast_marching {
     for (std::size_t v = 0; v < n; ++v) state_[v] = grid.in_band(std::uint32_t(v)) ? far : outside;
     if (with_labels_) label_.assign(n, invalid);
     block_mark_.assign(grid.number_of_blocks() + 1, 0);
+    heap_.set_width(grid.spacing() / 16.);
   }
 
   /// runs the march from the sources `sources` (a source's label is its
@@ -134,7 +349,7 @@ class Fast_marching {
     // held them all would be that much larger)
     frozen_.clear();
     for (std::uint32_t v : touched_) frozen_.push_back({value_[v], v});
-    std::sort(frozen_.begin(), frozen_.end(), less);
+    std::sort(frozen_.begin(), frozen_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
     march<false>(max_distance);
     return lost;
   }
@@ -189,7 +404,7 @@ class Fast_marching {
       if (with_labels_) label_[v] = label;
       frozen_.push_back({d, v});
     });
-    std::sort(frozen_.begin(), frozen_.end(), less);
+    std::sort(frozen_.begin(), frozen_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
     march<true>(std::numeric_limits<double>::infinity());
     return within;
   }
@@ -230,106 +445,8 @@ class Fast_marching {
   // an earlier march of the incremental mode (a later one may lower it);
   // `settled_source`: the same for a vertex frozen by an earlier source
   enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4, settled = 5, settled_source = 6 };
-  // A heap entry: the bits of the value (a non-negative float, whose bits
-  // order as the values do) above the slot, so that one comparison of
-  // 64-bit integers orders by (value, slot), and 8 bytes an entry.
-  struct Entry {
-    std::uint64_t bits;
-    Entry() = default;
-    Entry(float key, std::uint32_t id) {
-      std::uint32_t k;
-      std::memcpy(&k, &key, sizeof k);
-      bits = (std::uint64_t(k) << 32) | id;
-    }
-    float key() const {
-      const std::uint32_t k = std::uint32_t(bits >> 32);
-      float f;
-      std::memcpy(&f, &k, sizeof f);
-      return f;
-    }
-    std::uint32_t id() const { return std::uint32_t(bits); }
-  };
+  typedef Marching_entry Entry;
   static bool less(const Entry& a, const Entry& b) { return a.bits < b.bits; }
-  // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per
-  // pop), stored so that the 4 children of a node share one cache line
-  class Heap {
-   public:
-    Heap() = default;
-    Heap(const Heap&) = delete;
-    Heap& operator=(const Heap&) = delete;
-    ~Heap() { std::free(buf_); }
-    bool empty() const { return n_ == 0; }
-    const Entry& top() const { return buf_[pad]; }
-    void clear() { n_ = 0; }
-    void reserve(std::size_t n) {
-      if (n + pad > cap_) grow(n + pad);
-    }
-    void push(const Entry& x) {
-      if (n_ + pad >= cap_) grow(2 * cap_ + 64);
-      sift_up(n_++, x);
-    }
-    // moves x up from the hole at i to its place (the root at e[0]; the
-    // children of i at e[4i+1..4i+4])
-    void sift_up(std::size_t i, const Entry& x) {
-      Entry* e = buf_ + pad;
-      while (i > 0) {
-        const std::size_t p = (i - 1) >> 2;
-        if (!less(x, e[p])) break;
-        e[i] = e[p];
-        i = p;
-      }
-      e[i] = x;
-    }
-    Entry pop() {
-      // bottom-up: move the hole to a leaf along the smallest children (no
-      // comparison with the last entry on the way down), then sift the
-      // last entry up from there (it rarely moves: it came from the bottom)
-      Entry* e = buf_ + pad;
-      const Entry top = e[0];
-      const std::size_t n = --n_;
-      if (n == 0) return top;
-      const Entry x = e[n];
-      std::size_t i = 0;
-      for (;;) {
-        const std::size_t c = 4 * i + 1;
-        if (c + 3 < n) {  // four children
-          const std::size_t b01 = less(e[c + 1], e[c]) ? c + 1 : c;
-          const std::size_t b23 = less(e[c + 3], e[c + 2]) ? c + 3 : c + 2;
-          const std::size_t b = less(e[b23], e[b01]) ? b23 : b01;
-          e[i] = e[b];
-          i = b;
-          continue;
-        }
-        if (c < n) {
-          std::size_t b = c;
-          for (std::size_t j = c + 1; j < n; ++j)
-            if (less(e[j], e[b])) b = j;
-          e[i] = e[b];
-          i = b;
-        }
-        break;
-      }
-      sift_up(i, x);
-      return top;
-    }
-
-   private:
-    // e[1..4] at buf_[4..7]: with buf_ on a 64-byte boundary and 8-byte
-    // entries, every group of 4 children fills half a cache line
-    static constexpr std::size_t pad = 3;
-    void grow(std::size_t cap) {
-      cap = (cap + 7) & ~std::size_t(7);  // whole cache lines
-      Entry* b = static_cast<Entry*>(std::aligned_alloc(64, cap * sizeof(Entry)));
-      if (!b) throw std::bad_alloc();
-      if (buf_) std::copy(buf_, buf_ + pad + n_, b);
-      std::free(buf_);
-      buf_ = b;
-      cap_ = cap;
-    }
-    Entry* buf_ = nullptr;
-    std::size_t n_ = 0, cap_ = 0;
-  };
-  static_assert(sizeof(Entry) == 8, "8-byte heap entries");
 
   void clear() {
     for (std::uint32_t v : touched_) {
@@ -474,7 +591,7 @@ class Fast_marching {
   std::vector<std::uint8_t> block_mark_;
   std::vector<std::uint32_t> blocks_;
   std::vector<Entry> frozen_;
-  Heap heap_;
+  Monotone_bucket_queue heap_;
 };
 
 /// returns the pairs of labels of `fm`'s last march that meet across a band

@@ -215,28 +215,18 @@ class Sparse_band_grid {
   static double estimate_bytes(const Point_vector<m>& points, const std::vector<double>& radii, double dx,
                                double band_fraction, double stop_bytes) {
     const Vector<m> org = make_origin(points, radii, dx);
+    const Estimate e(points, radii, dx, band_fraction, stop_bytes);
+    if (e.single_ball > 0.) return e.single_ball;
     std::unordered_set<std::uint64_t> keys;
-    const double per_candidate = double(block_size) * 1. + 64.;
-    const double per_block = double(block_size) * fast_marching_bytes_per_slot + 48. + 8. * m;
-    auto bytes = [&](double blocks) { return blocks * per_candidate + blocks * band_fraction * per_block; };
-    // one ball alone may already exceed the budget: count its blocks without storing them
-    const double side = dx * block_side;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      double in_box = 1.;
-      for (int k = 0; k < m; ++k) in_box *= std::floor(2. * radii[i] / side) + 2.;
-      if (bytes(in_box * 0.5) > stop_bytes)  // a ball fills about half its box of blocks, or more
-        return bytes(in_box * 0.5) * std::max(1., double(points.size()) / 8.);
-    }
-    const std::size_t stop_blocks = std::size_t(stop_bytes / (per_candidate + band_fraction * per_block)) + 1;
     for (std::size_t i = 0; i < points.size(); ++i) {
       bool over = false;
       for_each_block_meeting_ball(org, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
         if (!over) keys.insert(pack(b));
-        over = keys.size() > stop_blocks;
+        over = keys.size() > e.stop_blocks;
       });
-      if (over) return bytes(double(keys.size())) * double(points.size()) / double(i + 1);
+      if (over) return e.bytes(double(keys.size())) * double(points.size()) / double(i + 1);
     }
-    return bytes(double(keys.size()));
+    return e.bytes(double(keys.size()));
   }
 
   /// builds the band: the grid vertices within `radii[i]` of some point
@@ -248,8 +238,12 @@ class Sparse_band_grid {
   /// given and must be thread-safe.  A whole block is dropped without
   /// visiting its vertices when `f(centre, true)`, a 1.5-Lipschitz lower
   /// bound of the estimate (the estimate itself when that is 1.5-Lipschitz),
-  /// exceeds `max_distance` by more than 1.5 times the block's half-diagonal.  Throws `std::length_error` when the
-  /// estimated memory exceeds `budget_bytes`, before allocating.
+  /// exceeds `max_distance` by more than 1.5 times the block's half-diagonal
+  /// (this test comes before the union of balls is marked, which then
+  /// visits the blocks kept only).  Throws `std::length_error` when the
+  /// estimated memory exceeds `budget_bytes`, before allocating the band:
+  /// the candidate blocks are counted as they are found, and the count stops
+  /// as soon as it passes the budget.
   template <class ConcurrencyTag, class DistanceNear>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
              double band_fraction, const DistanceNear& distance_near, double max_distance) {
@@ -259,23 +253,28 @@ class Sparse_band_grid {
       if (!(r > 0.) || !std::isfinite(r)) throw std::invalid_argument("the band radii must be positive and finite");
       rmax = std::max(rmax, r);
     }
-    const double est = estimate_bytes(points, radii, dx, band_fraction, budget_bytes);
-    if (est > budget_bytes) {
+    dx_ = dx;
+    origin_ = make_origin(points, radii, dx);
+    map_.clear();
+    block_coords_.clear();
+    // The candidate blocks (those that meet a ball), in a deterministic
+    // order (points in order, blocks lexicographically), counted against
+    // the budget as they come: the same estimate as `estimate_bytes()`,
+    // without a pass of its own.
+    const Estimate e(points, radii, dx, band_fraction, budget_bytes);
+    auto refuse = [&](double est) {
       std::ostringstream os;
       os.precision(3);
       os << "the grid of spacing " << dx << " and band radius " << rmax << " needs about " << est / 1073741824.
          << " GiB, more than the budget " << budget_bytes / 1073741824.
          << " GiB; increase --grid-spacing or reduce --band-radius";
+      *this = Sparse_band_grid();  // (nothing of the refused band is kept)
       throw std::length_error(os.str());
-    }
-    dx_ = dx;
-    origin_ = make_origin(points, radii, dx);
-    map_.clear();
-    block_coords_.clear();
-    // candidate blocks, in a deterministic order (points in order, blocks
-    // lexicographically)
-    for (std::size_t i = 0; i < points.size(); ++i)
+    };
+    if (e.single_ball > budget_bytes) refuse(e.single_ball);
+    for (std::size_t i = 0; i < points.size(); ++i) {
       for_each_block_meeting_ball(origin_, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
+        if (block_coords_.size() > e.stop_blocks) return;
         auto ins = map_.emplace(pack(b), std::uint32_t(block_coords_.size()));
         if (ins.second) {
           std::array<std::int32_t, m> bc;
@@ -283,8 +282,27 @@ class Sparse_band_grid {
           block_coords_.push_back(bc);
         }
       });
+      if (block_coords_.size() > e.stop_blocks) {
+        refuse(e.bytes(double(block_coords_.size())) * double(points.size()) / double(i + 1));
+      }
+    }
+    if (e.bytes(double(block_coords_.size())) > budget_bytes) {
+      refuse(e.bytes(double(block_coords_.size())));
+    }
     if (block_coords_.size() >= std::size_t(invalid / block_size))
       throw std::length_error("the band has more than 2^32 vertex slots; increase --grid-spacing");
+    // The filter's test of whole blocks first (a whole block is dropped
+    // when the lower bound of the estimate at its centre exceeds
+    // max_distance by more than 1.5 half-diagonals), so that the union of
+    // balls is marked only in the blocks kept: with balls much thicker
+    // than the thin band, most candidate blocks are dropped.
+    const double half_diagonal = 0.5 * dx * (block_side - 1) * std::sqrt(double(m));
+    std::vector<std::uint8_t> keep(block_coords_.size(), 0);
+    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+      const Vector<m> centre = block_centre(blk);
+      const auto distance = distance_near(centre, half_diagonal);
+      keep[blk] = distance(centre, true) > max_distance + 1.5 * half_diagonal ? 0 : 1;
+    });
     flags_.assign(number_of_slots(), 0);
     // the union of balls
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -292,6 +310,7 @@ class Sparse_band_grid {
       const Vector<m>& p = points[i];
       for_each_block_meeting_ball(origin_, dx, p, radii[i], [&](const std::array<std::int64_t, m>& b) {
         const std::uint32_t blk = map_.find(pack(b))->second;
+        if (!keep[blk]) return;
         for (std::uint32_t l = 0; l < block_size; ++l) {
           double d2 = 0.;
           for (int k = 0; k < m; ++k) {
@@ -302,21 +321,13 @@ class Sparse_band_grid {
         }
       });
     }
-    // the filter, block by block
-    const double half_diagonal = 0.5 * dx * (block_side - 1) * std::sqrt(double(m));
+    // the filter of the vertices, block by block
     parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
       const std::uint32_t first = std::uint32_t(blk) * block_size;
-      if (std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
-          flags_.begin() + first + block_size)
+      if (!keep[blk] || std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
+                            flags_.begin() + first + block_size)
         return;
-      Vector<m> centre;
-      for (int k = 0; k < m; ++k)
-        centre[k] = origin_[k] + dx * (double(block_coords_[blk][k]) * block_side + 0.5 * (block_side - 1));
-      const auto distance = distance_near(centre, half_diagonal);
-      if (distance(centre, true) > max_distance + 1.5 * half_diagonal) {
-        std::fill(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(0));
-        return;
-      }
+      const auto distance = distance_near(block_centre(blk), half_diagonal);
       for (std::uint32_t l = 0; l < block_size; ++l) {
         const std::uint32_t v = first + l;
         if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
@@ -357,6 +368,44 @@ class Sparse_band_grid {
 
  private:
   static constexpr int key_bits = 64 / m;
+
+  // The memory estimate of a band: per candidate block (one that meets a
+  // ball: its flags and its hash-map entry) and per block kept
+  // (`band_fraction` of the candidates: the workspace's slots, the entry
+  // and the neighbour table).  `single_ball` is positive when one ball
+  // alone would exceed `stop_bytes` (counted without storing its blocks:
+  // a ball fills about half its box of blocks, or more): then the
+  // estimate, extrapolated to all the points.  Counting stops after
+  // `stop_blocks` candidates, which exceed `stop_bytes`.
+  struct Estimate {
+    double per_candidate = double(block_size) * 1. + 64.;
+    double per_block = double(block_size) * fast_marching_bytes_per_slot + 48. + 8. * m;
+    double band_fraction;
+    double single_ball = 0.;
+    std::size_t stop_blocks;
+    Estimate(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double fraction,
+             double stop_bytes)
+        : band_fraction(fraction) {
+      const double side = dx * block_side;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        double in_box = 1.;
+        for (int k = 0; k < m; ++k) in_box *= std::floor(2. * radii[i] / side) + 2.;
+        if (bytes(in_box * 0.5) > stop_bytes) {
+          single_ball = bytes(in_box * 0.5) * std::max(1., double(points.size()) / 8.);
+          break;
+        }
+      }
+      stop_blocks = std::size_t(stop_bytes / (per_candidate + band_fraction * per_block)) + 1;
+    }
+    double bytes(double blocks) const { return blocks * per_candidate + blocks * band_fraction * per_block; }
+  };
+
+  Vector<m> block_centre(std::size_t blk) const {
+    Vector<m> centre;
+    for (int k = 0; k < m; ++k)
+      centre[k] = origin_[k] + dx_ * (double(block_coords_[blk][k]) * block_side + 0.5 * (block_side - 1));
+    return centre;
+  }
 
   static std::uint64_t pack(const std::array<std::int64_t, m>& b) {
     std::uint64_t k = 0;
