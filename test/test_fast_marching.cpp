@@ -147,6 +147,19 @@ TEST(Fast_marching, BucketQueueGivesTheHeapOrder) {
   EXPECT_GT(overflowed, 1000u);
   EXPECT_GT(below, 1000u);
   EXPECT_GT(popped, 50000u);
+  // a gap of 1e11 buckets: the ring jumps to the overflow's smallest entry
+  // instead of turning through the gap
+  q.push(Entry(1.f, 7));
+  q.push(Entry(3e9f, 2));
+  q.push(Entry(1e9f, 5));
+  q.push(Entry(1e9f, 4));
+  EXPECT_EQ(q.pop().bits, Entry(1.f, 7).bits);
+  EXPECT_EQ(q.pop().bits, Entry(1e9f, 4).bits);
+  q.push(Entry(2e9f, 1));
+  EXPECT_EQ(q.pop().bits, Entry(1e9f, 5).bits);
+  EXPECT_EQ(q.pop().bits, Entry(2e9f, 1).bits);
+  EXPECT_EQ(q.pop().bits, Entry(3e9f, 2).bits);
+  EXPECT_TRUE(q.empty());
 }
 
 // The hash grid behind the implicit surface and the projector reports every

@@ -168,7 +168,8 @@ static_assert(sizeof(Marching_entry) == 8, "8-byte heap entries");
 /// the value, so the buckets taken in turn give the global order.  A ring
 /// of `ring` buckets holds the values within `ring` w of the current one
 /// (the front of a march spans about dx); farther entries wait in an
-/// overflow array, placed each time the ring turns.
+/// overflow array, placed each time the ring turns (when only they are
+/// left, the ring jumps to the smallest of them).
 ///
 /// With w = dx / 16 a bucket holds a few hundred entries of a front of
 /// thousands: pushing is an append, and sorting a small contiguous array
@@ -238,6 +239,12 @@ class Monotone_bucket_queue {
   void settle() {
     if (loaded_ && (pos_ < run_.size() || !small_.empty())) return;
     if (loaded_) advance();
+    if (!overflow_.empty() && count_ == overflow_.size()) {  // the ring is empty: jump to the smallest entry of the overflow
+      std::uint64_t b = bucket(overflow_.front());
+      for (const Entry& x : overflow_) b = std::min(b, bucket(x));
+      current_ = b;
+      place_overflow();
+    }
     while (buckets_[current_ & mask].empty()) advance();
     run_.clear();
     run_.swap(buckets_[current_ & mask]);
@@ -247,17 +254,19 @@ class Monotone_bucket_queue {
   }
   void advance() {
     ++current_;
-    if ((current_ & mask) == 0 && !overflow_.empty()) {  // the ring turns: place the entries now within reach
-      std::size_t k = 0;
-      for (const Entry& x : overflow_) {
-        const std::uint64_t b = bucket(x);
-        if (b - current_ < ring)
-          buckets_[b & mask].push_back(x);
-        else
-          overflow_[k++] = x;
-      }
-      overflow_.resize(k);
+    if ((current_ & mask) == 0 && !overflow_.empty()) place_overflow();  // the ring turns
+  }
+  // moves the entries of the overflow now within reach of the ring to their buckets
+  void place_overflow() {
+    std::size_t k = 0;
+    for (const Entry& x : overflow_) {
+      const std::uint64_t b = bucket(x);
+      if (b - current_ < ring)
+        buckets_[b & mask].push_back(x);
+      else
+        overflow_[k++] = x;
     }
+    overflow_.resize(k);
   }
   double inv_width_;
   std::vector<Entry> buckets_[ring];
