@@ -72,9 +72,10 @@ struct Marching_entry {
     return f;
   }
   std::uint32_t id() const { return std::uint32_t(bits); }
+  /// the order of (value, slot)
+  friend bool operator<(const Marching_entry& a, const Marching_entry& b) { return a.bits < b.bits; }
 };
 
-inline bool less(const Marching_entry& a, const Marching_entry& b) { return a.bits < b.bits; }
 // a 4-ary min-heap (shallower than a binary heap: fewer cache misses per
 // pop), stored so that the 4 children of a node share one cache line
 class Quaternary_heap {
@@ -86,9 +87,6 @@ class Quaternary_heap {
   bool empty() const { return n_ == 0; }
   const Marching_entry& top() const { return buf_[pad]; }
   void clear() { n_ = 0; }
-  void reserve(std::size_t n) {
-    if (n + pad > cap_) grow(n + pad);
-  }
   void push(const Marching_entry& x) {
     if (n_ + pad >= cap_) grow(2 * cap_ + 64);
     sift_up(n_++, x);
@@ -99,7 +97,7 @@ class Quaternary_heap {
     Marching_entry* e = buf_ + pad;
     while (i > 0) {
       const std::size_t p = (i - 1) >> 2;
-      if (!less(x, e[p])) break;
+      if (!(x < e[p])) break;
       e[i] = e[p];
       i = p;
     }
@@ -118,9 +116,9 @@ class Quaternary_heap {
     for (;;) {
       const std::size_t c = 4 * i + 1;
       if (c + 3 < n) {  // four children
-        const std::size_t b01 = less(e[c + 1], e[c]) ? c + 1 : c;
-        const std::size_t b23 = less(e[c + 3], e[c + 2]) ? c + 3 : c + 2;
-        const std::size_t b = less(e[b23], e[b01]) ? b23 : b01;
+        const std::size_t b01 = e[c + 1] < e[c] ? c + 1 : c;
+        const std::size_t b23 = e[c + 3] < e[c + 2] ? c + 3 : c + 2;
+        const std::size_t b = e[b23] < e[b01] ? b23 : b01;
         e[i] = e[b];
         i = b;
         continue;
@@ -128,7 +126,7 @@ class Quaternary_heap {
       if (c < n) {
         std::size_t b = c;
         for (std::size_t j = c + 1; j < n; ++j)
-          if (less(e[j], e[b])) b = j;
+          if (e[j] < e[b]) b = j;
         e[i] = e[b];
         i = b;
       }
@@ -188,14 +186,14 @@ class Monotone_bucket_queue {
   /// returns the smallest entry (the queue must not be empty).
   const Entry& top() {
     settle();
-    if (pos_ < run_.size() && (small_.empty() || less(run_[pos_], small_.top()))) return run_[pos_];
+    if (pos_ < run_.size() && (small_.empty() || run_[pos_] < small_.top())) return run_[pos_];
     return small_.top();
   }
   /// removes and returns the smallest entry (the queue must not be empty).
   Entry pop() {
     settle();
     --count_;
-    if (pos_ < run_.size() && (small_.empty() || less(run_[pos_], small_.top()))) return run_[pos_++];
+    if (pos_ < run_.size() && (small_.empty() || run_[pos_] < small_.top())) return run_[pos_++];
     return small_.pop();
   }
   void push(const Entry& x) {
@@ -248,7 +246,7 @@ class Monotone_bucket_queue {
     while (buckets_[current_ & mask].empty()) advance();
     run_.clear();
     run_.swap(buckets_[current_ & mask]);
-    std::sort(run_.begin(), run_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
+    std::sort(run_.begin(), run_.end());
     pos_ = 0;
     loaded_ = true;
   }
@@ -358,7 +356,7 @@ class Fast_marching {
     // held them all would be that much larger)
     frozen_.clear();
     for (std::uint32_t v : touched_) frozen_.push_back({value_[v], v});
-    std::sort(frozen_.begin(), frozen_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
+    std::sort(frozen_.begin(), frozen_.end());
     march<false>(max_distance);
     return lost;
   }
@@ -413,7 +411,7 @@ class Fast_marching {
       if (with_labels_) label_[v] = label;
       frozen_.push_back({d, v});
     });
-    std::sort(frozen_.begin(), frozen_.end(), [](const Entry& a, const Entry& b) { return a.bits < b.bits; });
+    std::sort(frozen_.begin(), frozen_.end());
     march<true>(std::numeric_limits<double>::infinity());
     return within;
   }
@@ -455,7 +453,6 @@ class Fast_marching {
   // `settled_source`: the same for a vertex frozen by an earlier source
   enum : std::uint8_t { far = 0, trial = 1, frozen = 2, finalised = 3, outside = 4, settled = 5, settled_source = 6 };
   typedef Marching_entry Entry;
-  static bool less(const Entry& a, const Entry& b) { return a.bits < b.bits; }
 
   void clear() {
     for (std::uint32_t v : touched_) {
@@ -479,7 +476,7 @@ class Fast_marching {
     std::size_t next_frozen = 0;
     for (;;) {
       Entry top;
-      if (next_frozen < frozen_.size() && (heap_.empty() || less(frozen_[next_frozen], heap_.top())))
+      if (next_frozen < frozen_.size() && (heap_.empty() || frozen_[next_frozen] < heap_.top()))
         top = frozen_[next_frozen++];
       else if (!heap_.empty())
         top = heap_.pop();

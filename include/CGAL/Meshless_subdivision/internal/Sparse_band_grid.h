@@ -21,7 +21,6 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -207,28 +206,6 @@ class Sparse_band_grid {
     }
   }
 
-  /// returns the bytes that `build()` would allocate for balls of radii
-  /// `radii` around `points` at spacing `dx`, counting the candidate blocks
-  /// (the blocks that meet a ball); stops counting and extrapolates as soon
-  /// as the count exceeds `stop_bytes`.  `band_fraction` is the expected
-  /// fraction of the candidate slots that a `filter` keeps (1 without filter).
-  static double estimate_bytes(const Point_vector<m>& points, const std::vector<double>& radii, double dx,
-                               double band_fraction, double stop_bytes) {
-    const Vector<m> org = make_origin(points, radii, dx);
-    const Estimate e(points, radii, dx, band_fraction, stop_bytes);
-    if (e.single_ball > 0.) return e.single_ball;
-    std::unordered_set<std::uint64_t> keys;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      bool over = false;
-      for_each_block_meeting_ball(org, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
-        if (!over) keys.insert(pack(b));
-        over = keys.size() > e.stop_blocks;
-      });
-      if (over) return e.bytes(double(keys.size())) * double(points.size()) / double(i + 1);
-    }
-    return e.bytes(double(keys.size()));
-  }
-
   /// builds the band: the grid vertices within `radii[i]` of some point
   /// `points[i]` whose estimated distance to the sampled manifold is at most
   /// `max_distance`.  For every block, `distance_near(centre, reach)` returns
@@ -259,8 +236,7 @@ class Sparse_band_grid {
     block_coords_.clear();
     // The candidate blocks (those that meet a ball), in a deterministic
     // order (points in order, blocks lexicographically), counted against
-    // the budget as they come: the same estimate as `estimate_bytes()`,
-    // without a pass of its own.
+    // the budget as they come (`Estimate`), without a pass of their own.
     const Estimate e(points, radii, dx, band_fraction, budget_bytes);
     auto refuse = [&](double est) {
       std::ostringstream os;
