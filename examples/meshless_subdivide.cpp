@@ -284,9 +284,12 @@ class Reporting_oracle {
   static constexpr int dimension = Oracle::dimension;
   Reporting_oracle(Oracle& oracle, Reporter& report, const Options& options)
       : oracle_(oracle), report_(report), options_(options) {}
-  void reset(const MS::Point_vector<dimension>& points) { reset(points, nullptr); }
+  void reset(const MS::Point_vector<dimension>& points, MS::Centroid_use use = MS::Centroid_use::any) {
+    reset(points, nullptr, use);
+  }
   /// resets with the natural neighbours `pairs` when given.
-  void reset(const MS::Point_vector<dimension>& points, const std::vector<std::array<std::size_t, 2>>* pairs) {
+  void reset(const MS::Point_vector<dimension>& points, const std::vector<std::array<std::size_t, 2>>* pairs,
+             MS::Centroid_use use = MS::Centroid_use::any) {
     const auto start = Clock::now();
     const bool input = resets_++ == 0;
     const std::string where = input ? "'" + options_.input + "'" +
@@ -300,7 +303,7 @@ class Reporting_oracle {
       if (pairs)
         oracle_.reset(points, *pairs);
       else
-        oracle_.reset(points);
+        oracle_.reset(points, use);
     } catch (const std::length_error& e) {
       throw Bad_input(where + e.what() + options_.band.memory_hint(oracle_.grid_spacing()));
     } catch (const std::invalid_argument& e) {

@@ -451,6 +451,51 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
   EXPECT_LE(mean / count, 1e-3);
 }
 
+// reset(points, Centroid_use::averaging) keeps the natural neighbours and
+// computes shorter local maps, which still reach every averaging centroid:
+// the averaging centroids (the paper's N_p, and {p} ∪ N_p with 0.6 on p) are
+// those of the full maps, within 1% of dx (the 16-bit values of a map are
+// quantised over its own extent, and the descents stop within 1e-3 dx), and
+// no descent step leaves a map.  The refinement centroids, which these maps
+// are not meant for, do leave them (the maps are indeed shorter).
+TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
+  const Point_vector<3>& pts = sphere_2144();
+  const auto& full = oracle_2144();
+  Fast_marching_oracle<3> avg;
+  avg.reset(pts, Centroid_use::averaging);
+  std::cout << "local map vertices: " << full.number_of_local_map_vertices() << " for any centroid, "
+            << avg.number_of_local_map_vertices() << " for the averaging\n";
+  EXPECT_LT(double(avg.number_of_local_map_vertices()), 0.8 * double(full.number_of_local_map_vertices()));
+  double worst = 0.;
+  for (std::size_t p = 0; p < pts.size(); ++p) {
+    ASSERT_EQ(avg.natural_neighbors(p), full.natural_neighbors(p));
+    std::vector<std::size_t> one_ring = full.natural_neighbors(p);
+    std::vector<double> uniform(one_ring.size(), 1. / double(one_ring.size()));
+    worst = std::max(worst, (avg.weighted_centroid(one_ring, uniform) - full.weighted_centroid(one_ring, uniform)).norm());
+    std::vector<double> w(1, 0.6);
+    for (std::size_t k = 0; k < one_ring.size(); ++k) w.push_back(0.4 / double(one_ring.size()));
+    one_ring.insert(one_ring.begin(), p);
+    worst = std::max(worst, (avg.weighted_centroid(one_ring, w) - full.weighted_centroid(one_ring, w)).norm());
+  }
+  std::cout << "averaging centroids, shorter maps against full maps: max difference " << worst << " (dx "
+            << full.grid_spacing() << "), map misses " << avg.number_of_map_misses() << "\n";
+  EXPECT_LE(worst, 0.01 * full.grid_spacing());
+  EXPECT_EQ(avg.number_of_map_misses(), 0u);
+  EXPECT_EQ(avg.number_of_descent_failures(), 0u);
+  std::size_t left = 0;
+  for (std::size_t p = 0; p < pts.size(); ++p)
+    for (std::size_t q : full.natural_neighbors(p)) {
+      if (q < p) continue;
+      std::vector<std::size_t> joint;
+      std::set_union(full.natural_neighbors(p).begin(), full.natural_neighbors(p).end(),
+                     full.natural_neighbors(q).begin(), full.natural_neighbors(q).end(), std::back_inserter(joint));
+      avg.weighted_centroid(joint, std::vector<double>(joint.size(), 1. / double(joint.size())));
+      left = avg.number_of_map_misses() + avg.number_of_descent_failures();
+    }
+  std::cout << "refinement centroids on the averaging maps: " << left << " steps beyond a map\n";
+  EXPECT_GT(left, 0u);
+}
+
 // A mask whose Euclidean centroid lies beyond the projector's reach (points
 // on opposite sides of the sphere: their centroid is its centre) gives a
 // point on the sphere, started from the mask point nearest to that centroid,
@@ -730,4 +775,7 @@ TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
   const auto re = rho_hat<3>(exact_points, true), rf = rho_hat<3>(fm_points, true);
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(rf[k], re[k], 0.03) << "k = " << k + 1;
   EXPECT_EQ(oracle.number_of_descent_failures(), 0u);
+  // the engine's last reset was for the averaging (shorter maps): no step of
+  // its descents went beyond a map
+  EXPECT_EQ(oracle.number_of_map_misses(), 0u);
 }

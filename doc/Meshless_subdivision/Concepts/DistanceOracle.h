@@ -31,6 +31,15 @@ public:
   /// duplicates, ...).
   void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points);
 
+  /// optional: the same as `reset(points)`, told which centroids will be
+  /// asked until the next reset (`Centroid_use::any`, or
+  /// `Centroid_use::averaging`: only the averaging masks N_p or {p} ∪ N_p).
+  /// The engine calls it before each averaging step when the oracle has it
+  /// and the masks say `one_ring_averaging`; an oracle may then do less
+  /// work (the fast-marching oracle computes shorter local maps).
+  void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points,
+             CGAL::Meshless_subdivision::Centroid_use use);
+
   /// returns the number of points of the last reset
   std::size_t number_of_points() const;
 

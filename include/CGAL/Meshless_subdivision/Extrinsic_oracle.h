@@ -65,7 +65,7 @@ class Extrinsic_oracle {
   // The local distance maps are the bulk of the fast-marching oracle's
   // reset; this oracle's centroids do not use them, but geodesic_distance()
   // does (reciprocal weights, the midpoint masks), so they are kept.
-  void reset(const Point_vector<m>& points) { oracle_.reset(points); }
+  void reset(const Point_vector<m>& points, Centroid_use use = Centroid_use::any) { oracle_.reset(points, use); }
   /// the same with the natural neighbours given (see `Fast_marching_oracle::reset()`).
   void reset(const Point_vector<m>& points, const std::vector<std::array<std::size_t, 2>>& natural_neighbor_pairs) {
     oracle_.reset(points, natural_neighbor_pairs);

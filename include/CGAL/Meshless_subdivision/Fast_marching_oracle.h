@@ -110,6 +110,9 @@ struct Fast_marching_oracle_parameters {
   double map_margin = 3.;
   /// the most descent steps of a weighted centroid
   int max_descent_steps = 20;
+  /// the descent of a weighted centroid stops when its step (the tangent
+  /// part of V, about the distance to the minimiser) is below this many dx
+  double descent_tolerance = 1e-3;
 };
 
 namespace internal {
@@ -281,7 +284,15 @@ class Fast_marching_oracle {
   /// rest: the implicit surface of an unevenly sampled thin part can leave
   /// the band), the band's grid is built again twice as thick, at most twice, then
   /// as the whole union of balls; a warning says so.
-  void reset(const Point_vector<m>& points) {
+  ///
+  /// `use` says which centroids will be asked: with `Centroid_use::averaging`
+  /// (the averaging masks N_p or {p} ∪ N_p only) the local map of p_i
+  /// reaches only `map_extent_factor` times the farthest of its neighbours
+  /// and of their masks' Euclidean centroids, plus `map_margin` dx, instead
+  /// of the midpoints of its neighbours' pairs: fewer map vertices, and the
+  /// same values where the maps reach (a march finalises its vertices in
+  /// increasing order, so a shorter one stops earlier on the same values).
+  void reset(const Point_vector<m>& points, Centroid_use use = Centroid_use::any) {
     std::vector<std::string> widened;
     double width = parameters_.surface_band_width;
     estimate_surface(points);
@@ -308,7 +319,7 @@ class Fast_marching_oracle {
       widened.push_back(os.str());
     }
     warnings_.insert(warnings_.begin(), widened.begin(), widened.end());
-    compute_local_maps();
+    compute_local_maps(use);
   }
 
   /// the same as `reset(points)` with the natural neighbours given rather than
@@ -325,7 +336,7 @@ class Fast_marching_oracle {
                                     std::to_string(points.size()) + " points");
     graph_.assign(points.size(), natural_neighbor_pairs);
     contacts_.clear();
-    compute_local_maps();
+    compute_local_maps(Centroid_use::any);
   }
 
   /// computes only the band of `points` (the first stage of `reset()`:
@@ -526,7 +537,7 @@ class Fast_marching_oracle {
   }
 
   // the checks of the natural-neighbour graph, then the local distance maps
-  void compute_local_maps() {
+  void compute_local_maps(Centroid_use use) {
     Phase_timer timer;
     const std::size_t n = points_.size();
     const int d = parameters_.manifold_dimension;
@@ -613,11 +624,27 @@ class Fast_marching_oracle {
     const double ball = unit_ball(d);
     const double w = surface_band_half_width_;
     const double slab = w > 0. ? unit_ball(m - d) * std::pow(w / dx_, m - d) / std::pow(dx_, d) : 0.;
+    // (averaging: the Euclidean centroid of every point's mask N_j, to
+    // which the map of every i in N_j must reach)
+    Point_vector<m> mask_centroid;
+    if (use == Centroid_use::averaging) {
+      mask_centroid.assign(n, Vector::Zero());
+      for (std::size_t j = 0; j < n; ++j) {
+        for (std::size_t q : graph_.neighbors(j)) mask_centroid[j] += points_[q];
+        mask_centroid[j] /= double(std::max<std::size_t>(1, graph_.neighbors(j).size()));
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       // the map of i serves the centroids of the pairs {j, q} with j = i or
-      // j in N_i, which lie about the midpoints of j and q
-      double e = 0.;
+      // j in N_i, which lie about the midpoints of j and q; averaging only:
+      // the centroids of the masks N_j with j in N_i, and the distances to
+      // the neighbours (for weights that need them)
+      double e = use == Centroid_use::averaging ? (mask_centroid[i] - points_[i]).norm() : 0.;
       for (std::size_t j : graph_.neighbors(i)) {
+        if (use == Centroid_use::averaging) {
+          e = std::max(e, std::max((points_[j] - points_[i]).norm(), (mask_centroid[j] - points_[i]).norm()));
+          continue;
+        }
         double half = 0.;
         for (std::size_t q : graph_.neighbors(j)) half = std::max(half, 0.5 * (points_[q] - points_[j]).norm());
         e = std::max(e, (points_[j] - points_[i]).norm() + half);
@@ -664,6 +691,7 @@ class Fast_marching_oracle {
     projector_.reset(points_);
     descent_failures_ = 0;
     far_starts_ = 0;
+    map_misses_ = 0;
   }
 
  public:
@@ -716,7 +744,7 @@ class Fast_marching_oracle {
       ++descent_failures_;
       return g;
     }
-    const double stop = 1e-6 * dx_;
+    const double stop = parameters_.descent_tolerance * dx_;
     for (int it = 0; it < parameters_.max_descent_steps; ++it) {
       const Vector step = tangent(g, v);
       if (step.norm() < stop) break;
@@ -730,7 +758,11 @@ class Fast_marching_oracle {
         }
         double j1;
         Vector v1;
-        if (energy(indices, weights, g1, j1, v1) && j1 < j0) {
+        if (!energy(indices, weights, g1, j1, v1)) {
+          ++map_misses_;
+          continue;
+        }
+        if (j1 < j0) {
           g = g1;
           j0 = j1;
           v = v1;
@@ -819,6 +851,10 @@ class Fast_marching_oracle {
   /// returns how many centroids since `reset()` were left at g_0 because a
   /// distance map did not reach it.
   std::size_t number_of_descent_failures() const { return descent_failures_; }
+  /// returns how many trial steps of the descents since `reset()` were
+  /// refused because a local map did not reach them (the descent then tries
+  /// a shorter step): 0 when the maps reach as far as the centroids need.
+  std::size_t number_of_map_misses() const { return map_misses_; }
   /// returns how many centroids since `reset()` started from the point of
   /// their mask nearest to the Euclidean centroid, because that centroid lay
   /// beyond the projector's reach (a mask that wraps around a part thinner
@@ -1231,7 +1267,7 @@ class Fast_marching_oracle {
     void operator++() { ++value; }
     operator std::size_t() const { return value.load(); }
   };
-  mutable Counter descent_failures_, far_starts_;
+  mutable Counter descent_failures_, far_starts_, map_misses_;
 
   // g_0 of Algorithm 2 (see internal::project_or_nearest_of()), far starts counted
   Vector projected_start(const Vector& e, const std::vector<std::size_t>& indices) const {

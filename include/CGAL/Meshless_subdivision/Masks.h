@@ -30,6 +30,8 @@ template <class Weights = Uniform_weights>
 class Natural_neighbour_masks {
  public:
   static constexpr bool is_subdivision_masks = true;
+  /// the averaging mask of p is N_p (see `Centroid_use::averaging`)
+  static constexpr bool one_ring_averaging = true;
   explicit Natural_neighbour_masks(const Weights& weights = Weights()) : weights_(weights) {}
 
   /// fills `indices` with N_p ∪ N_q (sorted) and `weights` with their normalised weights.
@@ -98,6 +100,8 @@ class Natural_neighbour_masks {
 class Midpoint_masks {
  public:
   static constexpr bool is_subdivision_masks = true;
+  /// the averaging mask of p is {p} ∪ N_p (see `Centroid_use::averaging`)
+  static constexpr bool one_ring_averaging = true;
   /// \pre 0 < alpha <= 1 and exponent >= 0
   explicit Midpoint_masks(double alpha = 0.4, double exponent = 2.) : alpha_(alpha), exponent_(exponent) {
     if (!(alpha > 0. && alpha <= 1.)) throw std::invalid_argument("Midpoint_masks: alpha must be in (0, 1]");

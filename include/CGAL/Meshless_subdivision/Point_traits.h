@@ -26,6 +26,21 @@ using Vector = Eigen::Matrix<double, m, 1>;
 template <int m>
 using Point_vector = std::vector<Vector<m>, Eigen::aligned_allocator<Vector<m>>>;
 
+/// What the weighted centroids asked of an oracle after a `reset()` will be,
+/// for an oracle that sizes its work to them (`reset(points, use)`, optional
+/// in the `DistanceOracle` concept): the engine says it when its masks are
+/// one-ring masks (`Natural_neighbour_masks`, `Midpoint_masks`).
+enum class Centroid_use {
+  /// any centroid of the natural neighbourhoods: pairs' masks N_p ∪ N_q and
+  /// points' masks N_p (what `reset(points)` prepares)
+  any,
+  /// only the averaging masks of the points, N_p or {p} ∪ N_p, whose
+  /// centroids lie near p: the fast-marching oracle's local maps reach less
+  /// far (the distance to the neighbours' mask centroids, not to the
+  /// midpoints of the neighbours' pairs)
+  averaging
+};
+
 /// \ingroup PkgMeshlessSubdivisionTraits
 /// Model of `MeshlessSubdivisionTraits` for the 3D points of a CGAL kernel
 /// (`Epick`, `Simple_cartesian<double>`, `Epeck`, ...).

@@ -20,6 +20,7 @@
 #include <functional>
 #include <iterator>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -90,6 +91,30 @@ std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first)
     if (!drop[i]) points[out++] = points[i];
   points.resize(out);
   return removed;
+}
+
+// whether `Oracle` has reset(points, Centroid_use)
+template <class Oracle, class = void>
+struct has_reset_for_use : std::false_type {};
+template <class Oracle>
+struct has_reset_for_use<Oracle, decltype(void(std::declval<Oracle&>().reset(
+                                     std::declval<const Point_vector<Oracle::dimension>&>(), Centroid_use::any)))>
+    : std::true_type {};
+
+// whether the averaging masks of `Masks` are one-ring masks (N_p or {p} ∪ N_p)
+template <class Masks, class = void>
+struct has_one_ring_averaging : std::false_type {};
+template <class Masks>
+struct has_one_ring_averaging<Masks, typename std::enable_if<Masks::one_ring_averaging>::type> : std::true_type {};
+
+// resets `oracle` on `points` before the averaging: telling it so when it
+// can use it and the masks are one-ring masks
+template <class Oracle, class Masks>
+void reset_for_averaging(Oracle& oracle, const Point_vector<Oracle::dimension>& points, const Masks&) {
+  if constexpr (has_reset_for_use<Oracle>::value && has_one_ring_averaging<Masks>::value)
+    oracle.reset(points, Centroid_use::averaging);
+  else
+    oracle.reset(points);
 }
 
 }  // namespace internal
@@ -197,7 +222,7 @@ bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const We
     levels.merged.push_back(internal::remove_coinciding_points<Oracle::dimension>(current, before));
     for (int s = 0; s < options.averaging_steps; ++s) {
       if (!report("neighbours")(0.)) return false;
-      oracle.reset(current);
+      internal::reset_for_averaging(oracle, current, internal::as_masks(weights));
       if (!average<ConcurrencyTag>(current, oracle, weights, report("averaging"))) return false;
       // two points with the same averaging neighbourhood move to the same spot
       levels.merged.back() += internal::remove_coinciding_points<Oracle::dimension>(current, 0);
