@@ -248,6 +248,9 @@ class Sparse_band_grid {
       throw std::length_error(os.str());
     };
     if (e.single_ball > budget_bytes) refuse(e.single_ball);
+    // (and the pairs (block, point) of the balls meeting the blocks, for
+    // the union of balls below)
+    std::vector<std::array<std::uint32_t, 2>> meets;
     for (std::size_t i = 0; i < points.size(); ++i) {
       for_each_block_meeting_ball(origin_, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
         if (block_coords_.size() > e.stop_blocks) return;
@@ -257,6 +260,7 @@ class Sparse_band_grid {
           for (int k = 0; k < m; ++k) bc[k] = std::int32_t(b[k]);
           block_coords_.push_back(bc);
         }
+        meets.push_back({ins.first->second, std::uint32_t(i)});
       });
       if (block_coords_.size() > e.stop_blocks) {
         refuse(e.bytes(double(block_coords_.size())) * double(points.size()) / double(i + 1));
@@ -280,23 +284,36 @@ class Sparse_band_grid {
       keep[blk] = distance(centre, true) > max_distance + 1.5 * half_diagonal ? 0 : 1;
     });
     flags_.assign(number_of_slots(), 0);
-    // the union of balls
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double r2 = radii[i] * radii[i];
-      const Vector<m>& p = points[i];
-      for_each_block_meeting_ball(origin_, dx, p, radii[i], [&](const std::array<std::int64_t, m>& b) {
-        const std::uint32_t blk = map_.find(pack(b))->second;
-        if (!keep[blk]) return;
+    // the union of balls, block by block (in parallel): the balls meeting
+    // each block kept, listed by a counting sort of the pairs
+    std::vector<std::size_t> first_meet(block_coords_.size() + 1, 0);
+    for (const auto& bp : meets)
+      if (keep[bp[0]]) ++first_meet[bp[0] + 1];
+    for (std::size_t blk = 0; blk < block_coords_.size(); ++blk) first_meet[blk + 1] += first_meet[blk];
+    std::vector<std::uint32_t> meeting(first_meet.back());
+    {
+      std::vector<std::size_t> fill(first_meet.begin(), first_meet.end() - 1);
+      for (const auto& bp : meets)
+        if (keep[bp[0]]) meeting[fill[bp[0]]++] = bp[1];
+    }
+    std::vector<std::array<std::uint32_t, 2>>().swap(meets);
+    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+      const auto& bc = block_coords_[blk];
+      for (std::size_t k = first_meet[blk]; k < first_meet[blk + 1]; ++k) {
+        const std::size_t i = meeting[k];
+        const double r2 = radii[i] * radii[i];
+        const Vector<m>& p = points[i];
         for (std::uint32_t l = 0; l < block_size; ++l) {
           double d2 = 0.;
-          for (int k = 0; k < m; ++k) {
-            const double t = origin_[k] + dx * double(b[k] * block_side + ((l >> (2 * k)) & 3u)) - p[k];
+          for (int a = 0; a < m; ++a) {
+            const double t =
+                origin_[a] + dx * double(std::int64_t(bc[a]) * block_side + ((l >> (2 * a)) & 3u)) - p[a];
             d2 += t * t;
           }
           if (d2 <= r2) flags_[blk * block_size + l] = 1;
         }
-      });
-    }
+      }
+    });
     // the filter of the vertices, block by block
     parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
       const std::uint32_t first = std::uint32_t(blk) * block_size;
