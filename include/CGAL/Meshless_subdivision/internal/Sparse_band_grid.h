@@ -249,8 +249,11 @@ class Sparse_band_grid {
     };
     if (e.single_ball > budget_bytes) refuse(e.single_ball);
     // (and the pairs (block, point) of the balls meeting the blocks, for
-    // the union of balls below)
+    // the union of balls below, counted against the budget too: 8 bytes a
+    // pair and 4 for its place in the lists of the blocks)
     std::vector<std::array<std::uint32_t, 2>> meets;
+    const double pair_bytes = 12.;
+    auto candidate_bytes = [&] { return e.bytes(double(block_coords_.size())) + pair_bytes * double(meets.size()); };
     for (std::size_t i = 0; i < points.size(); ++i) {
       for_each_block_meeting_ball(origin_, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
         if (block_coords_.size() > e.stop_blocks) return;
@@ -262,12 +265,12 @@ class Sparse_band_grid {
         }
         meets.push_back({ins.first->second, std::uint32_t(i)});
       });
-      if (block_coords_.size() > e.stop_blocks) {
-        refuse(e.bytes(double(block_coords_.size())) * double(points.size()) / double(i + 1));
+      if (block_coords_.size() > e.stop_blocks || candidate_bytes() > budget_bytes) {
+        refuse(candidate_bytes() * double(points.size()) / double(i + 1));
       }
     }
-    if (e.bytes(double(block_coords_.size())) > budget_bytes) {
-      refuse(e.bytes(double(block_coords_.size())));
+    if (candidate_bytes() > budget_bytes) {
+      refuse(candidate_bytes());
     }
     if (block_coords_.size() >= std::size_t(invalid / block_size))
       throw std::length_error("the band has more than 2^32 vertex slots; increase --grid-spacing");
