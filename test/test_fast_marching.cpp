@@ -482,7 +482,6 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   EXPECT_LE(worst, 0.01 * full.grid_spacing());
   EXPECT_EQ(avg.number_of_map_misses(), 0u);
   EXPECT_EQ(avg.number_of_descent_failures(), 0u);
-  std::size_t left = 0;
   for (std::size_t p = 0; p < pts.size(); ++p)
     for (std::size_t q : full.natural_neighbors(p)) {
       if (q < p) continue;
@@ -490,8 +489,9 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
       std::set_union(full.natural_neighbors(p).begin(), full.natural_neighbors(p).end(),
                      full.natural_neighbors(q).begin(), full.natural_neighbors(q).end(), std::back_inserter(joint));
       avg.weighted_centroid(joint, std::vector<double>(joint.size(), 1. / double(joint.size())));
-      left = avg.number_of_map_misses() + avg.number_of_descent_failures();
     }
+  // (the counters add up since the reset)
+  const std::size_t left = avg.number_of_map_misses() + avg.number_of_descent_failures();
   std::cout << "refinement centroids on the averaging maps: " << left << " steps beyond a map\n";
   EXPECT_GT(left, 0u);
 }
