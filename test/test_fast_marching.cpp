@@ -454,10 +454,11 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
 // reset(points, Centroid_use::averaging) keeps the natural neighbours and
 // computes shorter local maps, which still reach every averaging centroid:
 // the averaging centroids (the paper's N_p, and {p} ∪ N_p with 0.6 on p) are
-// those of the full maps, within 1% of dx (the 16-bit values of a map are
-// quantised over its own extent, and the descents stop within 1e-3 dx), and
-// no descent step leaves a map.  The refinement centroids, which these maps
-// are not meant for, do leave them (the maps are indeed shorter).
+// exactly those of the full maps (a shorter map has the same values where it
+// reaches), no descent step leaves a map and no map is extended.  The
+// refinement centroids, which these maps are not meant for, do leave them
+// (the maps are indeed shorter): the maps they leave are extended, and they
+// too come out exactly as with the full maps.
 TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   const Point_vector<3>& pts = sphere_2144();
   const auto& full = oracle_2144();
@@ -477,23 +478,35 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
     one_ring.insert(one_ring.begin(), p);
     worst = std::max(worst, (avg.weighted_centroid(one_ring, w) - full.weighted_centroid(one_ring, w)).norm());
   }
+  const std::size_t misses = avg.number_of_map_misses(), failures = avg.number_of_descent_failures(),
+                    extensions = avg.number_of_map_extensions();
   std::cout << "averaging centroids, shorter maps against full maps: max difference " << worst << " (dx "
-            << full.grid_spacing() << "), map misses " << avg.number_of_map_misses() << "\n";
-  EXPECT_LE(worst, 0.01 * full.grid_spacing());
-  EXPECT_EQ(avg.number_of_map_misses(), 0u);
-  EXPECT_EQ(avg.number_of_descent_failures(), 0u);
+            << full.grid_spacing() << "), map misses " << misses << ", extensions " << extensions << "\n";
+  EXPECT_EQ(worst, 0.);
+  EXPECT_EQ(misses, 0u);
+  EXPECT_EQ(failures, 0u);
+  EXPECT_EQ(extensions, 0u);
+  double worst_refinement = 0.;
   for (std::size_t p = 0; p < pts.size(); ++p)
     for (std::size_t q : full.natural_neighbors(p)) {
       if (q < p) continue;
       std::vector<std::size_t> joint;
       std::set_union(full.natural_neighbors(p).begin(), full.natural_neighbors(p).end(),
                      full.natural_neighbors(q).begin(), full.natural_neighbors(q).end(), std::back_inserter(joint));
-      avg.weighted_centroid(joint, std::vector<double>(joint.size(), 1. / double(joint.size())));
+      const std::vector<double> w(joint.size(), 1. / double(joint.size()));
+      worst_refinement =
+          std::max(worst_refinement, (avg.weighted_centroid(joint, w) - full.weighted_centroid(joint, w)).norm());
     }
   // (the counters add up since the reset)
-  const std::size_t left = avg.number_of_map_misses() + avg.number_of_descent_failures();
-  std::cout << "refinement centroids on the averaging maps: " << left << " steps beyond a map\n";
-  EXPECT_GT(left, 0u);
+  const std::size_t extended = avg.number_of_map_extensions() - extensions;
+  std::cout << "refinement centroids on the averaging maps: " << extended
+            << " maps extended, max difference to the full maps' " << worst_refinement << ", map misses "
+            << avg.number_of_map_misses() - misses << ", descent failures "
+            << avg.number_of_descent_failures() - failures << "\n";
+  EXPECT_GT(extended, 0u);
+  EXPECT_EQ(worst_refinement, 0.);
+  EXPECT_EQ(avg.number_of_map_misses(), misses);
+  EXPECT_EQ(avg.number_of_descent_failures(), failures);
 }
 
 // A mask whose Euclidean centroid lies beyond the projector's reach (points
@@ -776,6 +789,7 @@ TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(rf[k], re[k], 0.03) << "k = " << k + 1;
   EXPECT_EQ(oracle.number_of_descent_failures(), 0u);
   // the engine's last reset was for the averaging (shorter maps): no step of
-  // its descents went beyond a map
+  // its descents went beyond a map, and no map had to be extended
   EXPECT_EQ(oracle.number_of_map_misses(), 0u);
+  EXPECT_EQ(oracle.number_of_map_extensions(), 0u);
 }

@@ -120,9 +120,10 @@ namespace internal {
 /// A distance map restricted to the vertices it reached, stored by blocks of
 /// the grid: the sorted blocks touched, a bit mask of the vertices present
 /// per block and their values packed in block order, quantised to 16 bits
-/// over [0, the largest value of the map]: the step, 1.5e-5 of the map's
-/// extent, is far below the error of the march (a fraction of dx), and the
-/// maps, the bulk of the oracle's memory, take 2 bytes a value instead of 4.
+/// over [0, `largest`] (the oracle gives the extent of the point's full map,
+/// so that a shortened map has the same values): the step, 1.5e-5 of the
+/// map's extent, is far below the error of the march (a fraction of dx), and
+/// the maps, the bulk of the oracle's memory, take 2 bytes a value instead of 4.
 template <int m>
 struct Compact_distance_map {
   static constexpr std::uint32_t block_size = Sparse_band_grid<m>::block_size;
@@ -136,8 +137,7 @@ struct Compact_distance_map {
 
   /// builds the map from the blocks `blks` (increasing) that hold the
   /// `count` vertices for which `present(v)` holds, their values `value_of(v)`
-  /// lying in [0, `largest`] (for a march, the value of the vertex finalised
-  /// last).
+  /// lying in [0, `largest`] (for a march, at most its `max_distance`).
   template <class Present, class ValueOf>
   void assign_blocks(const std::vector<std::uint32_t>& blks, std::size_t count, double largest,
                      const Present& present, const ValueOf& value_of) {
@@ -292,6 +292,11 @@ class Fast_marching_oracle {
   /// of the midpoints of its neighbours' pairs: fewer map vertices, and the
   /// same values where the maps reach (a march finalises its vertices in
   /// increasing order, so a shorter one stops earlier on the same values).
+  /// A centroid that still leaves a shortened map (a projection that moves
+  /// g_0 far, distance-dependent weights, a mask beyond the one-ring) marches
+  /// that point's map again to the full extent, for itself only, and comes
+  /// out as with `Centroid_use::any`; `number_of_map_extensions()` counts
+  /// these.
   void reset(const Point_vector<m>& points, Centroid_use use = Centroid_use::any) {
     std::vector<std::string> widened;
     double width = parameters_.surface_band_width;
@@ -484,6 +489,7 @@ class Fast_marching_oracle {
     surface_band_half_width_ = thin ? w : 0.;
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
+    workspaces_.clear();  // (they hold the slots of the previous grid)
     grid_ = Grid();
     if (thin)
       grid_.template build<CGAL::Parallel_tag>(
@@ -617,6 +623,8 @@ class Fast_marching_oracle {
     // levels that fit.)  Without the thin band: per_point vertices per
     // Voronoi cell over ball_d(e_i) / cell cells, 4.5 bytes each.
     extents_.assign(n, 0.);
+    full_extents_.assign(n, 0.);
+    workspaces_.clear();
     double estimate = 0.;
     const double per_point = double(grid_.number_of_band_vertices()) / double(n);
     const double cell = std::pow(mean_nn, d) * (d == 2 ? 0.866 : 1.);
@@ -639,17 +647,18 @@ class Fast_marching_oracle {
       // j in N_i, which lie about the midpoints of j and q; averaging only:
       // the centroids of the masks N_j with j in N_i, and the distances to
       // the neighbours (for weights that need them)
-      double e = use == Centroid_use::averaging ? (mask_centroid[i] - points_[i]).norm() : 0.;
+      double e = 0., a = use == Centroid_use::averaging ? (mask_centroid[i] - points_[i]).norm() : 0.;
       for (std::size_t j : graph_.neighbors(i)) {
-        if (use == Centroid_use::averaging) {
-          e = std::max(e, std::max((points_[j] - points_[i]).norm(), (mask_centroid[j] - points_[i]).norm()));
-          continue;
-        }
+        if (use == Centroid_use::averaging)
+          a = std::max(a, std::max((points_[j] - points_[i]).norm(), (mask_centroid[j] - points_[i]).norm()));
         double half = 0.;
         for (std::size_t q : graph_.neighbors(j)) half = std::max(half, 0.5 * (points_[q] - points_[j]).norm());
         e = std::max(e, (points_[j] - points_[i]).norm() + half);
       }
-      extents_[i] = parameters_.map_extent_factor * e + parameters_.map_margin * dx_;
+      full_extents_[i] = parameters_.map_extent_factor * e + parameters_.map_margin * dx_;
+      extents_[i] = use == Centroid_use::averaging
+                        ? std::min(full_extents_[i], parameters_.map_extent_factor * a + parameters_.map_margin * dx_)
+                        : full_extents_[i];
       const double area = ball * std::pow(extents_[i], d);
       estimate += w > 0. ? 3. * std::max(per_point, slab * area) : 4.5 * per_point * std::max(1., area / cell);
     }
@@ -664,27 +673,21 @@ class Fast_marching_oracle {
       throw std::length_error(os.str());
     }
     maps_.assign(n, Map());
+    {
 #ifdef CGAL_LINKED_WITH_TBB
-    tbb::enumerable_thread_specific<std::unique_ptr<Marching>> solvers;
+      tbb::enumerable_thread_specific<std::unique_ptr<Marching>> solvers;
 #endif
-    std::unique_ptr<Marching> sequential;
-    internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
+      std::unique_ptr<Marching> sequential;
+      internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
 #ifdef CGAL_LINKED_WITH_TBB
-      std::unique_ptr<Marching>& fm = solvers.local();
+        std::unique_ptr<Marching>& fm = solvers.local();
 #else
-      std::unique_ptr<Marching>& fm = sequential;
+        std::unique_ptr<Marching>& fm = sequential;
 #endif
-      if (!fm) fm.reset(new Marching(grid_, false));
-      Point_vector<m> src(1, points_[i]);
-      fm->run(src, parameters_.map_source_radius * dx_, extents_[i]);
-      const Marching& f = *fm;
-      // (the vertices are finalised in increasing order of their values)
-      const std::vector<std::uint32_t>& done = f.finalised_vertices();
-      maps_[i].assign_blocks(
-          fm->finalised_blocks(), done.size(), done.empty() ? 0. : f.value(done.back()),
-          [&](std::uint32_t v) { return f.is_finalised(v); },
-          [&](std::uint32_t v) { return f.value(v); });
-    });
+        if (!fm) fm.reset(new Marching(grid_, false));
+        march_map(*fm, i, extents_[i], maps_[i]);
+      });
+    }  // (the workspaces are freed before the centroids: extended maps allocate their own, see extended_map())
     timer("maps");
     map_bytes_ = 0;
     for (const auto& mp : maps_) map_bytes_ += mp.bytes();
@@ -692,7 +695,9 @@ class Fast_marching_oracle {
     descent_failures_ = 0;
     far_starts_ = 0;
     map_misses_ = 0;
+    map_extensions_ = 0;
   }
+
 
  public:
 
@@ -711,8 +716,9 @@ class Fast_marching_oracle {
   double geodesic_distance(std::size_t i, std::size_t j) const {
     if (i == j) return 0.;
     double a, b;
-    const bool ha = evaluate(maps_[i], points_[j], a, nullptr);
-    const bool hb = evaluate(maps_[j], points_[i], b, nullptr);
+    Extended_maps extended;  // (empty unless a shortened map is extended)
+    const bool ha = map_value(i, points_[j], a, extended);
+    const bool hb = map_value(j, points_[i], b, extended);
     if (ha && hb) return 0.5 * (a + b);
     if (ha) return a;
     if (hb) return b;
@@ -724,7 +730,7 @@ class Fast_marching_oracle {
     for (std::size_t c : ni)
       if (std::binary_search(nj.begin(), nj.end(), c)) {
         double dic, dcj;
-        if (evaluate(maps_[i], points_[c], dic, nullptr) && evaluate(maps_[c], points_[j], dcj, nullptr))
+        if (map_value(i, points_[c], dic, extended) && map_value(c, points_[j], dcj, extended))
           best = std::min(best, dic + dcj);
       }
     if (best < std::numeric_limits<double>::infinity()) return best;
@@ -740,7 +746,8 @@ class Fast_marching_oracle {
     Vector g = projected_start(e, indices);
     double j0;
     Vector v;
-    if (!energy(indices, weights, g, j0, v)) {
+    Extended_maps extended;  // (empty unless a shortened map is extended)
+    if (!energy(indices, weights, g, j0, v, extended)) {
       ++descent_failures_;
       return g;
     }
@@ -758,7 +765,7 @@ class Fast_marching_oracle {
         }
         double j1;
         Vector v1;
-        if (!energy(indices, weights, g1, j1, v1)) {
+        if (!energy(indices, weights, g1, j1, v1, extended)) {
           ++map_misses_;
           continue;
         }
@@ -855,6 +862,11 @@ class Fast_marching_oracle {
   /// refused because a local map did not reach them (the descent then tries
   /// a shorter step): 0 when the maps reach as far as the centroids need.
   std::size_t number_of_map_misses() const { return map_misses_; }
+  /// returns how many times since `reset()` a local map shortened by
+  /// `Centroid_use::averaging` did not reach a point of a descent and was
+  /// marched again to the extent of `Centroid_use::any`, for that centroid
+  /// (0 after a reset for any use).
+  std::size_t number_of_map_extensions() const { return map_extensions_; }
   /// returns how many centroids since `reset()` started from the point of
   /// their mask nearest to the Euclidean centroid, because that centroid lay
   /// beyond the projector's reach (a mask that wraps around a part thinner
@@ -867,6 +879,8 @@ class Fast_marching_oracle {
 
  private:
   typedef internal::Compact_distance_map<m> Map;
+  // the maps extended for one centroid: (point, map of its full extent)
+  typedef std::vector<std::pair<std::size_t, Map>> Extended_maps;
 
   // prints the time of each phase of reset() when CGAL_MESHLESS_SUBDIVISION_VERBOSE is defined
   struct Phase_timer {
@@ -889,14 +903,32 @@ class Fast_marching_oracle {
   // squared distance is smooth at its source, where the distance has a cone,
   // and a least-squares quadratic over the 3^m stencil differentiates it
   // without the grid-scale noise of a multilinear interpolant's gradient.
+  //
+  // A map shortened by `Centroid_use::averaging` that does not reach every
+  // band vertex of the stencil around g is replaced, for the rest of this
+  // centroid only, by the map of the point's full extent (`extended`).  The
+  // maps of both uses have the same values where they reach (quantised over
+  // the full extent in both), so that the centroid is exactly the one the
+  // full maps give, whatever its weights; the extensions depend on the
+  // centroid alone (not on the threads), and are rare
+  // (`number_of_map_extensions()`).
   bool energy(const std::vector<std::size_t>& indices, const std::vector<double>& weights, const Vector& g,
-              double& j, Vector& v) const {
+              double& j, Vector& v, Extended_maps& extended) const {
     j = 0.;
     v.setZero();
     for (std::size_t k = 0; k < indices.size(); ++k) {
       double q;
       Vector grad;
-      if (!squared_distance_fit(maps_[indices[k]], g, q, grad)) return false;
+      const std::size_t i = indices[k];
+      const Map* map = &maps_[i];
+      for (const auto& x : extended)
+        if (x.first == i) map = &x.second;
+      const bool shortened = map == &maps_[i] && extents_[i] < full_extents_[i];
+      if (!squared_distance_fit(*map, g, q, grad, shortened)) {
+        if (!shortened) return false;
+        map = &extended_map(i, extended);
+        if (!squared_distance_fit(*map, g, q, grad)) return false;
+      }
       j += 0.5 * weights[k] * q;
       v += 0.5 * weights[k] * grad;
     }
@@ -944,7 +976,10 @@ class Fast_marching_oracle {
   // fits q(y) to the squared map values on the 3^m stencil around the grid
   // vertex nearest to x; returns q(x) and its gradient, false when fewer
   // than twice the unknowns are in the band and reached by the map.
-  bool squared_distance_fit(const Map& map, const Vector& x, double& value, Vector& gradient) const {
+  // `strict`: false as well when a band vertex of the stencil is not reached
+  // (the map may be shorter than the one the centroid needs).
+  bool squared_distance_fit(const Map& map, const Vector& x, double& value, Vector& gradient,
+                            bool strict = false) const {
     Vector f;
     typename Grid::Coordinates c = grid_.cell(x, f);
     for (int i = 0; i < m; ++i)
@@ -963,9 +998,14 @@ class Fast_marching_oracle {
         r /= 3;
       }
       const std::uint32_t v = grid_.vertex(cc);
-      const double d = (v == Grid::invalid || !grid_.in_band(v)) ? std::numeric_limits<double>::quiet_NaN() : map(v);
+      const bool band = v != Grid::invalid && grid_.in_band(v);
+      const double d = band ? map(v) : std::numeric_limits<double>::quiet_NaN();
+      if (std::isnan(d)) {
+        if (band && strict) return false;
+      } else {
+        ++known;
+      }
       t[s] = d * d;
-      if (!std::isnan(d)) ++known;
     }
     Quadratic coef;
     if (known == n) {
@@ -1071,8 +1111,11 @@ class Fast_marching_oracle {
   // absent): multilinear in the cell of x when its 2^m corners are known,
   // else a weighted least-squares affine fit to the known vertices of the
   // 4^m vertices around the cell
+  // `strict`: false unless the 2^m corners are known (the map may be shorter
+  // than the one the distance needs).
   template <class ValueOf>
-  bool evaluate(const ValueOf& value_of, const Vector& x, double& value, Vector* gradient) const {
+  bool evaluate(const ValueOf& value_of, const Vector& x, double& value, Vector* gradient,
+                bool strict = false) const {
     Vector f;
     const typename Grid::Coordinates c = grid_.cell(x, f);
     constexpr int corners = 1 << m;
@@ -1102,6 +1145,7 @@ class Fast_marching_oracle {
       }
       return true;
     }
+    if (strict) return false;
     // the fallback fit: unknowns (c0, grad) of T(y) = c0 + grad . (y - x)
     Eigen::Matrix<double, m + 1, m + 1> ata = Eigen::Matrix<double, m + 1, m + 1>::Zero();
     Eigen::Matrix<double, m + 1, 1> atb = Eigen::Matrix<double, m + 1, 1>::Zero();
@@ -1267,7 +1311,65 @@ class Fast_marching_oracle {
     void operator++() { ++value; }
     operator std::size_t() const { return value.load(); }
   };
-  mutable Counter descent_failures_, far_starts_, map_misses_;
+  mutable Counter descent_failures_, far_starts_, map_misses_, map_extensions_;
+  std::vector<double> full_extents_;  // the extents of Centroid_use::any (= extents_ unless averaging)
+  // the fast-marching workspaces of the extended maps, one per thread: a
+  // copy of the oracle starts without any
+  struct Workspaces {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::enumerable_thread_specific<std::unique_ptr<Marching>> local;
+#endif
+    Workspaces() = default;
+    Workspaces(const Workspaces&) {}
+    Workspaces& operator=(const Workspaces&) {
+      clear();
+      return *this;
+    }
+    void clear() {
+#ifdef CGAL_LINKED_WITH_TBB
+      local.clear();
+#endif
+    }
+  };
+  mutable Workspaces workspaces_;
+
+  // the local map of point i up to `extent`, by the workspace `fm`
+  // (its values, at most `extent`, are quantised over [0, the full extent],
+  // so that a shortened map has exactly the values of the full one where it
+  // reaches: a march finalises its vertices in increasing order)
+  void march_map(Marching& fm, std::size_t i, double extent, Map& map) const {
+    fm.run(Point_vector<m>(1, points_[i]), parameters_.map_source_radius * dx_, extent);
+    map.assign_blocks(
+        fm.finalised_blocks(), fm.finalised_vertices().size(), full_extents_[i],
+        [&](std::uint32_t v) { return fm.is_finalised(v); }, [&](std::uint32_t v) { return fm.value(v); });
+  }
+
+  // the value of the map of point i at x (see evaluate()), on the map of
+  // i's full extent (appended to `extended`) when a shortened map does not
+  // have the 2^m corners of x's cell
+  bool map_value(std::size_t i, const Vector& x, double& value, Extended_maps& extended) const {
+    for (const auto& e : extended)
+      if (e.first == i) return evaluate(e.second, x, value, nullptr);
+    if (!(extents_[i] < full_extents_[i])) return evaluate(maps_[i], x, value, nullptr);
+    if (evaluate(maps_[i], x, value, nullptr, true)) return true;
+    return evaluate(extended_map(i, extended), x, value, nullptr);
+  }
+
+  // appends to `extended` the map of point i up to its full extent, on this
+  // thread's workspace (allocated at the first extension after a reset)
+  const Map& extended_map(std::size_t i, Extended_maps& extended) const {
+    ++map_extensions_;
+    extended.emplace_back(i, Map());
+#ifdef CGAL_LINKED_WITH_TBB
+    std::unique_ptr<Marching>& fm = workspaces_.local.local();
+    if (!fm) fm.reset(new Marching(grid_, false));
+    march_map(*fm, i, full_extents_[i], extended.back().second);
+#else
+    Marching fm(grid_, false);  // (no per-thread store without TBB: callers may be on several threads)
+    march_map(fm, i, full_extents_[i], extended.back().second);
+#endif
+    return extended.back().second;
+  }
 
   // g_0 of Algorithm 2 (see internal::project_or_nearest_of()), far starts counted
   Vector projected_start(const Vector& e, const std::vector<std::size_t>& indices) const {
