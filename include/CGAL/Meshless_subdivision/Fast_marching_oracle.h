@@ -698,7 +698,6 @@ class Fast_marching_oracle {
     map_extensions_ = 0;
   }
 
-
  public:
 
   /// returns the number of points of the current set.
@@ -863,9 +862,10 @@ class Fast_marching_oracle {
   /// a shorter step): 0 when the maps reach as far as the centroids need.
   std::size_t number_of_map_misses() const { return map_misses_; }
   /// returns how many times since `reset()` a local map shortened by
-  /// `Centroid_use::averaging` did not reach a point of a descent and was
-  /// marched again to the extent of `Centroid_use::any`, for that centroid
-  /// (0 after a reset for any use).
+  /// `Centroid_use::averaging` did not reach a point of a descent (or of
+  /// `geodesic_distance()`) and was marched again to the extent of
+  /// `Centroid_use::any`, for that centroid (or distance) only (0 after a
+  /// reset for any use).
   std::size_t number_of_map_extensions() const { return map_extensions_; }
   /// returns how many centroids since `reset()` started from the point of
   /// their mask nearest to the Euclidean centroid, because that centroid lay
