@@ -507,6 +507,24 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   EXPECT_EQ(worst_refinement, 0.);
   EXPECT_EQ(avg.number_of_map_misses(), misses);
   EXPECT_EQ(avg.number_of_descent_failures(), failures);
+  // the geodesic distances (for weights that need them) too: to the
+  // neighbours, which the shortened maps reach, and across the 2-ring, which
+  // they need not (extended maps, or the path through a common neighbour)
+  const std::size_t before = avg.number_of_map_extensions();
+  std::size_t pairs = 0, differ = 0;
+  for (std::size_t p = 0; p < pts.size(); p += 7)
+    for (std::size_t q : full.natural_neighbors(p))
+      for (std::size_t r : full.natural_neighbors(q)) {
+        if (r == p) continue;
+        for (std::size_t x : {q, r}) {
+          ++pairs;
+          if (avg.geodesic_distance(p, x) != full.geodesic_distance(p, x)) ++differ;
+        }
+      }
+  std::cout << "geodesic distances on the averaging maps: " << pairs << " pairs (1- and 2-ring), " << differ
+            << " differ from the full maps', " << avg.number_of_map_extensions() - before << " maps extended\n";
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(avg.number_of_map_extensions(), before);
 }
 
 // A mask whose Euclidean centroid lies beyond the projector's reach (points
