@@ -512,15 +512,16 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   // they need not (extended maps, or the path through a common neighbour)
   const std::size_t before = avg.number_of_map_extensions();
   std::size_t pairs = 0, differ = 0;
+  auto compare = [&](std::size_t p, std::size_t x) {
+    ++pairs;
+    if (avg.geodesic_distance(p, x) != full.geodesic_distance(p, x)) ++differ;
+  };
   for (std::size_t p = 0; p < pts.size(); p += 7)
-    for (std::size_t q : full.natural_neighbors(p))
-      for (std::size_t r : full.natural_neighbors(q)) {
-        if (r == p) continue;
-        for (std::size_t x : {q, r}) {
-          ++pairs;
-          if (avg.geodesic_distance(p, x) != full.geodesic_distance(p, x)) ++differ;
-        }
-      }
+    for (std::size_t q : full.natural_neighbors(p)) {
+      compare(p, q);
+      for (std::size_t r : full.natural_neighbors(q))
+        if (r != p) compare(p, r);
+    }
   std::cout << "geodesic distances on the averaging maps: " << pairs << " pairs (1- and 2-ring), " << differ
             << " differ from the full maps', " << avg.number_of_map_extensions() - before << " maps extended\n";
   EXPECT_EQ(differ, 0u);

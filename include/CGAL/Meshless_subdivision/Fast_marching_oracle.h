@@ -919,16 +919,10 @@ class Fast_marching_oracle {
     for (std::size_t k = 0; k < indices.size(); ++k) {
       double q;
       Vector grad;
-      const std::size_t i = indices[k];
-      const Map* map = &maps_[i];
-      for (const auto& x : extended)
-        if (x.first == i) map = &x.second;
-      const bool shortened = map == &maps_[i] && extents_[i] < full_extents_[i];
-      if (!squared_distance_fit(*map, g, q, grad, shortened)) {
-        if (!shortened) return false;
-        map = &extended_map(i, extended);
-        if (!squared_distance_fit(*map, g, q, grad)) return false;
-      }
+      if (!read_map(indices[k], extended, [&](const Map& map, bool strict) {
+            return squared_distance_fit(map, g, q, grad, strict);
+          }))
+        return false;
       j += 0.5 * weights[k] * q;
       v += 0.5 * weights[k] * grad;
     }
@@ -1344,15 +1338,21 @@ class Fast_marching_oracle {
         [&](std::uint32_t v) { return fm.is_finalised(v); }, [&](std::uint32_t v) { return fm.value(v); });
   }
 
-  // the value of the map of point i at x (see evaluate()), on the map of
-  // i's full extent (appended to `extended`) when a shortened map does not
-  // have the 2^m corners of x's cell
-  bool map_value(std::size_t i, const Vector& x, double& value, Extended_maps& extended) const {
+  // returns `read(map, strict)` on the map of point i: its map in `extended`
+  // if there is one, else its own map, read strictly when shortened (false
+  // unless every band vertex the read needs is reached), and, when that
+  // fails, the map of i's full extent, appended to `extended`
+  template <class Read>
+  bool read_map(std::size_t i, Extended_maps& extended, const Read& read) const {
     for (const auto& e : extended)
-      if (e.first == i) return evaluate(e.second, x, value, nullptr);
-    if (!(extents_[i] < full_extents_[i])) return evaluate(maps_[i], x, value, nullptr);
-    if (evaluate(maps_[i], x, value, nullptr, true)) return true;
-    return evaluate(extended_map(i, extended), x, value, nullptr);
+      if (e.first == i) return read(e.second, false);
+    if (!(extents_[i] < full_extents_[i])) return read(maps_[i], false);
+    return read(maps_[i], true) || read(extended_map(i, extended), false);
+  }
+
+  // the value of the map of point i at x (see evaluate() and read_map())
+  bool map_value(std::size_t i, const Vector& x, double& value, Extended_maps& extended) const {
+    return read_map(i, extended, [&](const Map& map, bool strict) { return evaluate(map, x, value, nullptr, strict); });
   }
 
   // appends to `extended` the map of point i up to its full extent, on this
