@@ -307,6 +307,7 @@ class Sparse_band_grid {
         const double r2 = radii[i] * radii[i];
         const Vector<m>& p = points[i];
         for (std::uint32_t l = 0; l < block_size; ++l) {
+          if (flags_[blk * block_size + l]) continue;  // (already in an earlier ball)
           double d2 = 0.;
           for (int a = 0; a < m; ++a) {
             const double t =
