@@ -25,6 +25,7 @@
 #include <functional>
 #include <limits>
 #include <queue>
+#include <random>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -91,6 +92,58 @@ TEST(Fast_marching, GodunovUpdate) {
   EXPECT_NEAR(internal::godunov_update<3>(a1, c, k1, 3, 1.), 1., 1e-15);  // one axis only
   double a2[2] = {1., 0.}, c2[2] = {1., 1.}, k2[2] = {1., 0.};
   EXPECT_NEAR(internal::godunov_update<3>(a2, c2, k2, 2, 1.), (1. + std::sqrt(1.)) / 2., 1e-15);
+}
+
+// The march's solver on sorted axes (shifted by the smallest value, its
+// comparisons on squares) agrees with godunov_update() on random first- and
+// second-order axes, including the cases where axes are dropped; shifted by
+// a distance of 1000 dx it shifts its solution by that distance to the
+// rounding of the inputs (the unshifted form loses 1000^2 times more there).
+TEST(Fast_marching, SortedGodunovUpdateAgreesWithTheReference) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u01(0., 1.);
+  const double h = 0.37, h2 = h * h, offset = 1000. * h;
+  int dropped = 0, second = 0;
+  double worst = 0., worst_shifted = 0.;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int n = 1 + int(trial % 3);
+    double a[3], c[3], key[3];
+    for (int i = 0; i < n; ++i) {
+      key[i] = 1.5 * h * u01(rng);
+      const bool second_order = u01(rng) < 0.5;
+      // a second-order term: (4 T_1 - T_2) / 3 with T_2 <= T_1
+      a[i] = second_order ? (4. * key[i] - (key[i] - 1.5 * h * u01(rng))) / 3. : key[i];
+      c[i] = second_order ? 9. / 4. : 1.;
+      second += second_order;
+    }
+    // sorted by key, stably (as the march inserts them)
+    int order[3] = {0, 1, 2};
+    std::stable_sort(order, order + n, [&](int x, int y) { return key[x] < key[y]; });
+    internal::Godunov_axis ax[3], shifted[3];
+    for (int i = 0; i < n; ++i) {
+      ax[i] = {key[order[i]], a[order[i]], c[order[i]]};
+      shifted[i] = {ax[i].key + offset, ax[i].a + offset, ax[i].c};
+    }
+    for (const bool first_order : {false, true}) {
+      double ra[3], rc[3];
+      for (int i = 0; i < n; ++i) {
+        ra[i] = first_order ? key[i] : a[i];
+        rc[i] = first_order ? 1. : c[i];
+      }
+      const double expected = internal::godunov_update<3>(ra, rc, key, n, h2);
+      const double t = internal::godunov_update_sorted(ax, n, h2, h, first_order);
+      ASSERT_NEAR(t, expected, 1e-12 * h) << "trial " << trial << ", " << n << " axes, first order " << first_order;
+      const double ts = internal::godunov_update_sorted(shifted, n, h2, h, first_order);
+      ASSERT_NEAR(ts - offset, t, 1e-11 * h) << "trial " << trial << ", shifted by " << offset;
+      worst = std::max(worst, std::abs(t - expected));
+      worst_shifted = std::max(worst_shifted, std::abs(ts - offset - t));
+      if (t <= ax[n - 1].key) ++dropped;
+    }
+  }
+  std::cout << "sorted Godunov update: largest difference " << worst / h << " dx against the reference, "
+            << worst_shifted / h << " dx under a shift of 1000 dx; " << dropped << " solutions dropped an axis\n";
+  EXPECT_GT(dropped, 1000);  // the cases that drop axes were reached
+  EXPECT_GT(second, 5000);
 }
 
 // The march's bucket queue returns its entries in the order of (value, slot)

@@ -54,6 +54,48 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
   return t;
 }
 
+// An axis of an upwind update: `key` the smaller finalised neighbour value
+// (the first-order term), `a` and `c` the term and coefficient of the
+// update (a = key and c = 1 at first order).
+struct Godunov_axis {
+  double key, a, c;
+};
+
+/// godunov_update() on `n` axes already sorted by key, with h = sqrt(h2);
+/// `first_order` uses key and c = 1 on every axis.  Solved for T - a_0 (a_0
+/// the smallest key: the terms are of the size of dx rather than of the
+/// distance, so that nothing cancels); with one axis T = a + h / sqrt(c)
+/// (h or 2h/3); whether the solution stays below the next axis' key is
+/// decided on squares, so that only the final T takes a square root and a
+/// division.  Equal to godunov_update() up to rounding.
+inline double godunov_update_sorted(const Godunov_axis* ax, int n, double h2, double h, bool first_order) {
+  const double a0 = ax[0].key;
+  const double c0 = first_order ? 1. : ax[0].c;
+  const double b0 = first_order ? 0. : ax[0].a - a0;
+  const double tau = b0 + (c0 == 1. ? h : h * (2. / 3.));  // one axis
+  if (n == 1 || tau <= ax[1].key - a0) return a0 + tau;
+  double sc = c0, s = c0 * b0, q = c0 * b0 * b0;
+  int k = 1;
+  for (; k < n; ++k) {
+    const double ck = first_order ? 1. : ax[k].c, bk = (first_order ? ax[k].key : ax[k].a) - a0;
+    const double sc1 = sc + ck, s1 = s + ck * bk, q1 = q + ck * bk * bk;
+    const double disc = s1 * s1 - sc1 * (q1 - h2);
+    if (disc < 0.) break;  // keep the solution with fewer axes
+    sc = sc1;
+    s = s1;
+    q = q1;
+    if (k + 1 < n) {
+      // is tau = (s + sqrt(disc)) / sc above key_{k+1} - a_0?  Then add that axis.
+      const double r = sc * (ax[k + 1].key - a0) - s;
+      if (r < 0. || disc > r * r) continue;
+    }
+    return a0 + (s + std::sqrt(disc)) / sc;
+  }
+  // disc < 0 with k + 1 axes: the solution with the first k
+  if (k == 1) return a0 + tau;
+  return a0 + (s + std::sqrt(s * s - sc * (q - h2))) / sc;
+}
+
 // An entry of the march's queue: the bits of the value (a non-negative float, whose bits
 // order as the values do) above the slot, so that one comparison of
 // 64-bit integers orders by (value, slot), and 8 bytes an entry.
@@ -284,6 +326,11 @@ class Monotone_bucket_queue {
 /// and a random write per swap).  The queue (`Monotone_bucket_queue`, with
 /// buckets of dx / 16) orders by (value, slot) exactly as a heap would: the
 /// finalisation order, hence the result, does not depend on its layout.
+/// A vertex updated for the first time has exactly one finalised
+/// neighbour, the vertex just finalised: its one-axis value is computed
+/// from that neighbour and the one behind it, without the 2m-neighbour
+/// lookup of the general update (the same operations, the same value; about
+/// 40% of the updates).
 ///
 /// Sources need not be grid vertices: every band vertex within
 /// `source_radius` of a source gets its exact Euclidean distance to the
@@ -494,7 +541,11 @@ class Fast_marching {
       g.neighbors(v, nb);
       for (int k = 0; k < 2 * m; ++k) {
         const std::uint32_t u = nb[k];
-        if (state_[u] < frozen || (Incremental && state_[u] == settled)) update<Incremental>(u, h2, max_distance);
+        const std::uint8_t su = state_[u];
+        if (su == far)
+          first_update<Incremental>(u, v, key, nb[k ^ 1], max_distance);
+        else if (su < frozen || (Incremental && su == settled))
+          update<Incremental>(u, h2, max_distance);
       }
     }
   }
@@ -507,26 +558,34 @@ class Fast_marching {
     return known_[w];
   }
 
-  // the axes of an update, sorted by their first-order value `key`
-  struct Axis {
-    double key, a, c;
-  };
+  typedef Godunov_axis Axis;
 
-  // godunov_update() on axes already sorted by key (the same operations in
-  // the same order: the same result)
-  static double solve(const Axis* ax, int n, double h2, bool first_order) {
-    double sc = 0., s = 0., q = 0., t = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < n; ++k) {
-      const double ck = first_order ? 1. : ax[k].c, ak = first_order ? ax[k].key : ax[k].a;
-      sc += ck;
-      s += ck * ak;
-      q += ck * ak * ak;
-      const double disc = s * s - sc * (q - h2);
-      if (disc < 0.) break;  // keep the solution with fewer axes
-      t = (s + std::sqrt(disc)) / sc;
-      if (k + 1 == n || t <= ax[k + 1].key) break;
+  // update() of a vertex u that no march step has updated yet (`far`): its
+  // only finalised neighbour is v, of value `key`, just finalised (any
+  // other would have updated u when it was finalised; a vertex updated
+  // beyond `max_distance` leaves `far` too), and the vertex after v on the
+  // same axis is `w2` (the upwind one of a second-order difference).  The
+  // one-axis solution of update(), by the same operations: the same value,
+  // without the neighbours' lookups.
+  template <bool Incremental>
+  void first_update(std::uint32_t u, std::uint32_t v, double key, std::uint32_t w2, double max_distance) {
+    const double h = grid_->spacing();
+    double t = key + (0. + h);
+    if (second_order_) {
+      const double t2 = known<Incremental>(w2);
+      if (t2 <= key) {
+        const double a = (4. * key - t2) * (1. / 3.);
+        const double t_second = key + ((a - key) + h * (2. / 3.));
+        if (t_second >= key) t = t_second;  // (else the first-order value, as in update())
+      }
     }
-    return t;
+    touched_.push_back(u);
+    state_[u] = trial;
+    if (!(t <= max_distance)) return;
+    const float tf = float(t);
+    value_[u] = tf;
+    if (with_labels_) label_[u] = label_[v];
+    heap_.push(Entry(tf, u));
   }
 
   // Incremental: only the vertices finalised by this march (the new
@@ -559,7 +618,7 @@ class Fast_marching {
       if (second_order_) {
         const double t2 = known<Incremental>(g.second_neighbor(u, axis, first ? -1 : +1));
         if (t2 <= am) {
-          x.a = (4. * am - t2) / 3.;
+          x.a = (4. * am - t2) * (1. / 3.);
           x.c = 9. / 4.;
           second = true;
         }
@@ -568,9 +627,10 @@ class Fast_marching {
       for (; j > 0 && am < ax[j - 1].key; --j) ax[j] = ax[j - 1];
       ax[j] = x;
     }
-    double t = solve(ax, n, h2, false);
+    const double h = g.spacing();
+    double t = godunov_update_sorted(ax, n, h2, h, false);
     // the second-order terms failed: first order (the same when none was used)
-    if (second && !(t >= best)) t = solve(ax, n, h2, true);
+    if (second && !(t >= best)) t = godunov_update_sorted(ax, n, h2, h, true);
     // stored in single precision (the heap key too, so that the two agree)
     const float tf = float(t);
     if (tf < value_[u] && t <= max_distance) {
