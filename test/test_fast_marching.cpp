@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <functional>
 #include <limits>
@@ -270,6 +271,87 @@ TEST(Sparse_band_grid, StorageFollowsTheBand) {
       cv[a] += 1;
       EXPECT_EQ(cu, cv);
     }
+}
+
+namespace {
+
+// the finalised vertices of fm's last march, in order, with their values' bits and labels
+template <int m>
+std::vector<std::uint64_t> march_record(const internal::Fast_marching<m>& fm, bool labels) {
+  std::vector<std::uint64_t> r;
+  for (std::uint32_t v : fm.finalised_vertices()) {
+    const float f = float(fm.value(v));
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    r.push_back((std::uint64_t(v) << 32) | bits);
+    if (labels) r.push_back(fm.label(v));
+  }
+  return r;
+}
+
+// the band within 2 dx of the unit sphere S^{m-1}, around n random points
+template <int m>
+internal::Sparse_band_grid<m> unit_sphere_band(std::size_t n, double dx, double radius) {
+  const Point_vector<m> pts = random_sphere_points<m>(n, 5);
+  std::vector<double> radii(pts.size(), radius);
+  internal::Sparse_band_grid<m> g;
+  g.template build<CGAL::Sequential_tag>(
+      pts, radii, dx, 8e9, 1.,
+      [](const Vector<m>&, double) { return [](const Vector<m>& x, bool = false) { return std::abs(x.norm() - 1.); }; },
+      2. * dx);
+  return g;
+}
+
+// the same marches with the first-update shortcut on and off
+template <int m>
+void check_first_update_shortcut(const internal::Sparse_band_grid<m>& g, std::size_t* compared) {
+  const double dx = g.spacing();
+  const Point_vector<m> sources = random_sphere_points<m>(40, 9);
+  for (const bool second_order : {true, false})
+    for (const bool labels : {false, true}) {
+      internal::Fast_marching<m> on(g, labels, second_order), off(g, labels, second_order);
+      off.set_first_update_shortcut(false);
+      auto same = [&](const char* what) {
+        const auto a = march_record(on, labels), b = march_record(off, labels);
+        ASSERT_FALSE(a.empty()) << what;
+        ASSERT_EQ(a, b) << what << ", m = " << m << ", second order " << second_order << ", labels " << labels;
+        *compared += on.finalised_vertices().size();
+      };
+      // one source, to the end; many sources (the Voronoi march); a local
+      // map stopped at a distance (vertices updated beyond it)
+      on.run(Point_vector<m>(1, sources[0]), 2. * dx);
+      off.run(Point_vector<m>(1, sources[0]), 2. * dx);
+      same("single source");
+      on.run(sources, 2. * dx);
+      off.run(sources, 2. * dx);
+      same("all sources");
+      for (std::size_t i = 1; i < 6; ++i) {
+        on.run(Point_vector<m>(1, sources[i]), 4. * dx, 0.3);
+        off.run(Point_vector<m>(1, sources[i]), 4. * dx, 0.3);
+        same("local map");
+      }
+      // the incremental mode
+      on.reset();
+      off.reset();
+      for (std::size_t i = 0; i < 8; ++i) {
+        on.add_source(sources[i], 2. * dx, std::uint32_t(i));
+        off.add_source(sources[i], 2. * dx, std::uint32_t(i));
+        same("added source");
+      }
+    }
+}
+
+}  // namespace
+
+// A vertex's first update takes a one-axis shortcut (its only finalised
+// neighbour is the vertex just finalised): the same values, labels and
+// order as the general update, for every kind of march, in R^3 and R^4.
+TEST(Fast_marching, FirstUpdateShortcutChangesNothing) {
+  std::size_t compared = 0;
+  check_first_update_shortcut<3>(unit_sphere_band<3>(4000, 1. / 40., 0.15), &compared);
+  check_first_update_shortcut<4>(unit_sphere_band<4>(3000, 1. / 12., 0.5), &compared);
+  std::cout << "first-update shortcut: " << compared << " finalised vertices compared, all identical\n";
+  EXPECT_GT(compared, 500000u);
 }
 
 // Tolerances: mean relative error <= 2%, max <= 5% (measured: about 0.3% / 0.7%).

@@ -54,6 +54,10 @@ inline double godunov_update(double* a, double* c, const double* key, int n, dou
   return t;
 }
 
+// 1/3 and 2/3 rounded to the nearest double, as literals: CGAL code is
+// compiled with -frounding-math, under which 1. / 3. is a division at run time.
+constexpr double one_third = 0x1.5555555555555p-2, two_thirds = 0x1.5555555555555p-1;
+
 // An axis of an upwind update: `key` the smaller finalised neighbour value
 // (the first-order term), `a` and `c` the term and coefficient of the
 // update (a = key and c = 1 at first order).
@@ -72,7 +76,7 @@ inline double godunov_update_sorted(const Godunov_axis* ax, int n, double h2, do
   const double a0 = ax[0].key;
   const double c0 = first_order ? 1. : ax[0].c;
   const double b0 = first_order ? 0. : ax[0].a - a0;
-  const double tau = b0 + (c0 == 1. ? h : h * (2. / 3.));  // one axis
+  const double tau = b0 + (c0 == 1. ? h : h * two_thirds);  // one axis
   if (n == 1 || tau <= ax[1].key - a0) return a0 + tau;
   double sc = c0, s = c0 * b0, q = c0 * b0 * b0;
   int k = 1;
@@ -491,6 +495,11 @@ class Fast_marching {
   /// returns the grid.
   const Grid& grid() const { return *grid_; }
 
+  /// turns the one-axis shortcut of a vertex's first update on (the
+  /// default) or off (every update then looks up all 2m neighbours): the
+  /// values, labels and order are the same either way (the tests check it).
+  void set_first_update_shortcut(bool on) { first_update_shortcut_ = on; }
+
   /// returns the bytes of the workspace per slot.
   double bytes_per_slot() const { return 4. + 4. + 1. + (with_labels_ ? 4. : 0.); }
 
@@ -542,7 +551,7 @@ class Fast_marching {
       for (int k = 0; k < 2 * m; ++k) {
         const std::uint32_t u = nb[k];
         const std::uint8_t su = state_[u];
-        if (su == far)
+        if (su == far && first_update_shortcut_)
           first_update<Incremental>(u, v, key, nb[k ^ 1], max_distance);
         else if (su < frozen || (Incremental && su == settled))
           update<Incremental>(u, h2, max_distance);
@@ -574,8 +583,8 @@ class Fast_marching {
     if (second_order_) {
       const double t2 = known<Incremental>(w2);
       if (t2 <= key) {
-        const double a = (4. * key - t2) * (1. / 3.);
-        const double t_second = key + ((a - key) + h * (2. / 3.));
+        const double a = (4. * key - t2) * one_third;
+        const double t_second = key + ((a - key) + h * two_thirds);
         if (t_second >= key) t = t_second;  // (else the first-order value, as in update())
       }
     }
@@ -618,7 +627,7 @@ class Fast_marching {
       if (second_order_) {
         const double t2 = known<Incremental>(g.second_neighbor(u, axis, first ? -1 : +1));
         if (t2 <= am) {
-          x.a = (4. * am - t2) * (1. / 3.);
+          x.a = (4. * am - t2) * one_third;
           x.c = 9. / 4.;
           second = true;
         }
@@ -645,6 +654,7 @@ class Fast_marching {
   const Grid* grid_;
   bool with_labels_;
   bool second_order_;
+  bool first_update_shortcut_ = true;
   // Single precision: the values are distances of at most a few thousand dx,
   // stored to 6e-8 of their size, far below the error of the scheme, and
   // the workspaces (one per thread) take 8 bytes a slot less.
