@@ -83,20 +83,53 @@ const Fast_marching_oracle<3>& oracle_2144() {
   return o;
 }
 
+// The textbook Godunov update, the reference of the march's solver: returns
+// the upwind solution T of sum_i c_i max(T - a_i, 0)^2 = h2 for
+// the per-axis values `a[0..n)` and coefficients `c[0..n)`, taken in the
+// order of their first-order values `key`: the axes of the largest are
+// dropped while the solution is not above them (c_i = 1 and a_i = key_i:
+// first order; c_i = 9/4 and a_i = (4 T_1 - T_2) / 3: second order).
+template <int m>
+double reference_godunov_update(double* a, double* c, const double* key, int n, double h2) {
+  int order[m];
+  for (int i = 0; i < n; ++i) order[i] = i;
+  for (int i = 1; i < n; ++i)  // insertion sort by the first-order neighbour value: n <= m
+    for (int j = i; j > 0 && key[order[j]] < key[order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
+  double sc = 0., s = 0., q = 0., t = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const int i = order[k];
+    sc += c[i];
+    s += c[i] * a[i];
+    q += c[i] * a[i] * a[i];
+    const double disc = s * s - sc * (q - h2);
+    if (disc < 0.) break;  // keep the solution with fewer axes
+    t = (s + std::sqrt(disc)) / sc;
+    if (k + 1 == n || t <= key[order[k + 1]]) break;
+  }
+  return t;
+}
+
 }  // namespace
 
 // The Godunov update solves sum (T - a_i)^2 = dx^2 dropping the axes above the solution.
 TEST(Fast_marching, GodunovUpdate) {
   double a[3] = {0., 0., 0.}, c[3] = {1., 1., 1.}, k[3] = {0., 0., 0.};
-  EXPECT_NEAR(internal::godunov_update<3>(a, c, k, 3, 1.), 1. / std::sqrt(3.), 1e-15);
+  EXPECT_NEAR(reference_godunov_update<3>(a, c, k, 3, 1.), 1. / std::sqrt(3.), 1e-15);
   double a1[3] = {0., 5., 7.}, k1[3] = {0., 5., 7.};
-  EXPECT_NEAR(internal::godunov_update<3>(a1, c, k1, 3, 1.), 1., 1e-15);  // one axis only
+  EXPECT_NEAR(reference_godunov_update<3>(a1, c, k1, 3, 1.), 1., 1e-15);  // one axis only
   double a2[2] = {1., 0.}, c2[2] = {1., 1.}, k2[2] = {1., 0.};
-  EXPECT_NEAR(internal::godunov_update<3>(a2, c2, k2, 2, 1.), (1. + std::sqrt(1.)) / 2., 1e-15);
+  EXPECT_NEAR(reference_godunov_update<3>(a2, c2, k2, 2, 1.), (1. + std::sqrt(1.)) / 2., 1e-15);
+  // the march's solver on the same axes, sorted by key
+  const internal::Godunov_axis s3[3] = {{0., 0., 1.}, {0., 0., 1.}, {0., 0., 1.}};
+  EXPECT_NEAR(internal::godunov_update_sorted(s3, 3, 1., 1., false), 1. / std::sqrt(3.), 1e-15);
+  const internal::Godunov_axis s1[3] = {{0., 0., 1.}, {5., 5., 1.}, {7., 7., 1.}};
+  EXPECT_NEAR(internal::godunov_update_sorted(s1, 3, 1., 1., false), 1., 1e-15);
+  const internal::Godunov_axis s2[2] = {{0., 0., 1.}, {1., 1., 1.}};
+  EXPECT_NEAR(internal::godunov_update_sorted(s2, 2, 1., 1., false), (1. + std::sqrt(1.)) / 2., 1e-15);
 }
 
 // The march's solver on sorted axes (shifted by the smallest value, its
-// comparisons on squares) agrees with godunov_update() on random first- and
+// comparisons on squares) agrees with reference_godunov_update() on random first- and
 // second-order axes, including the cases where axes are dropped; shifted by
 // a distance of 1000 dx it shifts its solution by that distance to the
 // rounding of the inputs (the unshifted form loses 1000^2 times more there).
@@ -131,7 +164,7 @@ TEST(Fast_marching, SortedGodunovUpdateAgreesWithTheReference) {
         ra[i] = first_order ? key[i] : a[i];
         rc[i] = first_order ? 1. : c[i];
       }
-      const double expected = internal::godunov_update<3>(ra, rc, key, n, h2);
+      const double expected = reference_godunov_update<3>(ra, rc, key, n, h2);
       const double t = internal::godunov_update_sorted(ax, n, h2, h, first_order);
       ASSERT_NEAR(t, expected, 1e-12 * h) << "trial " << trial << ", " << n << " axes, first order " << first_order;
       const double ts = internal::godunov_update_sorted(shifted, n, h2, h, first_order);
@@ -647,16 +680,18 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   // they need not (extended maps, or the path through a common neighbour)
   const std::size_t before = avg.number_of_map_extensions();
   std::size_t pairs = 0, differ = 0;
-  auto compare = [&](std::size_t p, std::size_t x) {
-    ++pairs;
-    if (avg.geodesic_distance(p, x) != full.geodesic_distance(p, x)) ++differ;
-  };
-  for (std::size_t p = 0; p < pts.size(); p += 7)
+  for (std::size_t p = 0; p < pts.size(); p += 7) {
+    std::set<std::size_t> ring;  // the 1- and 2-ring of p, each point once
     for (std::size_t q : full.natural_neighbors(p)) {
-      compare(p, q);
+      ring.insert(q);
       for (std::size_t r : full.natural_neighbors(q))
-        if (r != p) compare(p, r);
+        if (r != p) ring.insert(r);
     }
+    for (std::size_t x : ring) {
+      ++pairs;
+      if (avg.geodesic_distance(p, x) != full.geodesic_distance(p, x)) ++differ;
+    }
+  }
   std::cout << "geodesic distances on the averaging maps: " << pairs << " pairs (1- and 2-ring), " << differ
             << " differ from the full maps', " << avg.number_of_map_extensions() - before << " maps extended\n";
   EXPECT_EQ(differ, 0u);

@@ -674,20 +674,11 @@ class Fast_marching_oracle {
     }
     maps_.assign(n, Map());
     {
-#ifdef CGAL_LINKED_WITH_TBB
-      tbb::enumerable_thread_specific<std::unique_ptr<Marching>> solvers;
-#endif
-      std::unique_ptr<Marching> sequential;
-      internal::parallel_for<CGAL::Parallel_tag>(0, n, [&](std::size_t i) {
-#ifdef CGAL_LINKED_WITH_TBB
-        std::unique_ptr<Marching>& fm = solvers.local();
-#else
-        std::unique_ptr<Marching>& fm = sequential;
-#endif
-        if (!fm) fm.reset(new Marching(grid_, false));
-        march_map(*fm, i, extents_[i], maps_[i]);
-      });
-    }  // (the workspaces are freed before the centroids: extended maps allocate their own, see extended_map())
+      std::unique_ptr<Marching> sequential;  // (without TBB the loop runs on this thread)
+      internal::parallel_for<CGAL::Parallel_tag>(
+          0, n, [&](std::size_t i) { march_map(workspace(sequential), i, extents_[i], maps_[i]); });
+    }
+    workspaces_.clear();  // (freed before the centroids: an extended map allocates its thread's again)
     timer("maps");
     map_bytes_ = 0;
     for (const auto& mp : maps_) map_bytes_ += mp.bytes();
@@ -1307,8 +1298,9 @@ class Fast_marching_oracle {
   };
   mutable Counter descent_failures_, far_starts_, map_misses_, map_extensions_;
   std::vector<double> full_extents_;  // the extents of Centroid_use::any (= extents_ unless averaging)
-  // the fast-marching workspaces of the extended maps, one per thread: a
-  // copy of the oracle starts without any
+  // the fast-marching workspaces of the local maps and of the extended
+  // ones, one per thread (see workspace()): a copy of the oracle starts
+  // without any
   struct Workspaces {
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::unique_ptr<Marching>> local;
@@ -1355,19 +1347,27 @@ class Fast_marching_oracle {
     return read_map(i, extended, [&](const Map& map, bool strict) { return evaluate(map, x, value, nullptr, strict); });
   }
 
+  // this thread's fast-marching workspace on the grid, allocated at its
+  // first use after workspaces_.clear(); without TBB (no per-thread store)
+  // the one in `fallback`
+  Marching& workspace(std::unique_ptr<Marching>& fallback) const {
+#ifdef CGAL_LINKED_WITH_TBB
+    std::unique_ptr<Marching>& fm = workspaces_.local.local();
+    (void)fallback;
+#else
+    std::unique_ptr<Marching>& fm = fallback;
+#endif
+    if (!fm) fm.reset(new Marching(grid_, false));
+    return *fm;
+  }
+
   // appends to `extended` the map of point i up to its full extent, on this
-  // thread's workspace (allocated at the first extension after a reset)
+  // thread's workspace
   const Map& extended_map(std::size_t i, Extended_maps& extended) const {
     ++map_extensions_;
     extended.emplace_back(i, Map());
-#ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<Marching>& fm = workspaces_.local.local();
-    if (!fm) fm.reset(new Marching(grid_, false));
-    march_map(*fm, i, full_extents_[i], extended.back().second);
-#else
-    Marching fm(grid_, false);  // (no per-thread store without TBB: callers may be on several threads)
-    march_map(fm, i, full_extents_[i], extended.back().second);
-#endif
+    std::unique_ptr<Marching> own;  // (without TBB callers may be on several threads: one per extension)
+    march_map(workspace(own), i, full_extents_[i], extended.back().second);
     return extended.back().second;
   }
 

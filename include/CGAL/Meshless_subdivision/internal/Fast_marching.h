@@ -27,33 +27,6 @@ namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
 
-/// returns the upwind solution T of sum_i c_i max(T - a_i, 0)^2 = h2 for
-/// the per-axis values `a[0..n)` and coefficients `c[0..n)` (sorted in place
-/// by a): the largest values are dropped while the solution is not above
-/// them.  c_i = 1 and a_i the smaller finalised neighbour value is the
-/// first-order Godunov scheme; c_i = 9/4 and a_i = (4 T_1 - T_2) / 3 is the
-/// second-order one-sided difference (3T - 4T_1 + T_2) / (2 dx) of an axis
-/// whose two upwind neighbours are finalised.
-template <int m>
-inline double godunov_update(double* a, double* c, const double* key, int n, double h2) {
-  int order[m];
-  for (int i = 0; i < n; ++i) order[i] = i;
-  for (int i = 1; i < n; ++i)  // insertion sort by the first-order neighbour value: n <= m
-    for (int j = i; j > 0 && key[order[j]] < key[order[j - 1]]; --j) std::swap(order[j], order[j - 1]);
-  double sc = 0., s = 0., q = 0., t = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < n; ++k) {
-    const int i = order[k];
-    sc += c[i];
-    s += c[i] * a[i];
-    q += c[i] * a[i] * a[i];
-    const double disc = s * s - sc * (q - h2);
-    if (disc < 0.) break;  // keep the solution with fewer axes
-    t = (s + std::sqrt(disc)) / sc;
-    if (k + 1 == n || t <= key[order[k + 1]]) break;
-  }
-  return t;
-}
-
 // 1/3 and 2/3 rounded to the nearest double, as literals: CGAL code is
 // compiled with -frounding-math, under which 1. / 3. is a division at run time.
 constexpr double one_third = 0x1.5555555555555p-2, two_thirds = 0x1.5555555555555p-1;
@@ -65,13 +38,19 @@ struct Godunov_axis {
   double key, a, c;
 };
 
-/// godunov_update() on `n` axes already sorted by key, with h = sqrt(h2);
-/// `first_order` uses key and c = 1 on every axis.  Solved for T - a_0 (a_0
+/// returns the upwind solution T of sum_i c_i max(T - a_i, 0)^2 = h2 on the
+/// `n` axes `ax`, sorted by key (h = sqrt(h2)): the axes of the largest keys
+/// are dropped while the solution is not above them.  c_i = 1 and a_i = key_i,
+/// the smaller finalised neighbour value, is the first-order Godunov scheme
+/// (`first_order` uses it on every axis); c_i = 9/4 and a_i = (4 T_1 - T_2) / 3
+/// is the second-order one-sided difference (3T - 4T_1 + T_2) / (2 dx) of an
+/// axis whose two upwind neighbours are finalised.  Solved for T - a_0 (a_0
 /// the smallest key: the terms are of the size of dx rather than of the
 /// distance, so that nothing cancels); with one axis T = a + h / sqrt(c)
 /// (h or 2h/3); whether the solution stays below the next axis' key is
 /// decided on squares, so that only the final T takes a square root and a
-/// division.  Equal to godunov_update() up to rounding.
+/// division (the tests compare it with the textbook form, which adds the
+/// axes one by one and takes a root each time).
 inline double godunov_update_sorted(const Godunov_axis* ax, int n, double h2, double h, bool first_order) {
   const double a0 = ax[0].key;
   const double c0 = first_order ? 1. : ax[0].c;
@@ -527,7 +506,7 @@ class Fast_marching {
   template <bool Incremental>
   void march(double max_distance) {
     const Grid& g = *grid_;
-    const double h2 = g.spacing() * g.spacing();
+    const double h = g.spacing(), h2 = h * h;
     std::uint32_t nb[2 * m];
     std::size_t next_frozen = 0;
     for (;;) {
@@ -552,9 +531,9 @@ class Fast_marching {
         const std::uint32_t u = nb[k];
         const std::uint8_t su = state_[u];
         if (su == far && first_update_shortcut_)
-          first_update<Incremental>(u, v, key, nb[k ^ 1], max_distance);
+          first_update<Incremental>(u, v, key, nb[k ^ 1], h, max_distance);
         else if (su < frozen || (Incremental && su == settled))
-          update<Incremental>(u, h2, max_distance);
+          update<Incremental>(u, h, h2, max_distance);
       }
     }
   }
@@ -577,8 +556,7 @@ class Fast_marching {
   // one-axis solution of update(), by the same operations: the same value,
   // without the neighbours' lookups.
   template <bool Incremental>
-  void first_update(std::uint32_t u, std::uint32_t v, double key, std::uint32_t w2, double max_distance) {
-    const double h = grid_->spacing();
+  void first_update(std::uint32_t u, std::uint32_t v, double key, std::uint32_t w2, double h, double max_distance) {
     double t = key + (0. + h);
     if (second_order_) {
       const double t2 = known<Incremental>(w2);
@@ -603,7 +581,7 @@ class Fast_marching {
   // fronts meet, solves for a front between them and comes out too small,
   // by up to (1 - 1/sqrt 2) dx at a vertex where two axes bring two fronts).
   template <bool Incremental>
-  void update(std::uint32_t u, double h2, double max_distance) {
+  void update(std::uint32_t u, double h, double h2, double max_distance) {
     const Grid& g = *grid_;
     std::uint32_t nb[2 * m];
     g.neighbors(u, nb);
@@ -636,7 +614,6 @@ class Fast_marching {
       for (; j > 0 && am < ax[j - 1].key; --j) ax[j] = ax[j - 1];
       ax[j] = x;
     }
-    const double h = g.spacing();
     double t = godunov_update_sorted(ax, n, h2, h, false);
     // the second-order terms failed: first order (the same when none was used)
     if (second && !(t >= best)) t = godunov_update_sorted(ax, n, h2, h, true);
