@@ -249,6 +249,79 @@ TEST(Fast_marching, BucketQueueGivesTheHeapOrder) {
   EXPECT_TRUE(q.empty());
 }
 
+// With `rekey_from()`, a lowered value that falls in the bucket of its
+// slot's pending entry (`holds()`) needs no entry of its own: the queue
+// still gives every slot once, at its lowest value, in the order of
+// (value, slot), as a set of the current values does.  The march's use:
+// slots pushed, lowered (within a bucket, to an earlier one, into the
+// bucket being taken) and popped in turn, the older entries of a popped
+// slot skipped; ten rounds on the emptied queue.
+TEST(Fast_marching, RekeyedBucketQueueGivesTheCurrentValues) {
+  typedef internal::Marching_entry Entry;
+  const std::uint32_t slots = 20000;
+  std::vector<float> value(slots, std::numeric_limits<float>::infinity());
+  std::vector<int> state(slots, 0);  // 0: not pushed, 1: pending, 2: popped
+  internal::Monotone_bucket_queue q(0.01);
+  q.rekey_from(value.data());
+  std::set<std::uint64_t> ref;  // (value, slot) of the pending slots
+  std::uint64_t seed = 987654321;
+  auto next = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * (1. / 9007199254740992.);
+  };
+  std::size_t held = 0, pushed = 0, popped = 0, stale = 0;
+  for (int round = 0; round < 10; ++round) {
+  std::fill(value.begin(), value.end(), std::numeric_limits<float>::infinity());
+  std::fill(state.begin(), state.end(), 0);
+  float last = 0.f;
+  std::uint32_t fresh = 0;
+  for (int step = 0; step < 20000; ++step) {
+    if (next() < 0.8) {  // push a new slot or lower one of the last 64 pushed
+      if (fresh == slots) break;
+      const std::uint32_t s = next() < 0.4 || fresh < 64 ? fresh++ : fresh - 1 - std::uint32_t(next() * 64.);
+      if (state[s] == 2) continue;
+      const float v = float(last + 0.03 * next());  // within 3 buckets of the last value popped
+      if (state[s] == 1 && !(v < value[s])) continue;
+      if (state[s] == 1) ref.erase(Entry(value[s], s).bits);
+      if (state[s] == 1 && q.holds(value[s], v)) {
+        ++held;
+      } else {
+        q.push(Entry(v, s));
+        ++pushed;
+      }
+      value[s] = v;
+      state[s] = 1;
+      ref.insert(Entry(v, s).bits);
+    } else if (!q.empty()) {
+      const Entry e = q.pop();
+      if (state[e.id()] == 2) {
+        ++stale;
+        continue;
+      }
+      ASSERT_FALSE(ref.empty());
+      ASSERT_EQ(e.bits, *ref.begin()) << "at pop " << popped;
+      ASSERT_EQ(e.key(), value[e.id()]);
+      ref.erase(ref.begin());
+      state[e.id()] = 2;
+      last = e.key();
+      ++popped;
+    }
+  }
+  while (!q.empty()) {  // drain: every slot still pending, in order
+    const Entry e = q.pop();
+    if (state[e.id()] == 2) continue;
+    ASSERT_EQ(e.bits, *ref.begin());
+    ref.erase(ref.begin());
+    state[e.id()] = 2;
+  }
+  EXPECT_TRUE(ref.empty());
+  }
+  std::cout << "rekeyed queue: " << pushed << " entries pushed, " << held << " lowered values held by an entry, "
+            << stale << " stale entries skipped\n";
+  EXPECT_GT(held, 5000u);
+  EXPECT_GT(stale, 5000u);
+}
+
 // The hash grid behind the implicit surface and the projector reports every
 // point within the radius exactly once, as a brute-force scan does (cells
 // whose hashes collide must not report each other's points: with the hash
@@ -304,6 +377,74 @@ TEST(Sparse_band_grid, StorageFollowsTheBand) {
       cv[a] += 1;
       EXPECT_EQ(cu, cv);
     }
+}
+
+namespace {
+
+// the band of points on the unit sphere S^{m-1} (balls of varied radii,
+// restricted to the vertices within 2 dx of the sphere), against the
+// vertices found one by one from each ball's bounding box
+template <int m>
+void check_band_is_union_of_balls_near_the_surface(std::size_t n, double dx) {
+  const Point_vector<m> pts = random_sphere_points<m>(n, 11);
+  std::vector<double> radii(n);
+  for (std::size_t i = 0; i < n; ++i) radii[i] = dx * (1.5 + 4. * double((i * 7919) % 101) / 100.);
+  const double w = 2. * dx;
+  internal::Sparse_band_grid<m> g;
+  g.template build<CGAL::Sequential_tag>(
+      pts, radii, dx, 8e9, 1.,
+      [](const Vector<m>&, double) { return [](const Vector<m>& x, bool = false) { return std::abs(x.norm() - 1.); }; },
+      w);
+  const Vector<m> o = g.origin();
+  std::set<std::array<std::int64_t, m>> expected;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<std::int64_t, m> lo, hi, c;
+    for (int a = 0; a < m; ++a) {
+      lo[a] = std::int64_t(std::floor((pts[i][a] - radii[i] - o[a]) / dx)) - 1;
+      hi[a] = std::int64_t(std::ceil((pts[i][a] + radii[i] - o[a]) / dx)) + 1;
+    }
+    c = lo;
+    for (;;) {
+      Vector<m> x;
+      double d2 = 0.;
+      for (int a = 0; a < m; ++a) {
+        x[a] = o[a] + dx * double(c[a]);
+        const double t = x[a] - pts[i][a];
+        d2 += t * t;
+      }
+      if (d2 <= radii[i] * radii[i] && std::abs(x.norm() - 1.) <= w) expected.insert(c);
+      int a = 0;
+      for (; a < m; ++a) {
+        if (++c[a] <= hi[a]) break;
+        c[a] = lo[a];
+      }
+      if (a == m) break;
+    }
+  }
+  ASSERT_GT(expected.size(), 1000u);
+  EXPECT_EQ(g.number_of_band_vertices(), expected.size()) << "m = " << m;
+  std::size_t found = 0;
+  for (const auto& c : expected) {
+    typename internal::Sparse_band_grid<m>::Coordinates cc;
+    for (int a = 0; a < m; ++a) cc[a] = c[a];
+    const std::uint32_t v = g.vertex(cc);
+    if (v != internal::Sparse_band_grid<m>::invalid && g.in_band(v)) ++found;
+  }
+  EXPECT_EQ(found, expected.size()) << "m = " << m;
+  std::cout << "band of " << n << " points in R^" << m << ": " << expected.size() << " vertices, as found one by one\n";
+}
+
+}  // namespace
+
+// The band is exactly the union of the points' balls within the distance
+// of the surface: the balls marked block by block from per-axis offsets
+// (whole blocks in one ball at once), the blocks dropped by the estimate at
+// their centre, the vertices of the others tested one by one (a distance
+// of Lipschitz constant 1 here, under which the block test drops no vertex
+// of the band).
+TEST(Sparse_band_grid, BandIsTheUnionOfBallsNearTheSurface) {
+  check_band_is_union_of_balls_near_the_surface<3>(400, 0.02);
+  check_band_is_union_of_balls_near_the_surface<4>(300, 0.05);
 }
 
 namespace {

@@ -197,6 +197,13 @@ static_assert(sizeof(Marching_entry) == 8, "8-byte heap entries");
 /// With w = dx / 16 a bucket holds a few hundred entries of a front of
 /// thousands: pushing is an append, and sorting a small contiguous array
 /// costs less than sifting every entry through a heap of the whole front.
+///
+/// With `rekey_from()`, the entries of a bucket take their slot's current
+/// value when the bucket is loaded: a value lowered within the bucket of
+/// its slot's pending entry then needs no entry of its own (`holds()`;
+/// 22-30% of the pushes of the benchmark's marches).  The entries left behind by
+/// values lowered to an earlier bucket are stale, and skipped by the march
+/// as before (rekeyed, they sort first in their bucket).
 class Monotone_bucket_queue {
  public:
   typedef Marching_entry Entry;
@@ -210,13 +217,13 @@ class Monotone_bucket_queue {
   std::size_t size() const { return count_; }
   /// returns the smallest entry (the queue must not be empty).
   const Entry& top() {
-    settle();
+    if (!settled()) settle();
     if (pos_ < run_.size() && (small_.empty() || run_[pos_] < small_.top())) return run_[pos_];
     return small_.top();
   }
   /// removes and returns the smallest entry (the queue must not be empty).
   Entry pop() {
-    settle();
+    if (!settled()) settle();
     --count_;
     if (pos_ < run_.size() && (small_.empty() || run_[pos_] < small_.top())) return run_[pos_++];
     return small_.pop();
@@ -243,6 +250,20 @@ class Monotone_bucket_queue {
     else
       buckets_[b & mask].push_back(x);
   }
+  /// makes the keys of the entries follow `values` (indexed by slot): when
+  /// a bucket is loaded, each of its entries takes the key values[slot]
+  /// before the bucket is sorted.  An entry may then stand for a lower
+  /// value of its slot in the same bucket (`holds()`), which needs no entry
+  /// of its own.
+  void rekey_from(const float* values) { rekey_ = values; }
+  /// returns whether an entry of key `old_key`, already pushed, will be
+  /// rekeyed to `new_key` (`rekey_from()`: the two keys fall in the same
+  /// bucket, which is not loaded yet), so that `new_key` needs no entry.
+  bool holds(float old_key, float new_key) const {
+    if (!rekey_) return false;
+    const std::uint64_t b = bucket_of(new_key);
+    return b == bucket_of(old_key) && (b > current_ || (b == current_ && !loaded_));
+  }
   void clear() {
     for (auto& v : buckets_) v.clear();
     run_.clear();
@@ -254,13 +275,15 @@ class Monotone_bucket_queue {
 
  private:
   static constexpr std::uint64_t ring = 64, mask = ring - 1;
-  std::uint64_t bucket(const Entry& x) const {
-    const double b = double(x.key()) * inv_width_;
-    return b < 1.8e19 ? std::uint64_t(b) : std::uint64_t(1.8e19);
+  std::uint64_t bucket_of(float key) const {
+    // (through a signed conversion, one instruction: an unsigned one branches)
+    return std::uint64_t(std::int64_t(std::min(double(key) * inv_width_, 9e18)));
   }
+  std::uint64_t bucket(const Entry& x) const { return bucket_of(x.key()); }
+  // whether the current bucket is loaded and holds an entry
+  bool settled() const { return loaded_ && (pos_ < run_.size() || !small_.empty()); }
   // makes the current bucket the first that holds an entry
   void settle() {
-    if (loaded_ && (pos_ < run_.size() || !small_.empty())) return;
     if (loaded_) advance();
     if (!overflow_.empty() && count_ == overflow_.size()) {  // the ring is empty: jump to the smallest entry of the overflow
       std::uint64_t b = bucket(overflow_.front());
@@ -271,6 +294,8 @@ class Monotone_bucket_queue {
     while (buckets_[current_ & mask].empty()) advance();
     run_.clear();
     run_.swap(buckets_[current_ & mask]);
+    if (rekey_)
+      for (Entry& x : run_) x = Entry(rekey_[x.id()], x.id());
     std::sort(run_.begin(), run_.end());
     pos_ = 0;
     loaded_ = true;
@@ -292,6 +317,7 @@ class Monotone_bucket_queue {
     overflow_.resize(k);
   }
   double inv_width_;
+  const float* rekey_ = nullptr;
   std::vector<Entry> buckets_[ring];
   std::vector<Entry> run_, overflow_;
   Quaternary_heap small_;
@@ -304,7 +330,9 @@ class Monotone_bucket_queue {
 /// upwind updates from finalised neighbours only (second order along the
 /// axes with two finalised upwind neighbours, else first order), a
 /// priority queue with lazy deletion (a vertex is pushed again when its
-/// value decreases; the older entries, larger, pop after it and are skipped;
+/// value decreases, unless its pending entry's bucket, not yet reached, is
+/// the new value's too: that entry is rekeyed when its bucket is loaded;
+/// the older entries pop after the vertex and are skipped;
 /// an indexed heap with decrease-key would cost a 4-byte position per slot
 /// and a random write per swap).  The queue (`Monotone_bucket_queue`, with
 /// buckets of dx / 16) orders by (value, slot) exactly as a heap would: the
@@ -352,6 +380,7 @@ class Fast_marching {
     if (with_labels_) label_.assign(n, invalid);
     block_mark_.assign(grid.number_of_blocks() + 1, 0);
     heap_.set_width(grid.spacing() / 16.);
+    heap_.rekey_from(value_.data());
   }
 
   /// runs the march from the sources `sources` (a source's label is its
@@ -620,11 +649,16 @@ class Fast_marching {
     // stored in single precision (the heap key too, so that the two agree)
     const float tf = float(t);
     if (tf < value_[u] && t <= max_distance) {
-      if (state_[u] == far) touched_.push_back(u);
+      const std::uint8_t su = state_[u];
+      if (su == far) touched_.push_back(u);
+      // a trial vertex has an entry of its value (or one that will be
+      // rekeyed to it): when that entry's bucket, not loaded yet, is the new
+      // value's too, it is rekeyed to the new value when loaded
+      const bool held = su == trial && heap_.holds(value_[u], tf);
       value_[u] = tf;
       state_[u] = trial;
       if (with_labels_) label_[u] = label_[best_v];  // the front that arrived first
-      heap_.push(Entry(tf, u));
+      if (!held) heap_.push(Entry(tf, u));
     }
   }
 
