@@ -271,50 +271,50 @@ TEST(Fast_marching, RekeyedBucketQueueGivesTheCurrentValues) {
   };
   std::size_t held = 0, pushed = 0, popped = 0, stale = 0;
   for (int round = 0; round < 10; ++round) {
-  std::fill(value.begin(), value.end(), std::numeric_limits<float>::infinity());
-  std::fill(state.begin(), state.end(), 0);
-  float last = 0.f;
-  std::uint32_t fresh = 0;
-  for (int step = 0; step < 20000; ++step) {
-    if (next() < 0.8) {  // push a new slot or lower one of the last 64 pushed
-      if (fresh == slots) break;
-      const std::uint32_t s = next() < 0.4 || fresh < 64 ? fresh++ : fresh - 1 - std::uint32_t(next() * 64.);
-      if (state[s] == 2) continue;
-      const float v = float(last + 0.03 * next());  // within 3 buckets of the last value popped
-      if (state[s] == 1 && !(v < value[s])) continue;
-      if (state[s] == 1) ref.erase(Entry(value[s], s).bits);
-      if (state[s] == 1 && q.holds(value[s], v)) {
-        ++held;
-      } else {
-        q.push(Entry(v, s));
-        ++pushed;
+    std::fill(value.begin(), value.end(), std::numeric_limits<float>::infinity());
+    std::fill(state.begin(), state.end(), 0);
+    float last = 0.f;
+    std::uint32_t fresh = 0;
+    for (int step = 0; step < 20000; ++step) {
+      if (next() < 0.8) {  // push a new slot or lower one of the last 64 pushed
+        if (fresh == slots) break;
+        const std::uint32_t s = next() < 0.4 || fresh < 64 ? fresh++ : fresh - 1 - std::uint32_t(next() * 64.);
+        if (state[s] == 2) continue;
+        const float v = float(last + 0.03 * next());  // within 3 buckets of the last value popped
+        if (state[s] == 1 && !(v < value[s])) continue;
+        if (state[s] == 1) ref.erase(Entry(value[s], s).bits);
+        if (state[s] == 1 && q.holds(value[s], v)) {
+          ++held;
+        } else {
+          q.push(Entry(v, s));
+          ++pushed;
+        }
+        value[s] = v;
+        state[s] = 1;
+        ref.insert(Entry(v, s).bits);
+      } else if (!q.empty()) {
+        const Entry e = q.pop();
+        if (state[e.id()] == 2) {
+          ++stale;
+          continue;
+        }
+        ASSERT_FALSE(ref.empty());
+        ASSERT_EQ(e.bits, *ref.begin()) << "at pop " << popped;
+        ASSERT_EQ(e.key(), value[e.id()]);
+        ref.erase(ref.begin());
+        state[e.id()] = 2;
+        last = e.key();
+        ++popped;
       }
-      value[s] = v;
-      state[s] = 1;
-      ref.insert(Entry(v, s).bits);
-    } else if (!q.empty()) {
+    }
+    while (!q.empty()) {  // drain: every slot still pending, in order
       const Entry e = q.pop();
-      if (state[e.id()] == 2) {
-        ++stale;
-        continue;
-      }
-      ASSERT_FALSE(ref.empty());
-      ASSERT_EQ(e.bits, *ref.begin()) << "at pop " << popped;
-      ASSERT_EQ(e.key(), value[e.id()]);
+      if (state[e.id()] == 2) continue;
+      ASSERT_EQ(e.bits, *ref.begin());
       ref.erase(ref.begin());
       state[e.id()] = 2;
-      last = e.key();
-      ++popped;
     }
-  }
-  while (!q.empty()) {  // drain: every slot still pending, in order
-    const Entry e = q.pop();
-    if (state[e.id()] == 2) continue;
-    ASSERT_EQ(e.bits, *ref.begin());
-    ref.erase(ref.begin());
-    state[e.id()] = 2;
-  }
-  EXPECT_TRUE(ref.empty());
+    EXPECT_TRUE(ref.empty());
   }
   std::cout << "rekeyed queue: " << pushed << " entries pushed, " << held << " lowered values held by an entry, "
             << stale << " stale entries skipped\n";

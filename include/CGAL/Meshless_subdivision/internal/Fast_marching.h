@@ -201,9 +201,9 @@ static_assert(sizeof(Marching_entry) == 8, "8-byte heap entries");
 /// With `rekey_from()`, the entries of a bucket take their slot's current
 /// value when the bucket is loaded: a value lowered within the bucket of
 /// its slot's pending entry then needs no entry of its own (`holds()`;
-/// 22-30% of the pushes of the benchmark's marches).  The entries left behind by
-/// values lowered to an earlier bucket are stale, and skipped by the march
-/// as before (rekeyed, they sort first in their bucket).
+/// 22-30% of the pushes of the benchmark's marches).  The entries left
+/// behind by values lowered to an earlier bucket are stale and skipped by
+/// the march as before (rekeyed, they sort first in their bucket).
 class Monotone_bucket_queue {
  public:
   typedef Marching_entry Entry;
