@@ -109,6 +109,13 @@ double reference_godunov_update(double* a, double* c, const double* key, int n, 
   return t;
 }
 
+// a uniform number in [0, 1) from a 64-bit linear congruential generator
+// (a fixed sequence for a seed, whatever the standard library)
+double next_uniform(std::uint64_t& seed) {
+  seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+  return double(seed >> 11) * (1. / 9007199254740992.);
+}
+
 }  // namespace
 
 // The Godunov update solves sum (T - a_i)^2 = dx^2 dropping the axes above the solution.
@@ -190,10 +197,7 @@ TEST(Fast_marching, BucketQueueGivesTheHeapOrder) {
   internal::Monotone_bucket_queue q(0.01);
   std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<std::uint64_t>> ref;
   std::uint64_t seed = 12345;
-  auto next = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return double(seed >> 11) * (1. / 9007199254740992.);
-  };
+  auto next = [&seed] { return next_uniform(seed); };
   std::size_t popped = 0, overflowed = 0, below = 0;
   for (int round = 0; round < 3; ++round) {
     float last = 0.f;
@@ -265,10 +269,7 @@ TEST(Fast_marching, RekeyedBucketQueueGivesTheCurrentValues) {
   q.rekey_from(value.data());
   std::set<std::uint64_t> ref;  // (value, slot) of the pending slots
   std::uint64_t seed = 987654321;
-  auto next = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return double(seed >> 11) * (1. / 9007199254740992.);
-  };
+  auto next = [&seed] { return next_uniform(seed); };
   std::size_t held = 0, pushed = 0, popped = 0, stale = 0;
   for (int round = 0; round < 10; ++round) {
     std::fill(value.begin(), value.end(), std::numeric_limits<float>::infinity());
@@ -381,6 +382,18 @@ TEST(Sparse_band_grid, StorageFollowsTheBand) {
 
 namespace {
 
+// the band of the balls `radii` around `pts` within 2 dx of the unit sphere
+// S^{m-1} (the distance to the sphere is |x| - 1, of Lipschitz constant 1)
+template <int m>
+internal::Sparse_band_grid<m> sphere_band(const Point_vector<m>& pts, const std::vector<double>& radii, double dx) {
+  internal::Sparse_band_grid<m> g;
+  g.template build<CGAL::Sequential_tag>(
+      pts, radii, dx, 8e9, 1.,
+      [](const Vector<m>&, double) { return [](const Vector<m>& x, bool = false) { return std::abs(x.norm() - 1.); }; },
+      2. * dx);
+  return g;
+}
+
 // the band of points on the unit sphere S^{m-1} (balls of varied radii,
 // restricted to the vertices within 2 dx of the sphere), against the
 // vertices found one by one from each ball's bounding box
@@ -390,11 +403,7 @@ void check_band_is_union_of_balls_near_the_surface(std::size_t n, double dx) {
   std::vector<double> radii(n);
   for (std::size_t i = 0; i < n; ++i) radii[i] = dx * (1.5 + 4. * double((i * 7919) % 101) / 100.);
   const double w = 2. * dx;
-  internal::Sparse_band_grid<m> g;
-  g.template build<CGAL::Sequential_tag>(
-      pts, radii, dx, 8e9, 1.,
-      [](const Vector<m>&, double) { return [](const Vector<m>& x, bool = false) { return std::abs(x.norm() - 1.); }; },
-      w);
+  const internal::Sparse_band_grid<m> g = sphere_band(pts, radii, dx);
   const Vector<m> o = g.origin();
   std::set<std::array<std::int64_t, m>> expected;
   for (std::size_t i = 0; i < n; ++i) {
@@ -467,13 +476,7 @@ std::vector<std::uint64_t> march_record(const internal::Fast_marching<m>& fm, bo
 template <int m>
 internal::Sparse_band_grid<m> unit_sphere_band(std::size_t n, double dx, double radius) {
   const Point_vector<m> pts = random_sphere_points<m>(n, 5);
-  std::vector<double> radii(pts.size(), radius);
-  internal::Sparse_band_grid<m> g;
-  g.template build<CGAL::Sequential_tag>(
-      pts, radii, dx, 8e9, 1.,
-      [](const Vector<m>&, double) { return [](const Vector<m>& x, bool = false) { return std::abs(x.norm() - 1.); }; },
-      2. * dx);
-  return g;
+  return sphere_band(pts, std::vector<double>(pts.size(), radius), dx);
 }
 
 // the same marches with the first-update shortcut on and off
