@@ -8,10 +8,9 @@
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/edge_aware_upsample_point_set.h>
 #include <benchmark/benchmark.h>
 
+#include "edge_aware_peer.h"
 #include "ratio_reporter.h"
 #include <sys/resource.h>
 #include <unistd.h>
@@ -23,8 +22,6 @@
 #include <utility>
 
 using namespace CGAL::Meshless_subdivision;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef std::pair<K::Point_3, K::Vector_3> Point_with_normal;
 
 namespace {
 
@@ -61,25 +58,12 @@ void BM_meshless_iteration(benchmark::State& state) {
 
 void BM_edge_aware_upsample(benchmark::State& state) {
   const Cloud& c = cloud(int(state.range(0)));
-  std::vector<Point_with_normal> in;
-  for (std::size_t i = 0; i < c.points.size(); ++i)
-    in.emplace_back(K::Point_3(c.points[i][0], c.points[i][1], c.points[i][2]),
-                    K::Vector_3(c.normals[i][0], c.normals[i][1], c.normals[i][2]));
-  const std::size_t target = 4 * c.points.size() - 6;
+  const std::vector<Point_with_normal> in = with_normals(c.points, c.normals);
   std::size_t out = 0;
-  for (auto _ : state) {
-    std::vector<Point_with_normal> result;
-    CGAL::edge_aware_upsample_point_set<CGAL::Parallel_tag>(
-        in, std::back_inserter(result),
-        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
-            .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>())
-            .number_of_output_points(target));
-    out = result.size();
-  }
+  for (auto _ : state) out = edge_aware_upsample(in, 4 * c.points.size() - 6);
   state.counters["input"] = double(c.points.size());
-  state.counters["output"] = double(out);
+  state.counters["output"] = double(in.size() + out);  // the input and the new points, as the meshless output
 }
-
 
 double peak_rss_gib() {
   rusage u;

@@ -89,8 +89,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   Band_options::add_to(visible);
   const po::variables_map vm = parse_arguments(
       join_negative_values(argc, argv,
-                           {"--source", "--dimension", "--manifold-dimension", "--grid-spacing", "--band-radius",
-                            "--memory-budget"}),
+                           {"--source", "--dimension", "--manifold-dimension", "--grid-spacing",
+                            "--grid-spacing-factor", "--band-radius", "--memory-budget"}),
       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);

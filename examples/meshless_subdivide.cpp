@@ -188,8 +188,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   const po::variables_map vm =
       parse_arguments(join_negative_values(argc, argv,
                                            {"--iterations", "--averaging-steps", "--dimension", "--threads",
-                                            "--grid-spacing", "--band-radius", "--memory-budget",
-                                            "--manifold-dimension", "--simplify"}),
+                                            "--grid-spacing", "--grid-spacing-factor", "--band-radius",
+                                            "--memory-budget", "--manifold-dimension", "--simplify"}),
                       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);
@@ -232,7 +232,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
     throw Bad_input("the " + o.oracle +
                     " oracle is not available in this build yet; use --oracle sphere for points on the unit sphere");
   if (o.oracle == "sphere") {
-    for (const char* band_option : {"manifold-dimension", "grid-spacing", "band-radius", "memory-budget"})
+    for (const char* band_option :
+         {"manifold-dimension", "grid-spacing", "grid-spacing-factor", "band-radius", "memory-budget"})
       if (vm.count(band_option))
         throw Bad_input(std::string("--") + band_option +
                         " applies to the fast-marching and extrinsic oracles only; the sphere oracle is exact "

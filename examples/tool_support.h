@@ -181,7 +181,8 @@ inline po::variables_map parse_arguments(const std::vector<std::string>& args, c
 /// The options of the fast-marching band, shared by the tools.
 struct Band_options {
   int manifold_dimension = 2;
-  double grid_spacing = 0.;  // 0: chosen from the data
+  double grid_spacing = 0.;         // 0: chosen from the data
+  double grid_spacing_factor = 0.;  // 0: the oracle's default
   double band_radius = 0.;   // 0: chosen from the data
   double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
 
@@ -192,6 +193,10 @@ struct Band_options {
          (prefix + "dimension of the sampled manifold, 1 to m-1 (default 2, a surface; 3 for S^3 in R^4)").c_str())
         ("grid-spacing", po::value<std::string>()->value_name("DX"),
          (prefix + "grid spacing of the band, > 0 (default: from the data, see below)").c_str())
+        ("grid-spacing-factor", po::value<std::string>()->value_name("F"),
+         (prefix + "grid spacing relative to each level's mean nearest-neighbour distance, > 0 (default " +
+          format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
+          "; 0.5 is about 2.4 times faster and coarser, see below)").c_str())
         ("band-radius", po::value<std::string>()->value_name("R"),
          (prefix + "radius of the balls around the points that make the band, > 0 (default: from the data, see "
                    "below)").c_str())
@@ -209,6 +214,13 @@ struct Band_options {
                         std::to_string(dimension) + " of --dimension)");
     if (vm.count("grid-spacing"))
       grid_spacing = parse_positive("grid-spacing", vm["grid-spacing"].as<std::string>(), "a length");
+    if (vm.count("grid-spacing-factor")) {
+      if (vm.count("grid-spacing"))
+        throw Bad_input("give --grid-spacing (a length) or --grid-spacing-factor (relative to the spacing of the "
+                        "points), not both");
+      grid_spacing_factor =
+          parse_positive("grid-spacing-factor", vm["grid-spacing-factor"].as<std::string>(), "a number");
+    }
     if (vm.count("band-radius"))
       band_radius = parse_positive("band-radius", vm["band-radius"].as<std::string>(), "a length");
     if (vm.count("memory-budget"))
@@ -226,6 +238,7 @@ struct Band_options {
   /// are (a simplification's band keeps its own defaults).
   void apply(MS::Fast_marching_oracle_parameters& p) const {
     p.grid_spacing = grid_spacing;
+    if (grid_spacing_factor > 0.) p.grid_spacing_factor = grid_spacing_factor;
     p.band_radius = band_radius;
     p.memory_budget_gib = memory_budget_gib;
     p.manifold_dimension = manifold_dimension;
@@ -255,7 +268,9 @@ struct Band_options {
                     format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
                     " times the mean nearest-neighbour distance of the points and the band radius r = the largest "
                     "distance to a third nearest neighbour plus 2 dx; --grid-spacing and --band-radius fix them "
-                    "instead.  The chosen values (and the half-width of the thin band kept around the surface, "
+                    "instead, and --grid-spacing-factor changes the factor: on the 2144-point sphere 0.5 makes "
+                    "an iteration about 2.4 times faster, with 97.4% of the Delaunay edges found instead of 98.5% "
+                    "and geodesic errors of 0.6% instead of 0.3% (see benchmark/bench_grid_spacing).  The chosen values (and the half-width of the thin band kept around the surface, "
                     "and the number of grid vertices in the band) are reported on stderr, and the oracle's "
                     "warnings (such as noise larger than the band) always.  A band that does not connect the "
                     "points is refused with a radius that would; a grid beyond --memory-budget is refused before "

@@ -241,6 +241,26 @@ elif "$geodesics" "$work/sphere_geo.xyz" "$work/dist.txt" --source 0 > "$work/st
   grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band vertices' "$work/stderr" &&
     pass "meshless_geodesics reports dx, r and the band on stderr" ||
     fail "meshless_geodesics report" "$(head -c 400 "$work/stderr")"
+  # --grid-spacing-factor 0.5: twice the default factor 0.25, so twice the dx,
+  # and the distances still within 4% (1.35% at 0.25, 2.96% at 0.5 on these 800 points)
+  dx_default=$(sed -n 's/.*grid spacing dx = \([0-9.e+-]*\).*/\1/p' "$work/stderr" | head -n 1)
+  if "$geodesics" "$work/sphere_geo.xyz" "$work/dist_coarse.txt" --source 0 --grid-spacing-factor 0.5 \
+       > "$work/stdout" 2> "$work/stderr"; then
+    dx_coarse=$(sed -n 's/.*grid spacing dx = \([0-9.e+-]*\).*/\1/p' "$work/stderr" | head -n 1)
+    err=$(awk 'NR == FNR { x[NR] = $1; y[NR] = $2; z[NR] = $3; next }
+               { j = FNR; c = x[1] * x[j] + y[1] * y[j] + z[1] * z[j]; if (c > 1) c = 1; if (c < -1) c = -1;
+                 g = atan2(sqrt(1 - c * c), c);
+                 if (g > 0.3) { e = ($1 - g) / g; if (e < 0) e = -e; s += e; k++ } }
+               END { if (k) printf "%.4f\n", s / k; else print "nan" }' "$work/sphere_geo.xyz" "$work/dist_coarse.txt")
+    if awk -v a="$dx_default" -v b="$dx_coarse" -v e="$err" \
+         'BEGIN { exit !(a > 0 && b / a > 1.99 && b / a < 2.01 && e == e + 0 && e < 0.04) }'; then
+      pass "meshless_geodesics --grid-spacing-factor 0.5: dx $dx_coarse, twice the default $dx_default; mean relative error $err"
+    else
+      fail "meshless_geodesics --grid-spacing-factor 0.5" "dx '$dx_coarse' against the default '$dx_default' (expected twice), mean relative error '$err' (expected < 0.04)"
+    fi
+  else
+    fail "meshless_geodesics --grid-spacing-factor 0.5" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
 else
   fail "meshless_geodesics --source 0" "exit $?; $(head -c 300 "$work/stderr")"
 fi
@@ -317,6 +337,9 @@ expect_refusal "--project-to-sphere with the fast-marching oracle" 2 "--oracle s
 expect_refusal "--grid-spacing with the sphere oracle" 2 "fast-marching" "$work/sphere.xyz" "$o" --oracle sphere --grid-spacing 0.1
 expect_refusal "--band-radius 0 (must be > 0)" 2 "--band-radius must be" "$work/sphere.xyz" "$o" --band-radius 0
 expect_refusal "--grid-spacing -1 (must be > 0)" 2 "--grid-spacing must be" "$work/sphere.xyz" "$o" --grid-spacing -1
+expect_refusal "--grid-spacing-factor 0 (must be > 0)" 2 "--grid-spacing-factor must be" "$work/sphere.xyz" "$o" --grid-spacing-factor 0
+expect_refusal "--grid-spacing and --grid-spacing-factor together" 2 "not both" "$work/sphere.xyz" "$o" --grid-spacing 0.1 --grid-spacing-factor 0.5
+expect_refusal "--grid-spacing-factor with the sphere oracle" 2 "fast-marching" "$work/sphere.xyz" "$o" --oracle sphere --grid-spacing-factor 0.5
 expect_refusal "--manifold-dimension 3 in R^3" 2 "--manifold-dimension" "$work/sphere.xyz" "$o" --manifold-dimension 3
 expect_refusal "--band-radius 0.001: too thin a band" 2 "radius" "$work/sphere_fm.xyz" "$o" --band-radius 0.001
 expect_refusal "--grid-spacing 1e-6: beyond the memory budget" 2 "GiB" "$work/sphere_fm.xyz" "$o" --grid-spacing 1e-6
