@@ -973,6 +973,38 @@ TEST(Alexa_adamson_projector, ProjectsOntoTheSphere) {
   EXPECT_LE(worst_angle, 1e-2);
 }
 
+// The same surface in R^3 and, with a fourth coordinate 0, in R^4: the
+// quadric fit of a surface in R^3 has its own code with the sizes fixed at
+// compile time (6 monomials, 1 normal coordinate); in R^4 (2 normal
+// coordinates, one of them 0 at every point) the general one runs.  The
+// projections must agree to rounding: they differ by the frames' eigenvectors
+// only, which the fit does not depend on.
+TEST(Alexa_adamson_projector, SurfaceInR3AndInR4ProjectAlike) {
+  const Point_vector<3>& pts = sphere_2144();
+  Point_vector<4> pts4;
+  for (const auto& p : pts) pts4.push_back(Vector<4>(p[0], p[1], p[2], 0.));
+  Alexa_adamson_projector<3> proj;
+  Alexa_adamson_projector<4> proj4;
+  proj.reset(pts);
+  proj4.reset(pts4);
+  EXPECT_EQ(proj.bandwidth(), proj4.bandwidth());
+  const Point_vector<3> dirs = random_sphere_points<3>(300, 17);
+  double worst = 0., worst_fourth = 0., moved = 0.;
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    const Vector<3> x = dirs[i] * (1. + 0.03 * (double(i % 7) / 3. - 1.));
+    const Vector<3> y = proj.project(x);
+    const Vector<4> y4 = proj4.project(Vector<4>(x[0], x[1], x[2], 0.));
+    worst = std::max(worst, (y4.head<3>() - y).norm());
+    worst_fourth = std::max(worst_fourth, std::abs(y4[3]));
+    moved = std::max(moved, (y - x).norm());
+  }
+  std::cout << "sphere 2144 in R^3 and in R^4: projections apart by at most " << worst << " (moved up to " << moved
+            << "), fourth coordinate up to " << worst_fourth << "\n";
+  EXPECT_GT(moved, 0.02);  // the points did move onto the surface
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_LE(worst_fourth, 1e-12);
+}
+
 // A thin tube (radius R = 2 spacings, 12 points around, h = 0.72 R), and
 // points outside it at D = 0.5 R, R and 1.5 R from its surface.  With the
 // nearest-point step (`nearest_point_on_quadric`, without the reach check)

@@ -354,6 +354,15 @@ class Alexa_adamson_projector {
   }
 
  private:
+  // The sizes of the quadric fits depend on the manifold dimension d, known
+  // at run time, but are bounded by m: these types keep them off the heap.
+  static constexpr int max_terms = 1 + (m - 1) + (m - 1) * m / 2;  // of the quadric in d <= m-1 variables
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, m, 1> Small_vector;                 // d or m-d values
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, m, m> Small_matrix;   // (m-d) x d, d x d
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, max_terms, 1> Terms;               // the monomials
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_terms, max_terms> Terms_matrix;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, max_terms, m> Coefficients;
+
   struct Frame {
     Vector a;
     Matrix basis;  // the eigenvectors, by increasing eigenvalue: the normal space first
@@ -392,7 +401,7 @@ class Alexa_adamson_projector {
         continue;
       }
       Vector s;
-      Eigen::MatrixXd coef;
+      Coefficients coef;
       if (!fit_quadric(f, coef))  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
       else
@@ -428,7 +437,7 @@ class Alexa_adamson_projector {
   }
 
   // the monomials 1, u_i / h, u_i u_l / h^2 (i <= l) of tangent coordinates u
-  void monomials(const Eigen::VectorXd& u, Eigen::VectorXd& row) const {
+  void monomials(const Small_vector& u, Terms& row) const {
     const int d = parameters_.manifold_dimension;
     row.resize(1 + d + d * (d + 1) / 2);
     row[0] = 1.;
@@ -442,31 +451,69 @@ class Alexa_adamson_projector {
   // coordinates of the points as a quadratic function of their tangent
   // coordinates: `coef` (one column per normal coordinate) multiplies the
   // monomials; false when the points are too few or degenerate
-  bool fit_quadric(const Frame& f, Eigen::MatrixXd& coef) const {
+  bool fit_quadric(const Frame& f, Coefficients& coef) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     const int q = 1 + d + d * (d + 1) / 2;
     if (f.near.size() < static_cast<std::size_t>(2 * q)) return false;
     const auto n = f.basis.leftCols(c);
     const auto t = f.basis.rightCols(d);
-    Eigen::MatrixXd ata = Eigen::MatrixXd::Zero(q, q), atb = Eigen::MatrixXd::Zero(q, c);
-    Eigen::VectorXd row;
-    for (const auto& e : f.near) {
-      const Vector dd = grid_.points()[e.first] - f.a;
-      monomials(t.transpose() * dd, row);
-      ata.noalias() += e.second * row * row.transpose();
-      atb.noalias() += e.second * row * (n.transpose() * dd).transpose();
+    Terms_matrix ata = Terms_matrix::Zero(q, q);
+    Coefficients atb = Coefficients::Zero(q, c);
+    if (d == 2 && c == 1) {  // a surface in R^3: the same sums, with the sizes known to the compiler
+      accumulate<6, 1>(f, ata, atb);
+    } else {
+      Terms row;
+      for (const auto& e : f.near) {
+        const Vector dd = grid_.points()[e.first] - f.a;
+        monomials(t.transpose() * dd, row);
+        const Small_vector v = n.transpose() * dd;
+        // the lower triangle of ata, the only part the LDLT reads
+        for (int i = 0; i < q; ++i) {
+          const double wr = e.second * row[i];
+          for (int j = 0; j <= i; ++j) ata(i, j) += wr * row[j];
+          for (int k = 0; k < c; ++k) atb(i, k) += wr * v[k];
+        }
+      }
     }
-    Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+    Eigen::LDLT<Terms_matrix, Eigen::Lower> ldlt(ata);
     if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-10)) return false;
     coef = ldlt.solve(atb);
     return coef.allFinite();
   }
 
+  // the sums of fit_quadric() for Q monomials and C normal coordinates
+  // known at compile time, in the same order and so with the same values
+  template <int Q, int C>
+  void accumulate(const Frame& f, Terms_matrix& ata, Coefficients& atb) const {
+    const int d = parameters_.manifold_dimension;
+    const auto n = f.basis.leftCols(C);
+    const auto t = f.basis.rightCols(d);
+    double a[Q][Q] = {}, b[Q][C] = {};
+    Terms row;
+    for (const auto& e : f.near) {
+      const Vector dd = grid_.points()[e.first] - f.a;
+      monomials(t.transpose() * dd, row);
+      const Small_vector v = n.transpose() * dd;
+      double r[Q], nv[C];
+      for (int i = 0; i < Q; ++i) r[i] = row[i];
+      for (int k = 0; k < C; ++k) nv[k] = v[k];
+      for (int i = 0; i < Q; ++i) {
+        const double wr = e.second * r[i];
+        for (int j = 0; j <= i; ++j) a[i][j] += wr * r[j];
+        for (int k = 0; k < C; ++k) b[i][k] += wr * nv[k];
+      }
+    }
+    for (int i = 0; i < Q; ++i) {
+      for (int j = 0; j <= i; ++j) ata(i, j) = a[i][j];
+      for (int k = 0; k < C; ++k) atb(i, k) = b[i][k];
+    }
+  }
+
   // the point of the quadric above the tangent coordinates of x
-  Vector quadric_above(const Frame& f, const Eigen::MatrixXd& coef, const Vector& x) const {
+  Vector quadric_above(const Frame& f, const Coefficients& coef, const Vector& x) const {
     const int d = parameters_.manifold_dimension, c = m - d;
-    const Eigen::VectorXd ux = f.basis.rightCols(d).transpose() * (x - f.a);
-    Eigen::VectorXd row;
+    const Small_vector ux = f.basis.rightCols(d).transpose() * (x - f.a);
+    Terms row;
     monomials(ux, row);
     return f.a + f.basis.rightCols(d) * ux + f.basis.leftCols(c) * (coef.transpose() * row);
   }
@@ -476,26 +523,26 @@ class Alexa_adamson_projector {
   // and normal (H(u), the quadric's height) coordinates, from the tangent
   // coordinates of y, with Gauss-Newton steps where the Hessian is not
   // positive (near a focal point of the quadric) and a line search on F
-  Vector nearest_on_quadric(const Frame& f, const Eigen::MatrixXd& coef, const Vector& x, const Vector& y) const {
+  Vector nearest_on_quadric(const Frame& f, const Coefficients& coef, const Vector& x, const Vector& y) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     const auto n = f.basis.leftCols(c);
     const auto t = f.basis.rightCols(d);
-    const Eigen::VectorXd ux = t.transpose() * (x - f.a), vx = n.transpose() * (x - f.a);
+    const Small_vector ux = t.transpose() * (x - f.a), vx = n.transpose() * (x - f.a);
     // H(u) = coef^T row(u), with Jacobian J (c x d)
-    Eigen::VectorXd row;
-    auto height = [&](const Eigen::VectorXd& u) {
+    Terms row;
+    auto height = [&](const Small_vector& u) {
       monomials(u, row);
-      return Eigen::VectorXd(coef.transpose() * row);
+      return Small_vector(coef.transpose() * row);
     };
-    auto objective = [&](const Eigen::VectorXd& u) {
+    auto objective = [&](const Small_vector& u) {
       return 0.5 * ((u - ux).squaredNorm() + (height(u) - vx).squaredNorm());
     };
     const double h2 = h_ * h_;
-    Eigen::VectorXd u = t.transpose() * (y - f.a);
+    Small_vector u = t.transpose() * (y - f.a);
     double fu = objective(u);
-    Eigen::MatrixXd jac(c, d), curvature(d, d);
+    Small_matrix jac(c, d), curvature(d, d);
     for (int it = 0; it < 30; ++it) {
-      const Eigen::VectorXd r = height(u) - vx;
+      const Small_vector r = height(u) - vx;
       // J, and sum_k r_k Hess(H_k) (constant Hessians: H is quadratic)
       curvature.setZero();
       for (int k = 0; k < c; ++k) {
@@ -510,18 +557,18 @@ class Alexa_adamson_projector {
             curvature(l, i) += r[k] * a;
           }
       }
-      const Eigen::VectorXd grad = (u - ux) + jac.transpose() * r;
-      const Eigen::MatrixXd gn = Eigen::MatrixXd::Identity(d, d) + jac.transpose() * jac;
-      const Eigen::MatrixXd full = gn + curvature;
-      Eigen::VectorXd step;
-      Eigen::LLT<Eigen::MatrixXd> llt(full);
+      const Small_vector grad = (u - ux) + jac.transpose() * r;
+      const Small_matrix gn = Small_matrix::Identity(d, d) + jac.transpose() * jac;
+      const Small_matrix full = gn + curvature;
+      Small_vector step;
+      Eigen::LLT<Small_matrix> llt(full);
       if (llt.info() == Eigen::Success)
         step = -llt.solve(grad);
       else
         step = -gn.llt().solve(grad);
       bool moved = false;
       for (double s = 1.; s > 1e-3; s *= 0.5) {
-        const Eigen::VectorXd u1 = u + s * step;
+        const Small_vector u1 = u + s * step;
         const double f1 = objective(u1);
         if (f1 <= fu) {
           u = u1;

@@ -932,7 +932,7 @@ class Fast_marching_oracle {
       for (int l = i; l < m; ++l) r[t++] = y[i] * y[l];
     return r;
   }
-  static int power_of_three() {
+  static constexpr int power_of_three() {
     int n = 1;
     for (int i = 0; i < m; ++i) n *= 3;
     return n;
@@ -973,7 +973,7 @@ class Fast_marching_oracle {
         f[i] -= 1.;
       }
     const int n = power_of_three();
-    Eigen::Matrix<double, Eigen::Dynamic, 1> t(n);
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, power_of_three(), 1> t(n);  // (on the stack)
     int known = 0;
     for (int s = 0; s < n; ++s) {
       typename Grid::Coordinates cc = c;
