@@ -1,27 +1,47 @@
 # Meshless subdivision: a CGAL-style package for the intrinsic subdivision of
 # point clouds (Moenning, Memoli, Sapiro, Dyn, Dodgson, Graphical Models 2007).
+#
+# Three parts, each a target and a folder:
+#   Meshless_subdivision::Meshless_subdivision   include/     the core package (header only):
+#                                                             CGAL, Eigen, Boost; TBB optional
+#   Meshless_subdivision::Comparison             comparison/  Loop subdivision, the paper's metrics,
+#                                                             surface distance, pictures, the experiments:
+#                                                             OpenMesh and libpng as well
+#   the command-line tools                       tools/       Boost.Program_options
 cmake_minimum_required(VERSION 3.16)
-project(Meshless_subdivision LANGUAGES CXX)
+file(STRINGS include/CGAL/Meshless_subdivision/version.h _version REGEX "define CGAL_MESHLESS_SUBDIVISION_VERSION \"")
+string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _version "${_version}")
+project(Meshless_subdivision VERSION ${_version} LANGUAGES CXX
+        DESCRIPTION "Meshless geometric subdivision of point clouds")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+include(GNUInstallDirs)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+option(MESHLESS_BUILD_TOOLS "Build the command-line tools" ON)
+option(MESHLESS_BUILD_COMPARISON "Build the comparison with Loop subdivision (needs OpenMesh and libpng)" ON)
+option(MESHLESS_BUILD_EXAMPLES "Build the examples" ON)
+option(MESHLESS_BUILD_TESTS "Build the tests" ON)
+option(MESHLESS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
+option(MESHLESS_BUILD_DOC "Build the reference documentation with Doxygen" ON)
+option(MESHLESS_PRECOMPILED_HEADERS "Precompile the CGAL, Eigen and Boost headers of the programs" ON)
+
+# ccache, with paths relative to the source tree so that clones and worktrees
+# of the project share their cache
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
 endif()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
-find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
-# CGAL ships a FindOpenMesh module that misses Debian's layout: use OpenMesh's own config.
-find_package(OpenMesh CONFIG REQUIRED)
-find_package(PNG REQUIRED)
+find_package(Boost 1.70 REQUIRED)
 find_package(TBB QUIET)
 include(CGAL_TBB_support)
 if(TARGET CGAL::TBB_support)
@@ -30,30 +50,68 @@ else()
   message(STATUS "TBB not found: Parallel_tag falls back to one thread")
 endif()
 
-# The package itself: header only.
+# ---------------------------------------------------------------------------
+# The core package: header only.
 add_library(Meshless_subdivision INTERFACE)
-target_include_directories(Meshless_subdivision INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(Meshless_subdivision::Meshless_subdivision ALIAS Meshless_subdivision)
+target_include_directories(Meshless_subdivision INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Meshless_subdivision INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 if(TARGET CGAL::TBB_support)
   target_link_libraries(Meshless_subdivision INTERFACE CGAL::TBB_support)
 endif()
 
-# The Loop comparison needs OpenMesh as well.
-add_library(Meshless_subdivision_loop INTERFACE)
-target_link_libraries(Meshless_subdivision_loop INTERFACE Meshless_subdivision OpenMeshCore OpenMeshTools)
+include(cmake/Meshless_precompiled_headers.cmake)
 
-add_subdirectory(examples)
+# ---------------------------------------------------------------------------
+# The comparison: needs OpenMesh (CGAL's FindOpenMesh misses Debian's layout:
+# OpenMesh's own config) and libpng.
+set(MESHLESS_HAVE_COMPARISON OFF)
+if(MESHLESS_BUILD_COMPARISON)
+  find_package(OpenMesh CONFIG QUIET)
+  find_package(PNG QUIET)
+  if(OpenMesh_FOUND AND PNG_FOUND)
+    set(MESHLESS_HAVE_COMPARISON ON)
+    add_subdirectory(comparison)
+  else()
+    set(_missing "")
+    if(NOT OpenMesh_FOUND)
+      list(APPEND _missing "OpenMesh (Debian: libopenmesh-dev)")
+    endif()
+    if(NOT PNG_FOUND)
+      list(APPEND _missing "libpng (Debian: libpng-dev)")
+    endif()
+    list(JOIN _missing " and " _missing)
+    message(NOTICE "Meshless subdivision: the comparison part (Loop subdivision, metrics, pictures, the "
+                   "paper's experiments, their tests and benchmarks) is skipped: ${_missing} not found. "
+                   "The core package, the tools and their tests are built.")
+  endif()
+endif()
+
+if(MESHLESS_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(MESHLESS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 
 # CGAL's configuration turns BUILD_TESTING off: the package has its own switch.
-option(MESHLESS_BUILD_TESTS "Build the tests" ON)
 if(MESHLESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
 
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(benchmark)
-else()
-  message(STATUS "Google Benchmark not found: benchmark/ is not built")
+if(MESHLESS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmark)
+  else()
+    message(STATUS "Google Benchmark not found: benchmark/ is not built")
+  endif()
 endif()
+
+if(MESHLESS_BUILD_DOC)
+  add_subdirectory(doc)
+endif()
+
+include(cmake/Meshless_install.cmake)

@@ -3,25 +3,30 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(meshless_test name)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
-    add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800)
-  endif()
+  meshless_program(${name} SOURCES ${name}.cpp LIBRARIES GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800)
 endfunction()
 
-meshless_test(test_sphere_engine Meshless_subdivision)
-meshless_test(test_loop_metrics Meshless_subdivision_loop PNG::PNG)
-meshless_test(test_io Meshless_subdivision)
-meshless_test(test_fast_marching Meshless_subdivision)
-meshless_test(test_simplification Meshless_subdivision)
+# the core package
+meshless_test(test_sphere_engine)
+meshless_test(test_io)
+meshless_test(test_fast_marching)
+meshless_test(test_simplification)
+
+# the comparison
+if(MESHLESS_HAVE_COMPARISON)
+  meshless_test(test_loop_metrics Meshless_subdivision_comparison)
+endif()
 
 # The command-line tools, driven as a user drives them.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh AND TARGET meshless_subdivide)
+if(TARGET meshless_subdivide)
   add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:meshless_subdivide>)
 endif()
 
 # Examples run as tests, so that they cannot rot.
-if(TARGET subdivide_sphere_points)
-  add_test(NAME example_subdivide_sphere_points COMMAND subdivide_sphere_points)
-endif()
+foreach(name IN LISTS MESHLESS_EXAMPLES)
+  add_test(NAME example_${name} COMMAND ${name})
+endforeach()
+
+# An outside project builds against the installed package (find_package).
+add_test(NAME install_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outside_project/run.sh ${PROJECT_BINARY_DIR})

@@ -1,13 +1,16 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Loop subdivision (CGAL and OpenMesh), the Sec. 6.1 metrics, and the PNG pictures.
+// Loop subdivision (CGAL and OpenMesh), the Sec. 6.1 metrics, the PNG pictures,
+// and the fast-marching oracle's subdivision of the sphere measured by them.
 
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/Loop_subdivision.h>
 #include <CGAL/Meshless_subdivision/metrics.h>
 #include <CGAL/Meshless_subdivision/pictures.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
 #include <CGAL/Meshless_subdivision/surface_distance.h>
 
 #include <gtest/gtest.h>
@@ -18,6 +21,7 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <set>
 #include <string>
 #include <dirent.h>
 #include <sys/stat.h>
@@ -818,4 +822,36 @@ TEST(AdvancingFront, EdgeBound) {
   EXPECT_GT(longest_free, cap.max_edge_length);
   std::printf("AFSR capped sphere: bound %.3g, %zu removed, %zu holes, chi %ld\n", cap.max_edge_length,
               cap.long_triangles_removed, cap.topology.border_cycles, cap.topology.euler_characteristic);
+}
+
+// One iteration of the engine on the clean 2144-point sphere with the
+// fast-marching oracle (the default path) against the exact oracle.
+TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
+  using namespace CGAL::Meshless_subdivision;
+  const Point_vector<3> base = regular_sphere_points<3>(2144, 2);
+  Point_vector<3> exact_points = base, fm_points = base;
+  Exact_sphere_oracle<3> exact;
+  subdivide(exact_points, exact);
+  Fast_marching_oracle<3> oracle;
+  Subdivision_report report;
+  Subdivision_options options;
+  options.report = &report;
+  ASSERT_TRUE(subdivide<CGAL::Parallel_tag>(fm_points, oracle, Uniform_weights(), options));
+  std::cout << "fast marching P1: " << fm_points.size() << " points, " << report.pairs[0] << " pairs, "
+            << oracle.number_of_descent_failures() << " descent failures\n";
+  EXPECT_NEAR(double(fm_points.size()), 8570., 0.03 * 8570.);
+  double mean_h = 0.;
+  for (const auto& p : fm_points) mean_h += p.norm();
+  mean_h /= double(fm_points.size());
+  EXPECT_NEAR(mean_h, 1., 0.002);
+  std::set<std::array<double, 3>> distinct;
+  for (const auto& p : fm_points) distinct.insert({p[0], p[1], p[2]});
+  EXPECT_EQ(distinct.size(), fm_points.size());
+  const auto re = rho_hat<3>(exact_points, true), rf = rho_hat<3>(fm_points, true);
+  for (int k = 0; k < 10; ++k) EXPECT_NEAR(rf[k], re[k], 0.03) << "k = " << k + 1;
+  EXPECT_EQ(oracle.number_of_descent_failures(), 0u);
+  // the engine's last reset was for the averaging (shorter maps): no step of
+  // its descents went beyond a map, and no map had to be extended
+  EXPECT_EQ(oracle.number_of_map_misses(), 0u);
+  EXPECT_EQ(oracle.number_of_map_extensions(), 0u);
 }
