@@ -33,7 +33,7 @@ option(MESHLESS_PRECOMPILED_HEADERS "Precompile the CGAL, Eigen and Boost header
 # ccache, with paths relative to the source tree so that clones and worktrees
 # of the project share their cache
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
 endif()

@@ -28,6 +28,7 @@
 
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
+#include <CGAL/Meshless_subdivision/duplicate_points.h>
 #include <CGAL/Meshless_subdivision/Loop_subdivision.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/metrics.h>
@@ -56,6 +57,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -144,6 +146,17 @@ class Reporter {
 // One shape
 
 /// The measures of one point set.
+/// A `SubdivisionVisitor` that calls `after` after each reset of the oracle.
+struct Band_visitor {
+  std::function<void(const MS::Progress&)> after;
+  template <class Oracle>
+  void before_reset(const Oracle&, const MS::Progress&) {}
+  template <class Oracle>
+  void after_reset(const Oracle&, const MS::Progress& at) {
+    after(at);
+  }
+};
+
 struct Set_measures {
   std::size_t size = 0;
   double seconds = 0.;  // the time that made the set from the previous level
@@ -258,22 +271,21 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
     if (o.memory_budget_gib > 0.) op.memory_budget_gib = o.memory_budget_gib;
     MS::Fast_marching_oracle<3> oracle(op);
     t = Clock::now();
-    oracle.reset(base, simp.natural_neighbor_pairs);
     const auto band = [&oracle]() {
       return "dx " + fmt("%.4g", oracle.grid_spacing()) + ", r " + fmt("%.4g", oracle.band_radius()) + ", " +
              std::to_string(oracle.number_of_band_vertices()) + " band vertices";
     };
-    report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
     for (int level = 1; level <= 2; ++level) {
       MS::Point_vector<3> p = meshless.back();
-      MS::Subdivision_report levels;
-      MS::Subdivision_options so;
-      so.iterations = 1;
-      so.oracle_is_reset = level == 1;  // the first reuses the simplification's Voronoi diagram
-      so.report = &levels;
+      // the first level reuses the simplification's Voronoi diagram
+      MS::Subdivision_parameters sp;
+      if (level == 1) sp.natural_neighbor_pairs = simp.natural_neighbor_pairs;
+      Band_visitor visitor{[&](const MS::Progress& at) {
+        if (level == 1 && at.step == 0) report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
+      }};
       if (level > 1) t = Clock::now();
-      if (!MS::subdivide<CGAL::Parallel_tag>(p, oracle, MS::Uniform_weights(), so))
-        throw std::runtime_error("the meshless subdivision was cancelled");
+      const MS::Subdivision_report levels = MS::subdivide<CGAL::Parallel_tag>(
+          p, oracle, MS::Natural_neighbour_masks<>(), CGAL::parameters::visitor(visitor), sp);
       const double s = seconds_since(t);
       for (const auto& w : oracle.warnings()) r.notes.push_back("meshless P" + std::to_string(level) + " band: " + w);
       if (!levels.merged.empty() && levels.merged[0] > 0)

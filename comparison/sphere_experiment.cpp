@@ -195,11 +195,8 @@ int main(int argc, char** argv) {
       levels.assign(1, base);
       for (int level = 1; level <= 2; ++level) {
         Point_vector<3> p = levels.back();
-        Subdivision_report report;
-        Subdivision_options options;
-        options.report = &report;
         const auto start = std::chrono::steady_clock::now();
-        subdivide<CGAL::Parallel_tag>(p, oracle, masks, options);
+        const Subdivision_report report = subdivide<CGAL::Parallel_tag>(p, oracle, masks);
         times.push_back(seconds_since(start));
         merged += report.merged[0];
         levels.push_back(std::move(p));

@@ -4,6 +4,7 @@
 #include <CGAL/meshless_subdivision.h>
 
 #include <iostream>
+#include <iterator>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -14,9 +15,8 @@ int main() {
   for (const auto& v : MS::regular_sphere_points<3>(500, 1)) points.emplace_back(v[0], v[1], v[2]);
 
   MS::Exact_sphere_oracle<3> oracle;          // exact geodesics of S^2
-  MS::Subdivision_options options;
-  options.iterations = 2;                     // Algorithm 1, twice
-  std::vector<K::Point_3> result = MS::subdivide_point_set(points, oracle, MS::Uniform_weights(), options);
+  std::vector<K::Point_3> result;             // Algorithm 1, twice:
+  MS::subdivide_point_set(points, oracle, std::back_inserter(result), CGAL::parameters::number_of_iterations(2));
 
   std::cout << points.size() << " points -> " << result.size() << " points\n";  // 500 -> 7970
   return result.size() == 4 * (4 * 500 - 6) - 6 ? 0 : 1;

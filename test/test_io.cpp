@@ -4,6 +4,7 @@
 // Point-set input and output: round trips, refused input, atomic writing.
 
 #include <CGAL/Meshless_subdivision/IO.h>
+#include <CGAL/Meshless_subdivision/duplicate_points.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 
 #include <CGAL/IO/write_ply_points.h>

@@ -833,10 +833,8 @@ TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
   Exact_sphere_oracle<3> exact;
   subdivide(exact_points, exact);
   Fast_marching_oracle<3> oracle;
-  Subdivision_report report;
-  Subdivision_options options;
-  options.report = &report;
-  ASSERT_TRUE(subdivide<CGAL::Parallel_tag>(fm_points, oracle, Uniform_weights(), options));
+  const Subdivision_report report = subdivide<CGAL::Parallel_tag>(fm_points, oracle);
+  ASSERT_FALSE(report.cancelled);
   std::cout << "fast marching P1: " << fm_points.size() << " points, " << report.pairs[0] << " pairs, "
             << oracle.number_of_descent_failures() << " descent failures\n";
   EXPECT_NEAR(double(fm_points.size()), 8570., 0.03 * 8570.);

@@ -6,7 +6,12 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <Eigen/Geometry>
+#include <CGAL/property_map.h>
+
 #include <gtest/gtest.h>
+
+#include <functional>
+#include <iterator>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -43,11 +48,8 @@ std::size_t distinct_points(const Point_vector<3>& pts) {
 TEST(SphereEngine, CountsAreFourNMinusSixAndPointsStayOnTheSphere) {
   Point_vector<3> pts = base_2144();
   Exact_sphere_oracle<3> oracle;
-  Subdivision_report report;
-  Subdivision_options options;
-  options.iterations = 2;
-  options.report = &report;
-  ASSERT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  const Subdivision_report report = subdivide(pts, oracle, CGAL::parameters::number_of_iterations(2));
+  ASSERT_FALSE(report.cancelled);
   ASSERT_EQ(report.sizes.size(), 3u);
   EXPECT_EQ(report.sizes[0], 2144u);
   EXPECT_EQ(report.pairs[0], 3u * 2144u - 6u);
@@ -132,14 +134,13 @@ TEST(SphereEngine, RotatingTheInputRotatesTheOutput) {
   for (int weights = 0; weights < 2; ++weights) {
     Point_vector<3> a = pts, b = rotated;
     Exact_sphere_oracle<3> oracle;
-    Subdivision_options options;
-    options.iterations = 2;
+    const auto np = CGAL::parameters::number_of_iterations(2);
     if (weights == 0) {
-      subdivide(a, oracle, Uniform_weights(), options);
-      subdivide(b, oracle, Uniform_weights(), options);
+      subdivide(a, oracle, Natural_neighbour_masks<Uniform_weights>(), np);
+      subdivide(b, oracle, Natural_neighbour_masks<Uniform_weights>(), np);
     } else {
-      subdivide(a, oracle, Reciprocal_distance_weights(), options);
-      subdivide(b, oracle, Reciprocal_distance_weights(), options);
+      subdivide(a, oracle, Natural_neighbour_masks<Reciprocal_distance_weights>(), np);
+      subdivide(b, oracle, Natural_neighbour_masks<Reciprocal_distance_weights>(), np);
     }
     ASSERT_EQ(a.size(), b.size());
     double worst = 0;
@@ -151,14 +152,13 @@ TEST(SphereEngine, RotatingTheInputRotatesTheOutput) {
 TEST(SphereEngine, OutputDoesNotDependOnTheThreads) {
   Point_vector<3> seq = base_2144(), par = base_2144();
   Exact_sphere_oracle<3> o1, o2;
-  Subdivision_options options;
-  options.iterations = 1;
-  subdivide<CGAL::Sequential_tag>(seq, o1, Reciprocal_distance_weights(), options);
+  const Natural_neighbour_masks<Reciprocal_distance_weights> masks;
+  subdivide<CGAL::Sequential_tag>(seq, o1, masks);
   {
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
 #endif
-    subdivide<CGAL::Parallel_tag>(par, o2, Reciprocal_distance_weights(), options);
+    subdivide<CGAL::Parallel_tag>(par, o2, masks);
   }
   ASSERT_EQ(seq.size(), par.size());
   EXPECT_EQ(0, std::memcmp(seq.data(), par.data(), seq.size() * sizeof(Vector<3>)));
@@ -169,10 +169,8 @@ TEST(SphereEngine, RunsOnTheThreeSphereInR4) {
   Exact_sphere_oracle<4> oracle;
   oracle.reset(pts);
   const std::size_t pairs = neighbour_pairs(oracle).size();
-  Subdivision_report report;
-  Subdivision_options options;
-  options.report = &report;
-  ASSERT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  const Subdivision_report report = subdivide(pts, oracle);
+  ASSERT_FALSE(report.cancelled);
   EXPECT_EQ(report.pairs[0], pairs);
   EXPECT_EQ(pts.size(), 1500u + pairs - report.merged[0]);
   double e = 0;
@@ -187,49 +185,61 @@ TEST(SphereEngine, CallbackCancelsAndLeavesThePointsUnchanged) {
   Point_vector<3> pts = regular_sphere_points<3>(300, 4);
   const Point_vector<3> before = pts;
   Exact_sphere_oracle<3> oracle;
-  Subdivision_options options;
-  options.iterations = 2;
   int calls = 0;
   std::set<std::string> phases;
-  options.callback = [&](const Progress& p) {
+  auto cancel = [&](const Progress& p) {
     phases.insert(p.phase);
     return ++calls < 4;
   };
-  EXPECT_FALSE(subdivide(pts, oracle, Uniform_weights(), options));
+  EXPECT_TRUE(subdivide(pts, oracle, CGAL::parameters::number_of_iterations(2).callback(cancel)).cancelled);
   EXPECT_EQ(pts, before);
   EXPECT_EQ(calls, 4);
-  options.callback = [&](const Progress& p) {
+  auto watch = [&](const Progress& p) {
     phases.insert(p.phase);
     EXPECT_GE(p.fraction, 0.);
     EXPECT_LE(p.fraction, 1.);
     return true;
   };
-  EXPECT_TRUE(subdivide(pts, oracle, Uniform_weights(), options));
+  EXPECT_FALSE(subdivide(pts, oracle, CGAL::parameters::number_of_iterations(2).callback(watch)).cancelled);
   EXPECT_EQ(phases, (std::set<std::string>{"neighbours", "refinement", "averaging"}));
+  // a CGAL-style callback takes the fraction of the whole run: it never
+  // decreases, from 0 to 1
+  std::vector<double> fractions;
+  Point_vector<3> again = before;
+  std::function<bool(double)> cgal_style = [&](double f) {
+    fractions.push_back(f);
+    return true;
+  };
+  EXPECT_FALSE(subdivide(again, oracle, CGAL::parameters::number_of_iterations(2).callback(cgal_style)).cancelled);
+  ASSERT_GT(fractions.size(), 10u);
+  EXPECT_EQ(fractions.front(), 0.);
+  EXPECT_EQ(fractions.back(), 1.);
+  for (std::size_t k = 1; k < fractions.size(); ++k) EXPECT_GE(fractions[k], fractions[k - 1]);
 }
 
 TEST(SphereEngine, AveragingStepsRecomputeNeighbours) {
   const Point_vector<3> base = regular_sphere_points<3>(400, 6);
   Exact_sphere_oracle<3> oracle;
-  Subdivision_options options;
+  const Natural_neighbour_masks<> masks;
+  Subdivision_parameters parameters;
   Point_vector<3> k0 = base, k1 = base, k2 = base;
-  options.averaging_steps = 0;
-  subdivide(k0, oracle, Uniform_weights(), options);
-  options.averaging_steps = 1;
-  subdivide(k1, oracle, Uniform_weights(), options);
-  options.averaging_steps = 2;
-  subdivide(k2, oracle, Uniform_weights(), options);
+  parameters.averaging_steps = 0;
+  subdivide(k0, oracle, masks, CGAL::parameters::default_values(), parameters);
+  parameters.averaging_steps = 1;
+  subdivide(k1, oracle, masks, CGAL::parameters::default_values(), parameters);
+  parameters.averaging_steps = 2;
+  subdivide(k2, oracle, masks, CGAL::parameters::default_values(), parameters);
   ASSERT_EQ(k0.size(), 4u * 400u - 6u);
   // without averaging the old points stay where they were
   for (std::size_t i = 0; i < base.size(); ++i) EXPECT_EQ(k0[i], base[i]);
   // one averaging step is the averaging rule applied to the refined set
   Point_vector<3> manual = k0;
   oracle.reset(manual);
-  average(manual, oracle, Uniform_weights(), [](double) { return true; });
+  average(manual, oracle, masks, [](double) { return true; });
   EXPECT_EQ(manual, k1);
   // a second step averages again, over the neighbours of the moved points
   oracle.reset(manual);
-  average(manual, oracle, Uniform_weights(), [](double) { return true; });
+  average(manual, oracle, masks, [](double) { return true; });
   EXPECT_EQ(manual, k2);
   EXPECT_NE(k1, k2);
 }
@@ -277,12 +287,21 @@ TEST(SphereEngine, UserPointTypesNeedNoTraits) {
     arrays.push_back({v[0], v[1], v[2]});
   }
   Exact_sphere_oracle<3> oracle;
-  const auto a = subdivide_point_set(cgal_points, oracle);
-  const auto b = subdivide_point_set(arrays, oracle);
+  std::vector<K::Point_3> a;
+  std::vector<std::array<double, 3>> b;
+  EXPECT_FALSE(subdivide_point_set(cgal_points, oracle, std::back_inserter(a)).cancelled);
+  EXPECT_FALSE(subdivide_point_set(arrays, oracle, std::back_inserter(b)).cancelled);
   ASSERT_EQ(a.size(), 4u * 200u - 6u);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i)
     for (int c = 0; c < 3; ++c) EXPECT_EQ(a[i][c], b[i][c]);
+  // records holding a point, read by CGAL's point_map
+  std::vector<std::pair<K::Point_3, int>> records;
+  for (std::size_t i = 0; i < cgal_points.size(); ++i) records.emplace_back(cgal_points[i], int(i));
+  std::vector<K::Point_3> c;
+  subdivide_point_set(records, oracle, std::back_inserter(c),
+                      CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<K::Point_3, int>>()));
+  EXPECT_EQ(c, a);
 }
 
 // ---------------------------------------------------------------------------
@@ -349,21 +368,21 @@ TEST(Concepts, EngineRunsOnMinimalStubs) {
   const int n = 10;
   for (int i = 0; i < n; ++i) pts.push_back({{std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.}});
   stubs::Polygon_oracle oracle;
-  Subdivision_options options;
-  options.averaging_steps = 0;
-  const auto refined = subdivide_point_set<CGAL::Sequential_tag, std::vector<stubs::Traits::Point>,
-                                           stubs::Polygon_oracle, Uniform_weights, stubs::Traits>(
-      pts, oracle, Uniform_weights(), options);
+  Subdivision_parameters parameters;
+  parameters.averaging_steps = 0;
+  std::vector<stubs::Traits::Point> refined;
+  subdivide_point_set(pts, oracle, std::back_inserter(refined), Natural_neighbour_masks<>(),
+                      CGAL::parameters::geom_traits(stubs::Traits()), parameters);
   ASSERT_EQ(refined.size(), 2u * n);
   // pair {0, 1} is the first pair: N_0 ∪ N_1 = {9, 0, 1, 2} (sorted {0,1,2,9})
   auto P = [&](int i) { return Vector<3>(pts[i].xyz[0], pts[i].xyz[1], pts[i].xyz[2]); };
   const Vector<3> expected = (P(9) + P(0) + P(1) + P(2)) / 4.;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(refined[n].xyz[c], expected[c], 1e-15);
   // with weights d^2 and averaging: the engine runs and keeps 2n points
-  options.averaging_steps = 1;
-  const auto averaged = subdivide_point_set<CGAL::Sequential_tag, std::vector<stubs::Traits::Point>,
-                                            stubs::Polygon_oracle, stubs::Square_weights, stubs::Traits>(
-      pts, oracle, stubs::Square_weights(), options);
+  parameters.averaging_steps = 1;
+  std::vector<stubs::Traits::Point> averaged;
+  subdivide_point_set(pts, oracle, std::back_inserter(averaged), Natural_neighbour_masks<stubs::Square_weights>(),
+                      CGAL::parameters::geom_traits(stubs::Traits()), parameters);
   EXPECT_EQ(averaged.size(), 2u * n);
   stubs::Plane_projector projector;
   projector.reset(Point_vector<3>());

@@ -13,6 +13,7 @@
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
+#include <CGAL/Meshless_subdivision/duplicate_points.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 
 #include <boost/program_options.hpp>

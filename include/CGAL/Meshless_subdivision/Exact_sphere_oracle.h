@@ -69,12 +69,11 @@ Vector<m> sphere_exp(const Vector<m>& g, const Vector<m>& u) {
 /// throws if two points are equal, naming both.
 template <int m>
 void check_distinct(const Point_vector<m>& points) {
-  const std::vector<std::size_t> order = lexicographic_order<m>(points);
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (points[order[k]] == points[order[k - 1]]) {
+  const std::vector<std::size_t> first = first_occurrences<m>(points);
+  for (std::size_t j = 0; j < first.size(); ++j)
+    if (first[j] != j) {
       std::ostringstream os;
-      os << "points " << order[k - 1] << " and " << order[k]
-         << " are the same point; remove duplicate points from the input";
+      os << "points " << first[j] << " and " << j << " are the same point; remove duplicate points from the input";
       throw std::invalid_argument(os.str());
     }
 }

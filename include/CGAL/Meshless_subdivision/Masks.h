@@ -145,16 +145,6 @@ struct is_masks : std::false_type {};
 template <class T>
 struct is_masks<T, typename std::enable_if<T::is_subdivision_masks>::type> : std::true_type {};
 
-/// returns `w` itself if it is a `SubdivisionMasks` model, else the paper's
-/// masks with the `SubdivisionWeights` policy `w`.
-template <class W>
-typename std::enable_if<is_masks<W>::value, const W&>::type as_masks(const W& w) {
-  return w;
-}
-template <class W>
-typename std::enable_if<!is_masks<W>::value, Natural_neighbour_masks<W>>::type as_masks(const W& w) {
-  return Natural_neighbour_masks<W>(w);
-}
 }  // namespace internal
 
 }  // namespace Meshless_subdivision

@@ -1,17 +1,21 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The subdivision engine: Algorithm 1 of the paper over any DistanceOracle.
+// The subdivision engine: Algorithm 1 of the paper over any DistanceOracle,
+// and its front door for user point ranges, `subdivide_point_set()`.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
 #define CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
 
-#include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Masks.h>
+#include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 #include <CGAL/Meshless_subdivision/internal/point_order.h>
 
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
 #include <algorithm>
@@ -20,6 +24,7 @@
 #include <functional>
 #include <iterator>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -27,16 +32,33 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
-/// What the engine reports to a progress callback.
+/// \ingroup PkgMeshlessSubdivisionRef
+/// Where a subdivision is, as the engine tells its `callback` and its
+/// visitor.  It converts to `double`, the fraction of the whole subdivision
+/// done, so that a CGAL-style callback taking a `double` works as it is.
 struct Progress {
-  int iteration = 0;            ///< the iteration under way, from 1
-  int iterations = 0;           ///< the iterations asked for
-  const char* phase = "";       ///< "neighbours", "refinement" or "averaging"
-  double fraction = 0.;         ///< the fraction of the phase done, in [0, 1]
+  int iteration = 0;          ///< the iteration under way, from 1
+  int iterations = 0;         ///< the iterations asked for
+  const char* phase = "";     ///< "neighbours", "refinement" or "averaging"
+  int step = 0;               ///< the phase's place in the iteration, from 0
+  int steps = 1;              ///< the phases of an iteration
+  double fraction = 0.;       ///< the fraction of the phase done, in [0, 1]
+
+  /// the fraction of the whole subdivision done, in [0, 1]
+  double overall() const {
+    if (iterations <= 0) return 1.;
+    return (double(iteration - 1) + (double(step) + fraction) / double(steps)) / double(iterations);
+  }
+  /// the same as `overall()`
+  operator double() const { return overall(); }
 };
 
-/// What `subdivide()` measured, level by level.
+/// \ingroup PkgMeshlessSubdivisionRef
+/// What `subdivide()` and `subdivide_point_set()` return: the sizes and
+/// counts of every level, and whether the callback cancelled the run.
 struct Subdivision_report {
+  /// true when the callback cancelled the subdivision (the points are then unchanged)
+  bool cancelled = false;
   /// the number of points before the first iteration and after each one
   std::vector<std::size_t> sizes;
   /// per iteration, the number of natural-neighbour pairs (= inserted points)
@@ -51,24 +73,34 @@ struct Subdivision_report {
   std::vector<std::size_t> merged;
 };
 
-/// The options of `subdivide()`.  (CGAL's named-parameter chain has a fixed
-/// set of tags that a package outside CGAL cannot extend; these options are
-/// the package's one mechanism for its own settings.)
-struct Subdivision_options {
-  /// the number of iterations of Algorithm 1
-  int iterations = 1;
+/// \ingroup PkgMeshlessSubdivisionRef
+/// The package's own settings of the engine.  CGAL's named parameters
+/// (`number_of_iterations`, `callback`, `visitor`, `point_map`,
+/// `geom_traits`) carry the rest: CGAL's chain of named parameters has a
+/// fixed set of tags that a package outside CGAL cannot extend.
+struct Subdivision_parameters {
   /// how many times the averaging rule runs after each refinement (the paper
   /// runs it once; its Sec. 7 suggests more); each run recomputes the
   /// natural neighbours of the current positions first
   int averaging_steps = 1;
-  /// set when `oracle.reset(points)` has already been called on exactly the
-  /// input points (e.g. by farthest point simplification): the first
-  /// iteration then reuses the oracle's natural neighbours
-  bool oracle_is_reset = false;
-  /// called between blocks of work; returning false cancels the subdivision
-  std::function<bool(const Progress&)> callback;
-  /// if not null, receives the sizes and counts of every level
-  Subdivision_report* report = nullptr;
+  /// the natural-neighbour pairs {a, b} of the input points, when a stage
+  /// before the subdivision computed them (`farthest_point_simplification()`
+  /// gives those of its base set); the first iteration then resets the oracle
+  /// with them (`oracle.reset(points, pairs)`) instead of computing them.
+  /// Empty (the default): the oracle computes them.
+  std::vector<std::array<std::size_t, 2>> natural_neighbor_pairs;
+};
+
+/// \ingroup PkgMeshlessSubdivisionRef
+/// \cgalModels `SubdivisionVisitor`
+/// The visitor that does nothing: the default of the named parameter `visitor`.
+struct Default_subdivision_visitor {
+  /// called before each reset of the oracle on the points of a level
+  template <class Oracle>
+  void before_reset(const Oracle&, const Progress&) {}
+  /// called after each reset of the oracle, once its natural neighbours are known
+  template <class Oracle>
+  void after_reset(const Oracle&, const Progress&) {}
 };
 
 namespace internal {
@@ -77,20 +109,7 @@ namespace internal {
 /// of `points`, keeping the order of the rest; returns how many it removed.
 template <int m>
 std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first) {
-  const std::vector<std::size_t> order = lexicographic_order<m>(points);
-  std::vector<char> drop(points.size(), 0);
-  std::size_t removed = 0;
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (points[order[k]] == points[order[k - 1]] && order[k] >= first) {
-      drop[order[k]] = 1;  // order[k-1] < order[k] holds within a run of equal points
-      ++removed;
-    }
-  if (removed == 0) return 0;
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (!drop[i]) points[out++] = points[i];
-  points.resize(out);
-  return removed;
+  return remove_points_if_not<m>(points, [first](std::size_t i, std::size_t f) { return i < first || f == i; });
 }
 
 // whether `Oracle` has reset(points, Centroid_use)
@@ -101,24 +120,60 @@ struct has_reset_for_use<Oracle, decltype(void(std::declval<Oracle&>().reset(
                                      std::declval<const Point_vector<Oracle::dimension>&>(), Centroid_use::any)))>
     : std::true_type {};
 
-// whether the averaging masks of `Masks` are one-ring masks (N_p or {p} ∪ N_p)
-template <class Masks, class = void>
-struct has_one_ring_averaging : std::false_type {};
-template <class Masks>
-struct has_one_ring_averaging<Masks, typename std::enable_if<Masks::one_ring_averaging>::type> : std::true_type {};
+// whether `Oracle` has reset(points, natural_neighbor_pairs)
+template <class Oracle, class = void>
+struct has_reset_with_pairs : std::false_type {};
+template <class Oracle>
+struct has_reset_with_pairs<Oracle, decltype(void(std::declval<Oracle&>().reset(
+                                        std::declval<const Point_vector<Oracle::dimension>&>(),
+                                        std::declval<const std::vector<std::array<std::size_t, 2>>&>())))>
+    : std::true_type {};
+
+// whether `NP` is a chain of CGAL named parameters
+template <class NP>
+struct is_named_parameters : std::false_type {};
+template <class T, class Tag, class Base>
+struct is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base>> : std::true_type {};
+
+// the object a named parameter given by value or by std::ref() refers to
+template <class T>
+T& unwrap_reference(T& t) {
+  return t;
+}
+template <class T>
+T& unwrap_reference(std::reference_wrapper<T>& t) {
+  return t.get();
+}
 
 // resets `oracle` on `points` before the averaging: telling it so when it
-// can use it and the masks are one-ring masks
+// can use it and the masks' averaging masks are one-ring masks
 template <class Oracle, class Masks>
 void reset_for_averaging(Oracle& oracle, const Point_vector<Oracle::dimension>& points, const Masks&) {
-  if constexpr (has_reset_for_use<Oracle>::value && has_one_ring_averaging<Masks>::value)
+  if constexpr (has_reset_for_use<Oracle>::value && Masks::one_ring_averaging)
     oracle.reset(points, Centroid_use::averaging);
   else
     oracle.reset(points);
 }
 
+// resets `oracle` on the input points, with their natural-neighbour pairs when given
+template <class Oracle>
+void reset_on_input(Oracle& oracle, const Point_vector<Oracle::dimension>& points,
+                    const std::vector<std::array<std::size_t, 2>>& pairs) {
+  if (pairs.empty()) {
+    oracle.reset(points);
+    return;
+  }
+  if constexpr (has_reset_with_pairs<Oracle>::value)
+    oracle.reset(points, pairs);
+  else
+    throw std::invalid_argument(
+        "natural_neighbor_pairs were given, but this oracle computes its own natural neighbours "
+        "(it has no reset(points, pairs)): leave natural_neighbor_pairs empty");
+}
+
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionRef
 /// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
 /// oracle's current point set, in increasing order.
 template <class Oracle>
@@ -130,19 +185,18 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
   return pairs;
 }
 
+/// \ingroup PkgMeshlessSubdivisionRef
 /// applies the refinement rule to the oracle's current point set: appends to
 /// `points` one point per unordered natural-neighbour pair {p, q}, in the
 /// order of `neighbour_pairs()`: the weighted geodesic centroid of the
 /// masks' refinement neighbourhood (for the paper's masks N_p ∪ N_q, which
-/// holds p and q).  Returns false if `progress` cancelled (then `points` is
-/// unchanged).
+/// holds p and q).  `progress(fraction)` is called between blocks of pairs;
+/// returns false if it cancelled (then `points` is unchanged).
 /// \pre `oracle.reset(points)` was called.
-/// \tparam Masks a model of `SubdivisionMasks` or of `SubdivisionWeights`
-/// (then the paper's masks with those weights).
+/// \tparam Masks a model of `SubdivisionMasks`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
-bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks_or_weights,
+bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
             const ProgressFn& progress) {
-  const auto& masks = internal::as_masks(masks_or_weights);
   const auto pairs = neighbour_pairs(oracle);
   Point_vector<Oracle::dimension> inserted(pairs.size());
   auto body = [&](std::size_t e) {
@@ -156,15 +210,16 @@ bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const
   return true;
 }
 
+/// \ingroup PkgMeshlessSubdivisionRef
 /// applies the averaging rule: every point p moves to the weighted geodesic
 /// centroid of the masks' averaging neighbourhood (for the paper's masks N_p,
 /// p excluded), all computed from the positions before the step.  Returns
 /// false if `progress` cancelled (then `points` is unchanged).
 /// \pre `oracle.reset(points)` was called.
+/// \tparam Masks a model of `SubdivisionMasks`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
-bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks_or_weights,
+bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
              const ProgressFn& progress) {
-  const auto& masks = internal::as_masks(masks_or_weights);
   Point_vector<Oracle::dimension> moved(points.size());
   auto body = [&](std::size_t p) {
     if (oracle.natural_neighbors(p).empty()) {
@@ -181,72 +236,167 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
   return true;
 }
 
-/// runs `options.iterations` iterations of meshless subdivision (Algorithm 1)
-/// on `points`: refinement over the natural neighbours of the current set,
-/// then `options.averaging_steps` times the natural neighbours of the refined
-/// set and the averaging rule.  On a closed genus-0 surface with exact
-/// natural neighbours, each iteration maps n points to 4n - 6 (less the
-/// coinciding refinement points it merges, see `Subdivision_report`).
-///
-/// Returns false if the callback cancelled; `points` is then unchanged.
-/// The result does not depend on the number of threads.
+/// \ingroup PkgMeshlessSubdivisionRef
+/// runs meshless subdivision (Algorithm 1) on `points`, in the engine's own
+/// coordinates: each iteration refines over the natural neighbours of the
+/// current set, then `parameters.averaging_steps` times resets the oracle on
+/// the refined set and applies the averaging rule.  On a closed genus-0
+/// surface with exact natural neighbours, each iteration maps n points to
+/// 4n - 6 (less the coinciding refinement points it merges, see
+/// `Subdivision_report`).  The result does not depend on the number of threads.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
 /// \tparam Oracle a model of `DistanceOracle`.
-/// \tparam Weights a model of `SubdivisionWeights` (the paper's masks with
-/// these weights) or of `SubdivisionMasks`.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Weights = Uniform_weights>
-bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const Weights& weights = Weights(),
-               const Subdivision_options& options = Subdivision_options()) {
-  if (options.iterations < 0) throw std::invalid_argument("the number of iterations must be >= 0");
-  if (options.averaging_steps < 0) throw std::invalid_argument("the number of averaging steps must be >= 0");
+/// \tparam Masks a model of `SubdivisionMasks`; the default is the paper's
+///   rules with uniform weights.
+/// \param np CGAL named parameters: `number_of_iterations` (default 1);
+///   `callback`, a callable taking a `Progress` (or a `double`, the fraction
+///   done) and returning false to cancel; `visitor`, a model of
+///   `SubdivisionVisitor`.
+/// \param parameters the package's own settings.
+/// \returns the report of the levels; when cancelled, `cancelled` is set
+///   and `points` is unchanged.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks = Natural_neighbour_masks<>,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::type subdivide(
+    Point_vector<Oracle::dimension>& points, Oracle& oracle, const Masks& masks = Masks(),
+    const NamedParameters& np = CGAL::parameters::default_values(),
+    const Subdivision_parameters& parameters = Subdivision_parameters()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  static_assert(internal::is_named_parameters<NamedParameters>::value,
+                "the fourth argument of subdivide() must be CGAL named parameters (CGAL::parameters::...)");
+  const int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  const auto callback = choose_parameter(get_parameter(np, internal_np::callback), [](const Progress&) { return true; });
+  typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NamedParameters,
+                                                       Default_subdivision_visitor>::type Visitor;
+  Visitor visitor_copy = choose_parameter<Visitor>(get_parameter(np, internal_np::visitor));
+  auto& visitor = internal::unwrap_reference(visitor_copy);  // (std::ref(v) visits v itself)
+  if (iterations < 0) throw std::invalid_argument("the number of iterations must be >= 0");
+  if (parameters.averaging_steps < 0) throw std::invalid_argument("the number of averaging steps must be >= 0");
+
+  Subdivision_report levels;
   Point_vector<Oracle::dimension> current = points;
   Progress info;
-  info.iterations = options.iterations;
-  auto report = [&](const char* phase) {
-    return [&, phase](double f) {
+  info.iterations = iterations;
+  info.steps = 2 * (1 + parameters.averaging_steps);  // each reset and each rule
+  auto report = [&](const char* phase, int step) {
+    return [&, phase, step](double f) {
       info.phase = phase;
+      info.step = step;
       info.fraction = f;
-      return !options.callback || options.callback(info);
+      return bool(callback(static_cast<const Progress&>(info)));
     };
   };
-  Subdivision_report levels;
+  auto reset = [&](int step, auto&& how) {
+    if (!report("neighbours", step)(0.)) return false;
+    visitor.before_reset(oracle, info);
+    how();
+    visitor.after_reset(oracle, info);
+    return report("neighbours", step)(1.);
+  };
   levels.sizes.push_back(current.size());
-  for (int it = 1; it <= options.iterations; ++it) {
+  for (int it = 1; it <= iterations; ++it) {
     info.iteration = it;
-    if (!report("neighbours")(0.)) return false;
-    if (it > 1 || !options.oracle_is_reset) oracle.reset(current);
+    const bool input = it == 1;
+    if (!reset(0, [&] {
+          if (input)
+            internal::reset_on_input(oracle, current, parameters.natural_neighbor_pairs);
+          else
+            oracle.reset(current);
+        }))
+      return Subdivision_report{true, {}, {}, {}};
     const std::size_t before = current.size();
-    if (!refine<ConcurrencyTag>(current, oracle, weights, report("refinement"))) return false;
+    if (!refine<ConcurrencyTag>(current, oracle, masks, report("refinement", 1)))
+      return Subdivision_report{true, {}, {}, {}};
     levels.pairs.push_back(current.size() - before);
     levels.merged.push_back(internal::remove_coinciding_points<Oracle::dimension>(current, before));
-    for (int s = 0; s < options.averaging_steps; ++s) {
-      if (!report("neighbours")(0.)) return false;
-      internal::reset_for_averaging(oracle, current, internal::as_masks(weights));
-      if (!average<ConcurrencyTag>(current, oracle, weights, report("averaging"))) return false;
+    for (int s = 0; s < parameters.averaging_steps; ++s) {
+      if (!reset(2 + 2 * s, [&] { internal::reset_for_averaging(oracle, current, masks); }))
+        return Subdivision_report{true, {}, {}, {}};
+      if (!average<ConcurrencyTag>(current, oracle, masks, report("averaging", 3 + 2 * s)))
+        return Subdivision_report{true, {}, {}, {}};
       // two points with the same averaging neighbourhood move to the same spot
       levels.merged.back() += internal::remove_coinciding_points<Oracle::dimension>(current, 0);
     }
     levels.sizes.push_back(current.size());
   }
   points.swap(current);
-  if (options.report) *options.report = levels;
-  return true;
+  return levels;
 }
 
-/// subdivides a range of user points (any point type with a
-/// `MeshlessSubdivisionTraits` model; CGAL 3D points and `std::array<double,m>`
-/// need none): returns the subdivided points, or an empty vector if cancelled.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Oracle,
-          class Weights = Uniform_weights,
-          class Traits = typename Default_point_traits<typename PointRange::value_type>::type>
-std::vector<typename Traits::Point> subdivide_point_set(const PointRange& input, Oracle& oracle,
-                                                        const Weights& weights = Weights(),
-                                                        const Subdivision_options& options = Subdivision_options()) {
+/// \ingroup PkgMeshlessSubdivisionRef
+/// the same as `subdivide(points, oracle, masks, np, parameters)` with the
+/// paper's masks and uniform weights.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class NamedParameters>
+typename std::enable_if<!internal::is_masks<NamedParameters>::value, Subdivision_report>::type subdivide(
+    Point_vector<Oracle::dimension>& points, Oracle& oracle, const NamedParameters& np,
+    const Subdivision_parameters& parameters = Subdivision_parameters()) {
+  static_assert(internal::is_named_parameters<NamedParameters>::value,
+                "the third argument of subdivide() must be a model of SubdivisionMasks (for weights w: "
+                "Natural_neighbour_masks<W>(w)) or CGAL named parameters");
+  return subdivide<ConcurrencyTag>(points, oracle, Natural_neighbour_masks<>(), np, parameters);
+}
+
+/// \ingroup PkgMeshlessSubdivisionRef
+/// subdivides a range of user points (Algorithm 1, see `subdivide()`) and
+/// writes the subdivided points to `output`.
+///
+/// \tparam PointRange a range of points, or of records holding a point read
+///   by the named parameter `point_map`.
+/// \tparam Oracle a model of `DistanceOracle` of the points' dimension.
+/// \tparam OutputIterator an output iterator of the point type.
+/// \tparam Masks a model of `SubdivisionMasks`.
+/// \param np CGAL named parameters: `point_map` (default: the identity),
+///   `geom_traits` (a model of `MeshlessSubdivisionTraits` for the point
+///   type; default `Default_point_traits`), and those of `subdivide()`:
+///   `number_of_iterations`, `callback`, `visitor`.
+/// \param parameters the package's own settings.
+/// \returns the report of the levels; when cancelled, `cancelled` is set and
+///   nothing is written to `output`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Oracle, class OutputIterator,
+          class Masks = Natural_neighbour_masks<>, class NamedParameters = CGAL::parameters::Default_named_parameters>
+typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::type subdivide_point_set(
+    const PointRange& input, Oracle& oracle, OutputIterator output, const Masks& masks = Masks(),
+    const NamedParameters& np = CGAL::parameters::default_values(),
+    const Subdivision_parameters& parameters = Subdivision_parameters()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename std::iterator_traits<decltype(std::begin(input))>::value_type Record;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::point_t, NamedParameters,
+                                                       CGAL::Identity_property_map<Record>>::type Point_map;
+  typedef typename boost::property_traits<Point_map>::value_type Point;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::geom_traits_t, NamedParameters,
+                                                       typename Default_point_traits<Point>::type>::type Traits;
   static_assert(Traits::dimension == Oracle::dimension, "the oracle's dimension is not the points'");
-  auto v = to_vectors<Traits>(input);
-  if (!subdivide<ConcurrencyTag>(v, oracle, weights, options)) return {};
-  return from_vectors<Traits>(v);
+  const Point_map point_map = choose_parameter<Point_map>(get_parameter(np, internal_np::point_map));
+
+  Point_vector<Traits::dimension> v;
+  v.reserve(std::size_t(std::distance(std::begin(input), std::end(input))));
+  for (const auto& record : input) {
+    const Point& p = get(point_map, record);
+    Vector<Traits::dimension> x;
+    for (int i = 0; i < Traits::dimension; ++i) x[i] = Traits::coordinate(p, i);
+    v.push_back(x);
+  }
+  Subdivision_report report = subdivide<ConcurrencyTag>(v, oracle, masks, np, parameters);
+  if (report.cancelled) return report;
+  for (const auto& x : v) *output++ = Traits::construct(x);
+  return report;
+}
+
+/// \ingroup PkgMeshlessSubdivisionRef
+/// the same as `subdivide_point_set(input, oracle, output, masks, np,
+/// parameters)` with the paper's masks and uniform weights.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Oracle, class OutputIterator,
+          class NamedParameters>
+typename std::enable_if<!internal::is_masks<NamedParameters>::value, Subdivision_report>::type
+subdivide_point_set(const PointRange& input, Oracle& oracle, OutputIterator output, const NamedParameters& np,
+                    const Subdivision_parameters& parameters = Subdivision_parameters()) {
+  static_assert(internal::is_named_parameters<NamedParameters>::value,
+                "the fourth argument of subdivide_point_set() must be a model of SubdivisionMasks (for weights "
+                "w: Natural_neighbour_masks<W>(w)) or CGAL named parameters");
+  return subdivide_point_set<ConcurrencyTag>(input, oracle, output, Natural_neighbour_masks<>(), np, parameters);
 }
 
 }  // namespace Meshless_subdivision

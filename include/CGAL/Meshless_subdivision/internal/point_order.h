@@ -46,6 +46,34 @@ std::vector<std::size_t> lexicographic_order(const Point_vector<m>& points) {
   return order;
 }
 
+/// returns, for each point, the index of the first point equal to it (its
+/// own index when no earlier point equals it): the one duplicate finder of
+/// the package, by one lexicographic sort.  O(n log n).  (0. and -0. are the
+/// same coordinate.)  Throws `std::invalid_argument` if a coordinate is NaN
+/// or infinite.
+template <int m>
+std::vector<std::size_t> first_occurrences(const Point_vector<m>& points) {
+  const std::vector<std::size_t> order = lexicographic_order<m>(points);
+  std::vector<std::size_t> first(points.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    // (equal points are in increasing index order: a run starts at its first occurrence)
+    first[order[k]] = k > 0 && points[order[k]] == points[order[k - 1]] ? first[order[k - 1]] : order[k];
+  return first;
+}
+
+/// keeps the points i of `points` for which `keep(i, first)` holds, `first`
+/// being `first_occurrences(points)`, in their order; returns how many it removed.
+template <int m, class Keep>
+std::size_t remove_points_if_not(Point_vector<m>& points, const Keep& keep) {
+  const std::vector<std::size_t> first = first_occurrences<m>(points);
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (keep(i, first[i])) points[out++] = points[i];
+  const std::size_t removed = points.size() - out;
+  points.resize(out);
+  return removed;
+}
+
 }  // namespace internal
 }  // namespace Meshless_subdivision
 }  // namespace CGAL
