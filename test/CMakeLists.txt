@@ -12,6 +12,7 @@ meshless_test(test_sphere_engine)
 meshless_test(test_io)
 meshless_test(test_fast_marching)
 meshless_test(test_simplification)
+meshless_test(test_concepts)       # the concept pages, as minimal models in the real hosts
 
 # the comparison
 if(MESHLESS_HAVE_COMPARISON)

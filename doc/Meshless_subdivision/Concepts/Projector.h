@@ -2,24 +2,58 @@
 \ingroup PkgMeshlessSubdivisionConcepts
 \cgalConcept
 
-The concept `Projector` maps a point of the ambient space near the manifold M
-onto M.  An oracle uses it for the starting point g0 of the centroid descent
-(the projected Euclidean centroid, Algorithm 2) and to stay on M during the
-descent; the extrinsic baseline uses it alone.
+The concept `Projector` maps a point of the ambient space R^m near the
+manifold M onto M.  It is the template parameter `Projector` of
+`CGAL::Meshless_subdivision::Fast_marching_oracle` and
+`CGAL::Meshless_subdivision::Extrinsic_oracle`.
 
-\cgalHasModel `CGAL::Meshless_subdivision::Sphere_projector<m>`: normalisation, exact for S^{m-1}
-\cgalHasModel `CGAL::Meshless_subdivision::Alexa_adamson_projector<m>`: the almost-orthogonal
-projection onto the point set surface (Algorithm 3, Gaussian weights)
+\cgalHeading{How the oracles use a model}
 
-The stub `stubs::Plane_projector` in `test/test_sphere_engine.cpp` has only what
-this page lists.
+- The oracle holds a copy of the projector given to its constructor (a
+  default-constructed one when none is given) and calls `reset()` on it with
+  the oracle's points at the end of each of its own resets.
+- The starting point g_0 of the centroid descent (Algorithm 2) is the
+  projection of the weighted Euclidean centroid e of the mask.  The
+  extrinsic oracle returns g_0 itself as the centroid.
+- The descent of the fast-marching oracle projects each trial point
+  g - t V(g) back onto M.
+- `project()` is called concurrently from the threads of the engine
+  (`CGAL::Parallel_tag`): it must be thread-safe and give the same result
+  whatever the thread.
+
+\cgalHeading{Out of reach}
+
+A projector need not project every point of R^m.  When `x` is beyond its
+reach (too far from M, or from the points it was reset on, to be projected
+reliably), `project()` throws `std::runtime_error`, and the oracles recover:
+
+- for g_0, they project instead the points of the mask in increasing
+  distance to e, and take the first that projects (or, when none does, the
+  nearest point itself); `Fast_marching_oracle::number_of_far_starts()`
+  counts these;
+- in the descent, the trial step is refused and a shorter one tried.
+
+Any other exception leaves the oracle, and the engine, at once.
+
+\cgalHasModel `CGAL::Meshless_subdivision::Sphere_projector<m>`: normalisation, exact for S^{m-1}; never out of reach (but at the origin)
+\cgalHasModel `CGAL::Meshless_subdivision::Alexa_adamson_projector<m>`: the almost orthogonal projection onto the point set surface (Algorithm 3, Gaussian weights), out of reach beyond its support from the points
+
+`minimal::Plane_projector` of `test/test_concepts.cpp` has only what this
+page lists (the orthogonal projection onto the plane z = 0, out of reach
+farther than a given distance from it) and runs inside
+`Fast_marching_oracle<3, minimal::Plane_projector>` on a planar patch.
 */
 class Projector {
 public:
   /// the ambient dimension m
   static constexpr int dimension;
-  /// prepares the projection onto the manifold sampled by `points`
+
+  /// prepares the projection onto the manifold sampled by `points` (the
+  /// oracle's points of its last reset).  A projector onto a fixed manifold
+  /// (the sphere) may ignore them.
   void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points);
-  /// returns the projection of `x` onto M.  Thread-safe.
+
+  /// returns the projection of `x` onto M.  Throws `std::runtime_error` when
+  /// `x` is beyond the projector's reach.  Thread-safe.
   CGAL::Meshless_subdivision::Vector<dimension> project(const CGAL::Meshless_subdivision::Vector<dimension>& x) const;
 };

@@ -257,11 +257,16 @@ struct Alexa_adamson_parameters {
 /// (a smooth surface, a stable covariance), narrow enough that a(x) stays
 /// within about h^2 / (2 R) of a surface of curvature radius R.
 /// `project()` is const and thread-safe.
+/// \cgalModels `Projector`
+/// \tparam m the ambient dimension.
 template <int m>
 class Alexa_adamson_projector {
  public:
+  /// the ambient dimension m
   static constexpr int dimension = m;
+  /// a point of R^m
   typedef Meshless_subdivision::Vector<m> Vector;
+  /// an m x m matrix
   typedef Eigen::Matrix<double, m, m> Matrix;
 
   /// creates a projector with the settings `parameters`.

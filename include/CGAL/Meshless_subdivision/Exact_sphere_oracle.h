@@ -196,11 +196,14 @@ struct Sphere_hull<3> {
 /// Delaunay triangulation (the convex hull of the points), weighted geodesic
 /// centroids = weighted Karcher means by the Buss–Fillmore iteration
 /// (paper Sec. 6.1).
+/// \cgalModels `DistanceOracle`
 /// \tparam m the ambient dimension, at least 3.
 template <int m>
 class Exact_sphere_oracle {
  public:
+  /// the ambient dimension m
   static constexpr int dimension = m;
+  /// a point of R^m
   typedef Meshless_subdivision::Vector<m> Vector;
 
   /// creates an oracle; `tolerance` is how far from 1 the norm of an input

@@ -675,6 +675,7 @@ void write_columns(std::ostream& os, const Point_vector<m>& points) {
 
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// reads the points of R^m in the file `path`, choosing the format by the
 /// extension (see the top of this file).
 ///
@@ -731,6 +732,7 @@ Point_vector<m> read_points(const std::string& path, std::size_t min_points = st
   return points;
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// returns the first repeated point of `points`: {i, j} with i < j and
 /// points[i] == points[j] exactly, j as small as possible and i its first
 /// occurrence; or nothing if all points are distinct.  O(n log n).
@@ -748,6 +750,7 @@ std::optional<std::array<std::size_t, 2>> find_duplicate_points(const Point_vect
   return best;
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// removes the exact duplicates from `points`, keeping the first occurrence of
 /// each point and the order of the input; returns how many were removed.
 /// O(n log n).  (0. and -0. are the same coordinate.)
@@ -766,6 +769,7 @@ std::size_t merge_duplicate_points(Point_vector<m>& points) {
   return removed;
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// checks, without writing anything, that `write_points<m>(path, ...)` can
 /// create `path`: throws `std::invalid_argument` if the extension is not
 /// supported or `path` is a directory, `std::runtime_error` if its directory
@@ -783,6 +787,7 @@ void check_output_path(const std::string& path) {
   internal::check_writable_location(path);
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// writes `points` to `path`: `.ply` (binary little-endian, or ASCII if
 /// `ascii`; properties x, y, z for m = 3 and x0 .. x{m-1} otherwise, as
 /// doubles) or `.xyz` / `.txt` (columns, max_digits10 digits).  The file is
@@ -800,6 +805,7 @@ void write_points(const std::string& path, const Point_vector<m>& points, bool a
     internal::write_atomically(path, [&](std::ostream& os) { internal::write_columns<m>(os, points); });
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// writes `values` to `path`, one number a line with max_digits10 digits
 /// (`nan` and `inf` as such), by the same temporary-file-and-rename scheme as
 /// `write_points()`; any extension.  Throws `std::runtime_error` if writing fails.
@@ -818,6 +824,7 @@ inline void write_values(const std::string& path, const std::vector<double>& val
   });
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// removes the temporary file of a `write_points()` or `write_values()` under
 /// way, if any.  Async-signal-safe: meant for a signal handler, so that an
 /// interrupted program leaves no temporary file behind.

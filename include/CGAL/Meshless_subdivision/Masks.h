@@ -26,12 +26,16 @@ namespace Meshless_subdivision {
 /// written.  Refinement of the pair {p, q}: the weighted centroid of
 /// N_p ∪ N_q (which holds p and q); averaging of p: the weighted centroid of
 /// N_p, p excluded.  The weights come from a `SubdivisionWeights` policy.
+/// \cgalModels `SubdivisionMasks`
+/// \tparam Weights a model of `SubdivisionWeights`.
 template <class Weights = Uniform_weights>
 class Natural_neighbour_masks {
  public:
+  /// tells the engine that this is a masks class, not a weights policy
   static constexpr bool is_subdivision_masks = true;
   /// the averaging mask of p is N_p (see `Centroid_use::averaging`)
   static constexpr bool one_ring_averaging = true;
+  /// creates the paper's masks with the weights `weights`.
   explicit Natural_neighbour_masks(const Weights& weights = Weights()) : weights_(weights) {}
 
   /// fills `indices` with N_p ∪ N_q (sorted) and `weights` with their normalised weights.
@@ -96,13 +100,17 @@ class Natural_neighbour_masks {
 /// (On a regular valence-6 triangulation, Loop's masks are exactly this split
 /// followed by the averaging with alpha = 3/4, e = 0 over the split mesh.)
 /// The defaults alpha = 0.4, e = 2 were chosen on the sphere experiment;
-/// see the user manual for the figures beside Loop's.
+/// see the design document for the figures beside Loop's.
+/// \cgalModels `SubdivisionMasks`
 class Midpoint_masks {
  public:
+  /// tells the engine that this is a masks class, not a weights policy
   static constexpr bool is_subdivision_masks = true;
   /// the averaging mask of p is {p} ∪ N_p (see `Centroid_use::averaging`)
   static constexpr bool one_ring_averaging = true;
-  /// \pre 0 < alpha <= 1 and exponent >= 0
+  /// creates the masks with the weight `alpha` moved from p to its
+  /// neighbours and the exponent `exponent` of their distances.
+  /// Throws `std::invalid_argument` unless 0 < alpha <= 1 and exponent >= 0.
   explicit Midpoint_masks(double alpha = 0.4, double exponent = 2.) : alpha_(alpha), exponent_(exponent) {
     if (!(alpha > 0. && alpha <= 1.)) throw std::invalid_argument("Midpoint_masks: alpha must be in (0, 1]");
     if (!(exponent >= 0.)) throw std::invalid_argument("Midpoint_masks: the exponent must be >= 0");

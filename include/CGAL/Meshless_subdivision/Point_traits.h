@@ -17,15 +17,18 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionTraits
 /// The coordinate vector the engine and the oracles compute on: a fixed-size
 /// Eigen column vector of `m` doubles, whatever the user's point type.
 template <int m>
 using Vector = Eigen::Matrix<double, m, 1>;
 
+/// \ingroup PkgMeshlessSubdivisionTraits
 /// A point set in the engine's own coordinates.
 template <int m>
 using Point_vector = std::vector<Vector<m>, Eigen::aligned_allocator<Vector<m>>>;
 
+/// \ingroup PkgMeshlessSubdivisionOracles
 /// What the weighted centroids asked of an oracle after a `reset()` will be,
 /// for an oracle that sizes its work to them (`reset(points, use)`, optional
 /// in the `DistanceOracle` concept): the engine says it when its masks are
@@ -44,11 +47,15 @@ enum class Centroid_use {
 /// \ingroup PkgMeshlessSubdivisionTraits
 /// Model of `MeshlessSubdivisionTraits` for the 3D points of a CGAL kernel
 /// (`Epick`, `Simple_cartesian<double>`, `Epeck`, ...).
+/// \cgalModels `MeshlessSubdivisionTraits`
 /// \tparam K a CGAL kernel.
 template <class K>
 struct Kernel_3_traits {
+  /// the kernel
   typedef K Kernel;
+  /// the kernel's 3D point
   typedef typename K::Point_3 Point;
+  /// the ambient dimension, 3
   static constexpr int dimension = 3;
 
   /// returns coordinate `i` of `p` as a double.
@@ -60,11 +67,14 @@ struct Kernel_3_traits {
 /// \ingroup PkgMeshlessSubdivisionTraits
 /// Model of `MeshlessSubdivisionTraits` for points of R^m stored as
 /// `std::array<double, m>`.
+/// \cgalModels `MeshlessSubdivisionTraits`
 /// \tparam m the ambient dimension, at least 3.
 template <int m>
 struct Cartesian_d_traits {
   static_assert(m >= 2, "the ambient dimension m must be at least 2");
+  /// the point: m doubles
   typedef std::array<double, m> Point;
+  /// the ambient dimension m
   static constexpr int dimension = m;
 
   /// returns coordinate `i` of `p`.
@@ -79,18 +89,27 @@ struct Cartesian_d_traits {
 
 /// \ingroup PkgMeshlessSubdivisionTraits
 /// Model of `MeshlessSubdivisionTraits` for the engine's own vectors.
+/// \cgalModels `MeshlessSubdivisionTraits`
+/// \tparam m the ambient dimension.
 template <int m>
 struct Eigen_vector_traits {
+  /// the point: the engine's vector itself
   typedef Vector<m> Point;
+  /// the ambient dimension m
   static constexpr int dimension = m;
+  /// returns coordinate `i` of `p`.
   static double coordinate(const Point& p, int i) { return p[i]; }
+  /// returns `v`.
   static Point construct(const Vector<m>& v) { return v; }
 };
 
-/// Chooses the default traits of a point type: `Kernel_3_traits` of its
-/// kernel for a CGAL 3D point; `Cartesian_d_traits<m>` for `std::array<double,m>`.
+/// \ingroup PkgMeshlessSubdivisionTraits
+/// chooses the default traits of a point type: `Kernel_3_traits` of its
+/// kernel for a CGAL 3D point; `Cartesian_d_traits<m>` for `std::array<double,m>`;
+/// `Eigen_vector_traits<m>` for `Vector<m>`.
 template <class Point, class = void>
 struct Default_point_traits {
+  /// the traits of `Point`
   typedef Kernel_3_traits<typename CGAL::Kernel_traits<Point>::Kernel> type;
 };
 template <std::size_t m>
@@ -102,7 +121,9 @@ struct Default_point_traits<Vector<m>> {
   typedef Eigen_vector_traits<m> type;
 };
 
+/// \ingroup PkgMeshlessSubdivisionTraits
 /// converts a range of user points to the engine's coordinates.
+/// \tparam Traits a model of `MeshlessSubdivisionTraits`.
 template <class Traits, class PointRange>
 Point_vector<Traits::dimension> to_vectors(const PointRange& points) {
   Point_vector<Traits::dimension> out;
@@ -115,7 +136,9 @@ Point_vector<Traits::dimension> to_vectors(const PointRange& points) {
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionTraits
 /// converts the engine's coordinates back to user points.
+/// \tparam Traits a model of `MeshlessSubdivisionTraits`.
 template <class Traits>
 std::vector<typename Traits::Point> from_vectors(const Point_vector<Traits::dimension>& vs) {
   std::vector<typename Traits::Point> out;

@@ -11,9 +11,13 @@ namespace Meshless_subdivision {
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
 /// Model of `Projector`: the orthogonal projection onto the unit sphere
-/// S^{m-1} of R^m (normalisation).
+/// S^{m-1} of R^m (normalisation).  It never fails: every point but the
+/// origin is within its reach.
+/// \cgalModels `Projector`
+/// \tparam m the ambient dimension.
 template <int m>
 struct Sphere_projector {
+  /// the ambient dimension m
   static constexpr int dimension = m;
   /// does nothing: the sphere does not depend on the points.
   void reset(const Point_vector<m>&) {}

@@ -15,6 +15,7 @@ namespace Meshless_subdivision {
 /// \ingroup PkgMeshlessSubdivisionWeights
 /// Model of `SubdivisionWeights`: every point of a neighbourhood counts the
 /// same (the paper's choice for the sphere, Sec. 6.1).
+/// \cgalModels `SubdivisionWeights`
 struct Uniform_weights {
   /// the engine need not compute geodesic distances for these weights.
   static constexpr bool needs_distances = false;
@@ -30,8 +31,11 @@ struct Uniform_weights {
 /// distance is d(p, q); for the refinement rule of the pair {p, q} it is
 /// (d(p, x) + d(q, x)) / 2, which is symmetric in p and q and never below
 /// d(p, q) / 2, so that p and q themselves get finite weights.
+/// \cgalModels `SubdivisionWeights`
 struct Reciprocal_distance_weights {
+  /// the engine computes the geodesic distances for these weights.
   static constexpr bool needs_distances = true;
+  /// returns 1 / `d` (`d` clamped away from 0, so that the weight is finite).
   double operator()(double d) const {
     return 1. / std::max(d, std::numeric_limits<double>::min() * 1e10);
   }

@@ -46,6 +46,7 @@ class Portable_normal {
 };
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionSampling
 /// returns `n` independent uniform random points on the unit sphere S^{m-1}
 /// of R^m, reproducible from `seed`.
 template <int m>
@@ -61,6 +62,7 @@ Point_vector<m> random_sphere_points(std::size_t n, std::uint64_t seed) {
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionSampling
 /// returns the indices of `n` points of `points` chosen by farthest point
 /// sampling in the Euclidean metric, starting at `first`: each next point is
 /// the one farthest from those already chosen.  On a sphere the chord is an
@@ -91,6 +93,7 @@ std::vector<std::size_t> euclidean_farthest_point_sampling(const Point_vector<m>
   return chosen;
 }
 
+/// \ingroup PkgMeshlessSubdivisionSampling
 /// returns a relatively regular uniform sample of `n` points of the unit
 /// sphere: farthest point sampling of `oversampling * n` seeded random points.
 template <int m>
@@ -102,6 +105,7 @@ Point_vector<m> regular_sphere_points(std::size_t n, std::uint64_t seed, std::si
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionSampling
 /// returns about `n` points spread evenly over the torus of radii `R`
 /// (centre circle, in the plane z = 0) and `r` (tube), with the exact
 /// normals in `normals` if given: rows of constant v, spaced for equal area

@@ -27,6 +27,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// What the engine reports to a progress callback.
 struct Progress {
   int iteration = 0;            ///< the iteration under way, from 1
@@ -35,6 +36,7 @@ struct Progress {
   double fraction = 0.;         ///< the fraction of the phase done, in [0, 1]
 };
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// What `subdivide()` measured, level by level.
 struct Subdivision_report {
   /// the number of points before the first iteration and after each one
@@ -51,6 +53,7 @@ struct Subdivision_report {
   std::vector<std::size_t> merged;
 };
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// The options of `subdivide()`.  (CGAL's named-parameter chain has a fixed
 /// set of tags that a package outside CGAL cannot extend; these options are
 /// the package's one mechanism for its own settings.)
@@ -119,6 +122,7 @@ void reset_for_averaging(Oracle& oracle, const Point_vector<Oracle::dimension>& 
 
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
 /// oracle's current point set, in increasing order.
 template <class Oracle>
@@ -130,6 +134,7 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
   return pairs;
 }
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the refinement rule to the oracle's current point set: appends to
 /// `points` one point per unordered natural-neighbour pair {p, q}, in the
 /// order of `neighbour_pairs()`: the weighted geodesic centroid of the
@@ -156,6 +161,7 @@ bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const
   return true;
 }
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the averaging rule: every point p moves to the weighted geodesic
 /// centroid of the masks' averaging neighbourhood (for the paper's masks N_p,
 /// p excluded), all computed from the positions before the step.  Returns
@@ -181,6 +187,7 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
   return true;
 }
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// runs `options.iterations` iterations of meshless subdivision (Algorithm 1)
 /// on `points`: refinement over the natural neighbours of the current set,
 /// then `options.averaging_steps` times the natural neighbours of the refined
@@ -234,6 +241,7 @@ bool subdivide(Point_vector<Oracle::dimension>& points, Oracle& oracle, const We
   return true;
 }
 
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// subdivides a range of user points (any point type with a
 /// `MeshlessSubdivisionTraits` model; CGAL 3D points and `std::array<double,m>`
 /// need none): returns the subdivided points, or an empty vector if cancelled.

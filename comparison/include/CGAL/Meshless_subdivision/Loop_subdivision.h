@@ -56,16 +56,18 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// The library that `loop_subdivide()` runs.
 enum class Loop_implementation {
   cgal,     ///< `CGAL::Subdivision_method_3::Loop_subdivision` on a `Surface_mesh`
   openmesh  ///< `OpenMesh::Subdivider::Uniform::LoopT` on a `TriMesh_ArrayKernelT` with double points
 };
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// A triangle mesh as an indexed face set: the triangles index `points`.
 struct Triangle_mesh_data {
-  Point_vector<3> points;
-  std::vector<std::array<std::size_t, 3>> triangles;
+  Point_vector<3> points;                              ///< the vertices
+  std::vector<std::array<std::size_t, 3>> triangles;   ///< the triangles, three indices into `points` each
 };
 
 namespace internal {
@@ -295,6 +297,7 @@ inline double loop_beta(int n) {
 // ---------------------------------------------------------------------------
 // The base mesh of a point set: advancing front surface reconstruction
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// The combinatorial summary of a triangle mesh (see `triangle_mesh_topology()`).
 struct Triangle_mesh_topology {
   std::size_t vertices = 0;       ///< the points that are corners of a triangle
@@ -309,6 +312,7 @@ struct Triangle_mesh_topology {
   bool closed() const { return border_edges == 0; }
 };
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// What `advancing_front_mesh()` did: what advancing front surface
 /// reconstruction gave, and what was repaired.
 struct Advancing_front_report {
@@ -327,6 +331,7 @@ struct Advancing_front_report {
   std::vector<std::size_t> input_index;
 };
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// The settings of `advancing_front_mesh()`.
 struct Advancing_front_parameters {
   /// AFSR's `radius_ratio_bound` (its default 5): candidate triangles next to
@@ -361,6 +366,7 @@ struct Advancing_front_parameters {
   bool orient_outward = true;
 };
 
+/// \ingroup PkgMeshlessSubdivisionLoop
 /// returns the combinatorial summary of the triangles `triangles` over `n`
 /// points (indices below `n`; a point in no triangle is not counted).
 inline Triangle_mesh_topology triangle_mesh_topology(std::size_t n,

@@ -38,16 +38,19 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// The mean and the population standard deviation of a set of values.
 struct Mean_std {
-  double mean;
-  double std;
+  double mean;  ///< the mean
+  double std;   ///< the population standard deviation
 };
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// Counts of values in `counts.size()` equal bins over [lo, hi].
 struct Histogram {
-  double lo, hi;
-  std::vector<std::size_t> counts;
+  double lo;                         ///< the lower end of the first bin
+  double hi;                         ///< the upper end of the last bin
+  std::vector<std::size_t> counts;   ///< the number of values in each bin
 };
 
 namespace internal {
@@ -162,6 +165,7 @@ void check_k(const Point_vector<m>& pts, int k, const char* what) {
 
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the mean and the population standard deviation of `values`
 /// (two passes); both are NaN for no values.
 inline Mean_std mean_std(const std::vector<double>& values) {
@@ -173,6 +177,7 @@ inline Mean_std mean_std(const std::vector<double>& values) {
   return {mean, std::sqrt(s / n)};
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// computes, in one kd-tree pass, for k = 1..`k_max` and every point, the
 /// distance to its k-th nearest other point: entry [k-1][i].  With
 /// `spherical` the points are first normalised and the distance is the
@@ -198,6 +203,7 @@ std::vector<std::vector<double>> kth_neighbor_distances_up_to(const Point_vector
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns, for every point, the distance to its `k`-th nearest other point
 /// (k from 1): Euclidean, or with `spherical` great-circle on the unit sphere.
 /// \pre 1 <= k < pts.size()
@@ -206,6 +212,7 @@ std::vector<double> kth_neighbor_distances(const Point_vector<m>& pts, int k, bo
   return kth_neighbor_distances_up_to<m>(pts, k, spherical)[static_cast<std::size_t>(k - 1)];
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the density uniformity (mean(sd) - std(sd)) / (mean(sd) + std(sd))
 /// of the distances `sd` (paper Sec. 6.1); 1 when all are equal, NaN when all are 0.
 inline double rho_hat_of(const std::vector<double>& sd) {
@@ -214,6 +221,7 @@ inline double rho_hat_of(const std::vector<double>& sd) {
   return (s.mean - s.std) / (s.mean + s.std);
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns rho_hat(k) for k = 1..`k_max` (entry k-1) in one kd-tree pass.
 /// \pre 1 <= k_max < pts.size()
 template <int m>
@@ -224,6 +232,7 @@ std::vector<double> rho_hat_up_to(const Point_vector<m>& pts, int k_max, bool sp
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns rho_hat(k) for k = 1..10 (entry k-1), the paper's Table 1, with
 /// spherical (great-circle) or Euclidean distances sd_k.
 /// \pre at least 11 points
@@ -235,6 +244,7 @@ std::array<double, 10> rho_hat(const Point_vector<m>& pts, bool spherical) {
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the height h(x) = |x|, the distance to the origin, of every point.
 template <int m>
 std::vector<double> height_values(const Point_vector<m>& pts) {
@@ -244,12 +254,14 @@ std::vector<double> height_values(const Point_vector<m>& pts) {
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the mean and standard deviation of h(x) = |x| (paper Table 2).
 template <int m>
 Mean_std height_statistics(const Point_vector<m>& pts) {
   return mean_std(height_values<m>(pts));
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns, for every point x, the discrete gradient norm of the height
 /// ||Dh(x)|| = max_{j=1..k} |h(x) - h(x_j)| / |x - x_j| over its `k`
 /// Euclidean nearest other points x_j (paper Sec. 6.1).  Neighbours at
@@ -270,6 +282,7 @@ std::vector<double> gradient_norm_values(const Point_vector<m>& pts, int k = 10)
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the mean and standard deviation of ||Dh|| over the `k` nearest
 /// neighbours (paper Table 3, k = 10).
 template <int m>
@@ -277,6 +290,7 @@ Mean_std gradient_norm_statistics(const Point_vector<m>& pts, int k = 10) {
   return mean_std(gradient_norm_values<m>(pts, k));
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the histogram of `values` in `bins` equal bins over [lo, hi]; bin b
 /// holds [lo + b w, lo + (b+1) w), the last also hi; values outside [lo, hi]
 /// are counted in the end bins.  Throws `std::invalid_argument` for bins < 1,
@@ -299,6 +313,7 @@ inline Histogram histogram(const std::vector<double>& values, int bins, double l
   return h;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the histogram of `values` in `bins` equal bins from their minimum
 /// to their maximum (a range of width 1 around a single value).
 inline Histogram histogram(const std::vector<double>& values, int bins) {
@@ -312,6 +327,7 @@ inline Histogram histogram(const std::vector<double>& values, int bins) {
   return histogram(values, bins, lo, hi);
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns a small ASCII bar chart of `h`: an optional `title` line, then a
 /// line per bin "[lo, hi) count |####", the longest bar `bar_width` characters.
 inline std::string histogram_text(const Histogram& h, const std::string& title = std::string(),
@@ -331,6 +347,7 @@ inline std::string histogram_text(const Histogram& h, const std::string& title =
   return os.str();
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the sorted indices of the points that coincide with a point of
 /// lower index: exactly (`tolerance` = 0, by sorting) or within Euclidean
 /// distance `tolerance` (by kd-tree range queries).  O(n log n) when few
@@ -363,6 +380,7 @@ std::vector<std::size_t> duplicate_point_indices(const Point_vector<m>& pts, dou
   return dup;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the number of points that coincide (exactly, or within
 /// `tolerance`) with a point of lower index: n minus the number of distinct
 /// points for exact duplicates.
@@ -371,12 +389,14 @@ std::size_t count_duplicate_points(const Point_vector<m>& pts, double tolerance 
   return duplicate_point_indices<m>(pts, tolerance).size();
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns whether two points coincide exactly, or within `tolerance`.
 template <int m>
 bool has_duplicate_points(const Point_vector<m>& pts, double tolerance = 0.) {
   return count_duplicate_points<m>(pts, tolerance) > 0;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the symmetric Hausdorff distance between the point sets `a` and
 /// `b`: the largest distance from a point of one to its nearest point in the
 /// other (kd-tree).  Compares outputs whose vertex orders differ.
@@ -394,6 +414,7 @@ double point_set_distance(const Point_vector<m>& a, const Point_vector<m>& b) {
   return d;
 }
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// returns the mean of rho_hat(k) over k = 1..`k_max` (one kd-tree pass): a
 /// single figure of the density uniformity of a point set, 1 when every
 /// point's k-th neighbour distances equal everyone's.  For a general surface

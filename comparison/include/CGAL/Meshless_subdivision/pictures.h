@@ -27,6 +27,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns the blue-white-red colour of `t` in [0, 1] (clamped): blue at 0,
 /// white at 1/2, red at 1, as RGB in [0, 1].
 inline std::array<double, 3> blue_white_red(double t) {
@@ -38,6 +39,7 @@ inline std::array<double, 3> blue_white_red(double t) {
   return {1. + s * (end[0] - 1.), 1. + s * (end[1] - 1.), 1. + s * (end[2] - 1.)};
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns the rotation that turns the view by `yaw_degrees` about the
 /// vertical axis y, then tilts it by `pitch_degrees` about the horizontal
 /// axis x (for `render_points_png()`, which looks along -z).
@@ -48,6 +50,7 @@ inline Eigen::Matrix3d view_rotation(double yaw_degrees, double pitch_degrees) {
       .toRotationMatrix();
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns the bar chart of `h`, `width` x `height` pixels: a bar per bin,
 /// scaled to the fullest bin, over a baseline, each bar filled with the
 /// blue-white-red colour of its position (the colours of `render_points_png()`
@@ -73,6 +76,7 @@ inline internal::Rgb_image histogram_image(const Histogram& h, int width = 640, 
   return img;
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// writes the bar chart of `h` (see `histogram_image()`) to the PNG file
 /// `path`, `width` x `height` pixels.  `label`, if any, is stored as the PNG
 /// title.  The file appears complete or not at all; throws
@@ -119,12 +123,14 @@ inline Point_vector<3> pca_normals(const Point_vector<3>& pts, int k = 10) {
 /// the square of the (rotated) x-y plane of side `extent` centred on
 /// `centre` (in rotated coordinates) that fills the picture.  Renderings of
 /// several point sets with one view show them at the same place and scale.
+/// \ingroup PkgMeshlessSubdivisionPictures
 struct Point_view {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double extent = 1.;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< applied to the points before looking along -z
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();        ///< the centre of the square shown, rotated coordinates
+  double extent = 1.;                                      ///< the side of the square shown
 };
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns the view of `pts` turned by `rotation` that frames their bounding
 /// box (what `render_points_png()` shows by default).
 inline Point_view point_view(const Point_vector<3>& pts, const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity()) {
@@ -142,6 +148,7 @@ inline Point_view point_view(const Point_vector<3>& pts, const Eigen::Matrix3d& 
   return v;
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns an orthographic rendering of the points `pts`, `width` x `height`
 /// pixels, through `view`: as `render_points_png()` draws it.
 inline internal::Rgb_image render_points_image(const Point_vector<3>& pts, const Point_view& view,
@@ -232,6 +239,7 @@ inline internal::Rgb_image render_points_image(const Point_vector<3>& pts, const
   return img;
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// writes an orthographic rendering of the points `pts` to the PNG file
 /// `path`, `width` x `height` pixels, looking along -z after applying
 /// `rotation` (see `view_rotation()`).  Each point is a depth-buffered disc
@@ -334,6 +342,7 @@ inline void blit(Rgb_image& dst, const Rgb_image& src, int x, int y) {
 
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// returns the images `images` side by side, `columns` to a row (0: all in
 /// one row), each under its caption (`captions[i]`, may be empty or fewer
 /// than the images), the whole under the line `title` if not empty.
@@ -370,6 +379,7 @@ inline internal::Rgb_image compose_images(const std::vector<internal::Rgb_image>
   return out;
 }
 
+/// \ingroup PkgMeshlessSubdivisionPictures
 /// writes `compose_images(images, captions, title, columns, text_scale)` to
 /// the PNG file `path` (title also stored as the PNG title).  The file appears
 /// complete or not at all; throws `std::runtime_error` naming `path` on failure.

@@ -38,6 +38,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionMetrics
 /// The distances of a point set to a surface (see `Surface_distance`).
 struct Surface_distance_statistics {
   std::size_t points = 0;     ///< the points measured
@@ -61,8 +62,11 @@ struct Surface_distance_statistics {
 /// Polygonal faces are triangulated first.  Queries are thread-safe.
 class Surface_distance {
  public:
+  /// the kernel of the surface
   typedef CGAL::Epick Kernel;
+  /// a point of the surface
   typedef Kernel::Point_3 Point_3;
+  /// the surface
   typedef CGAL::Surface_mesh<Point_3> Mesh;
 
   /// builds the tree of `mesh` (copied).  Throws `std::invalid_argument`
