@@ -85,14 +85,16 @@ Vector<3> karcher_gradient(const Vector<3>& g, const Point_vector<3>& p, const s
 }  // namespace
 
 TEST(Concepts, PlaneProjectorInsideTheFastMarchingOracle) {
-  // a jittered 20 x 20 grid of the unit square in the plane z = 0
+  // a jittered triangular lattice of spacing h over the unit square, in the
+  // plane z = 0 (jittered, so that no four points are cocircular)
   const int n = 20;
-  const double h = 1. / n;
+  const double h = 1. / n, row = h * std::sqrt(3.) / 2.;
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> jitter(-0.2 * h, 0.2 * h);
+  std::uniform_real_distribution<double> jitter(-0.15 * h, 0.15 * h);
   Point_vector<3> points;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) points.push_back(Vector<3>(i * h + jitter(rng), j * h + jitter(rng), 0.));
+  for (int j = 0; j * row <= 1.; ++j)
+    for (int i = 0; i < n; ++i)
+      points.push_back(Vector<3>((i + 0.5 * (j % 2)) * h + jitter(rng), j * row + jitter(rng), 0.));
 
   minimal::Plane_projector plane;
   // the concept's failure out of reach
@@ -118,15 +120,15 @@ TEST(Concepts, PlaneProjectorInsideTheFastMarchingOracle) {
     }
     const Vector<3>& p = points[i];
     if (p[0] > 3 * h && p[0] < 1 - 4 * h && p[1] > 3 * h && p[1] < 1 - 4 * h) {
-      EXPECT_GE(ni.size(), 4u);
-      EXPECT_LE(ni.size(), 9u);
+      EXPECT_GE(ni.size(), 5u) << i;
+      EXPECT_LE(ni.size(), 7u) << i;
       interior += double(ni.size());
       ++count;
     }
   }
   ASSERT_GT(count, 100u);
   interior /= double(count);
-  EXPECT_NEAR(interior, 6., 0.3);  // a planar Delaunay triangulation: 6 on average
+  EXPECT_NEAR(interior, 6., 0.25);  // a planar Delaunay triangulation: 6 on average
 
   // geodesic distances of a plane are Euclidean: within a grid spacing's error
   for (std::size_t i = 0; i < points.size(); i += 37)
