@@ -158,6 +158,7 @@ class Point_hash_grid {
 
 }  // namespace internal
 
+/// \ingroup PkgMeshlessSubdivisionProjectors
 /// The settings of `Alexa_adamson_projector`.
 struct Alexa_adamson_parameters {
   /// the Gaussian width h of theta(d) = exp(-d^2/h^2); 0 chooses
@@ -197,8 +198,8 @@ struct Alexa_adamson_parameters {
   /// distance from x to the surface): it diverges, oscillating, when x is
   /// farther than R from the surface, as between two thin parts.  The
   /// nearest point has no such limit on the convex side of the surface.
-  /// Off by default: on camel it made the result worse (see the user
-  /// manual), because the spurious sheets of the implicit surface inside
+  /// Off by default: on camel it made the result worse (see the design
+  /// document), because the spurious sheets of the implicit surface inside
   /// legs of radius about h then catch more points.
   bool nearest_point_on_quadric = false;
   /// a projection should land within `reach` times the mean distance from a

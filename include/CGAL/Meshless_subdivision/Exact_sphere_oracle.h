@@ -31,6 +31,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionOracles
 /// What `Exact_sphere_oracle::reset()` does with a point that is not on the unit sphere.
 enum class Off_sphere_policy {
   refuse,  ///< throw `std::invalid_argument` naming the first such point
