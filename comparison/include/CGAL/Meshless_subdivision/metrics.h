@@ -48,8 +48,8 @@ struct Mean_std {
 /// \ingroup PkgMeshlessSubdivisionMetrics
 /// Counts of values in `counts.size()` equal bins over [lo, hi].
 struct Histogram {
-  double lo;                         ///< the lower end of the first bin
-  double hi;                         ///< the upper end of the last bin
+  /// the lower end of the first bin
+  double lo, hi;  ///< the upper end of the last bin
   std::vector<std::size_t> counts;   ///< the number of values in each bin
 };
 
