@@ -18,6 +18,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// returns the first repeated point of `points`: {i, j} with i < j and
 /// points[i] == points[j] exactly, j as small as possible and i its first
 /// occurrence; or nothing if all points are distinct.  O(n log n).
@@ -30,6 +31,7 @@ std::optional<std::array<std::size_t, 2>> find_duplicate_points(const Point_vect
   return std::nullopt;
 }
 
+/// \ingroup PkgMeshlessSubdivisionIO
 /// removes the exact duplicates from `points`, keeping the first occurrence of
 /// each point and the order of the input; returns how many were removed.
 /// O(n log n).  (0. and -0. are the same coordinate.)

@@ -32,7 +32,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// Where a subdivision is, as the engine tells its `callback` and its
 /// visitor.  It converts to `double`, the fraction of the whole subdivision
 /// done, so that a CGAL-style callback taking a `double` works as it is.
@@ -53,7 +53,7 @@ struct Progress {
   operator double() const { return overall(); }
 };
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// What `subdivide()` and `subdivide_point_set()` return: the sizes and
 /// counts of every level, and whether the callback cancelled the run.
 struct Subdivision_report {
@@ -73,7 +73,7 @@ struct Subdivision_report {
   std::vector<std::size_t> merged;
 };
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// The package's own settings of the engine.  CGAL's named parameters
 /// (`number_of_iterations`, `callback`, `visitor`, `point_map`,
 /// `geom_traits`) carry the rest: CGAL's chain of named parameters has a
@@ -91,7 +91,7 @@ struct Subdivision_parameters {
   std::vector<std::array<std::size_t, 2>> natural_neighbor_pairs;
 };
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// \cgalModels `SubdivisionVisitor`
 /// The visitor that does nothing: the default of the named parameter `visitor`.
 struct Default_subdivision_visitor {
@@ -173,7 +173,7 @@ void reset_on_input(Oracle& oracle, const Point_vector<Oracle::dimension>& point
 
 }  // namespace internal
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
 /// oracle's current point set, in increasing order.
 template <class Oracle>
@@ -185,7 +185,7 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
   return pairs;
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the refinement rule to the oracle's current point set: appends to
 /// `points` one point per unordered natural-neighbour pair {p, q}, in the
 /// order of `neighbour_pairs()`: the weighted geodesic centroid of the
@@ -210,7 +210,7 @@ bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const
   return true;
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the averaging rule: every point p moves to the weighted geodesic
 /// centroid of the masks' averaging neighbourhood (for the paper's masks N_p,
 /// p excluded), all computed from the positions before the step.  Returns
@@ -236,7 +236,7 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
   return true;
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// runs meshless subdivision (Algorithm 1) on `points`, in the engine's own
 /// coordinates: each iteration refines over the natural neighbours of the
 /// current set, then `parameters.averaging_steps` times resets the oracle on
@@ -325,7 +325,7 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
   return levels;
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// the same as `subdivide(points, oracle, masks, np, parameters)` with the
 /// paper's masks and uniform weights.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class NamedParameters>
@@ -338,7 +338,7 @@ typename std::enable_if<!internal::is_masks<NamedParameters>::value, Subdivision
   return subdivide<ConcurrencyTag>(points, oracle, Natural_neighbour_masks<>(), np, parameters);
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// subdivides a range of user points (Algorithm 1, see `subdivide()`) and
 /// writes the subdivided points to `output`.
 ///
@@ -385,7 +385,7 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
   return report;
 }
 
-/// \ingroup PkgMeshlessSubdivisionRef
+/// \ingroup PkgMeshlessSubdivisionEngine
 /// the same as `subdivide_point_set(input, oracle, output, masks, np,
 /// parameters)` with the paper's masks and uniform weights.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class Oracle, class OutputIterator,
