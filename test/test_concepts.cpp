@@ -151,10 +151,8 @@ TEST(Concepts, PlaneProjectorInsideTheFastMarchingOracle) {
 
   // one iteration of the engine on this host: every point stays on the plane
   Point_vector<3> subdivided = points;
-  Subdivision_report report;
-  Subdivision_options options;
-  options.report = &report;
-  ASSERT_TRUE(subdivide(subdivided, oracle, Uniform_weights(), options));
+  const Subdivision_report report = subdivide(subdivided, oracle);
+  ASSERT_FALSE(report.cancelled);
   ASSERT_EQ(report.pairs.size(), 1u);
   EXPECT_EQ(subdivided.size(), points.size() + report.pairs[0] - report.merged[0]);
   EXPECT_GT(report.pairs[0], 2 * points.size());  // about 3n edges, fewer along the border
@@ -166,10 +164,8 @@ TEST(Concepts, MinimalMasksRunByTheEngineOnTheSphere) {
   const std::size_t n = base.size();
   Exact_sphere_oracle<3> oracle;
   Point_vector<3> points = base;
-  Subdivision_report report;
-  Subdivision_options options;
-  options.report = &report;
-  ASSERT_TRUE(subdivide(points, oracle, minimal::Pair_and_ring_masks(), options));
+  const Subdivision_report report = subdivide(points, oracle, minimal::Pair_and_ring_masks());
+  ASSERT_FALSE(report.cancelled);
 
   // counts: a closed genus-0 surface, exact natural neighbours, distinct
   // midpoints: n -> n + (3n - 6) = 4n - 6, nothing merged
@@ -202,9 +198,11 @@ TEST(Concepts, MinimalWeightsRunByThePapersMasks) {
   const Point_vector<3> base = regular_sphere_points<3>(100, 5);
   Exact_sphere_oracle<3> oracle;
   Point_vector<3> points = base;
-  Subdivision_options options;
-  options.averaging_steps = 0;  // the refinement alone
-  ASSERT_TRUE(subdivide(points, oracle, minimal::Distance_weights(), options));
+  Subdivision_parameters parameters;
+  parameters.averaging_steps = 0;  // the refinement alone
+  ASSERT_FALSE(subdivide(points, oracle, Natural_neighbour_masks<minimal::Distance_weights>(),
+                         CGAL::parameters::default_values(), parameters)
+                   .cancelled);
   ASSERT_EQ(points.size(), 4 * base.size() - 6);
 
   // the refinement point of the first pair {p, q}: the Karcher mean of

@@ -1006,7 +1006,7 @@ TEST(Alexa_adamson_projector, SurfaceInR3AndInR4ProjectAlike) {
 
 // A thin tube (radius R = 2 spacings, 12 points around, h = 0.72 R), and
 // points outside it at D = 0.5 R, R and 1.5 R from its surface.  With the
-// nearest-point step (`nearest_point_on_quadric`, without the reach check)
+// nearest-point step (`Projection_step::nearest_point_on_quadric`, without the reach check)
 // each lands on the tube (within 0.05 R) at the foot of its normal (within
 // 0.05 rad).  The default step, to the quadric's point above x's tangent
 // coordinates, moves the iterate by a factor -D/R: without the reach check
@@ -1027,7 +1027,7 @@ TEST(Alexa_adamson_projector, ProjectsOntoAThinTubeFromFarOutside) {
   enum Setting { nearest_step, default_step, defaults };
   for (Setting setting : {nearest_step, default_step, defaults}) {
     Alexa_adamson_parameters prm;
-    prm.nearest_point_on_quadric = setting == nearest_step;
+    prm.step = setting == nearest_step ? Projection_step::nearest_point_on_quadric : Projection_step::quadric;
     if (setting != defaults) prm.reach = 0.;
     Alexa_adamson_projector<3> proj(prm);
     proj.reset(pts);

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // meshless_geodesics: the geodesic distances from one point of a point cloud
 // to all its points, by fast marching in an offset band of the points (the
@@ -26,7 +26,7 @@
 //      oracle) or while writing the result
 // Every non-zero exit prints on stderr what is wrong and what to change.
 
-#include "tool_support.h"
+#include "meshless_geodesics.h"
 
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
@@ -46,16 +46,10 @@
 namespace MS = CGAL::Meshless_subdivision;
 namespace po = boost::program_options;
 using namespace tool;
+using namespace tool::geodesics_tool;
 
 namespace {
 
-struct Options {
-  std::string input, output;
-  long long source = -1;
-  int dimension = 3;
-  Band_options band;
-  bool quiet = false;
-};
 
 // ---------------------------------------------------------------------------
 // Command line
@@ -115,99 +109,6 @@ bool parse_command_line(int argc, char** argv, Options& o) {
 
 // ---------------------------------------------------------------------------
 // The run
-
-template <int m>
-int run(const Options& o) {
-  const auto start = Clock::now();
-  Progress_bar report(o.quiet);
-
-  // the output first, so that no work is done for a result that cannot be written
-  check_output_file(o.output);
-  check_not_input(o.input, o.output);
-
-  auto t = Clock::now();
-  MS::Point_vector<m> points = read_input<m>(o.input);
-  report.say("read " + std::to_string(points.size()) + " points of R^" + std::to_string(m) + " from '" + o.input +
-             "' (" + format_seconds(seconds_since(t)) + ")");
-  if (o.source >= static_cast<long long>(points.size()))
-    throw Bad_input("--source " + std::to_string(o.source) + " is out of range: '" + o.input + "' holds " +
-                    std::to_string(points.size()) + " points, numbered 0 to " + std::to_string(points.size() - 1));
-  if (const auto d = MS::find_duplicate_points<m>(points))
-    throw Bad_input("points " + std::to_string((*d)[0]) + " and " + std::to_string((*d)[1]) +
-                    " (counting from 0) of '" + o.input +
-                    "' are the same point; remove the duplicate points (the distances are written in input order, "
-                    "one per point)");
-
-  MS::Fast_marching_oracle_parameters parameters = o.band.parameters();
-  // distances_from() marches afresh over the whole band: the per-point local
-  // distance maps of reset() (which serve the subdivision) are not used, so
-  // they are kept to a dx around each point
-  parameters.map_extent_factor = 0.;
-  parameters.map_margin = 1.;
-
-  t = Clock::now();
-  std::unique_ptr<MS::Fast_marching_oracle<m>> oracle;
-  try {
-    oracle = std::make_unique<MS::Fast_marching_oracle<m>>(parameters, o.band.template projector<m>());
-    oracle->reset(points);
-  } catch (const std::invalid_argument& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what());
-  } catch (const std::length_error& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what() + o.band.memory_hint(oracle->grid_spacing()));
-  } catch (const std::bad_alloc&) {
-    throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, or lower "
-                  "--memory-budget below the free memory");
-  } catch (const std::exception& e) {
-    throw Failure(std::string("computing the band of the input failed: ") + e.what());
-  }
-  {
-    report.say("band (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
-               std::to_string(m) + "): " + describe_band(*oracle) + " (" + format_seconds(seconds_since(t)) + ")");
-  }
-  for (const std::string& w : oracle->warnings()) report.warn(w);
-
-  t = Clock::now();
-  std::vector<double> distances;
-  try {
-    distances = oracle->distances_from(static_cast<std::size_t>(o.source));
-  } catch (const std::bad_alloc&) {
-    throw Failure("ran out of memory marching from point " + std::to_string(o.source) +
-                  "; increase --grid-spacing");
-  } catch (const std::exception& e) {
-    throw Failure("marching from point " + std::to_string(o.source) + " failed: " + e.what());
-  }
-  std::size_t unreached = 0;
-  double farthest = 0.;
-  for (double x : distances) {
-    if (std::isfinite(x))
-      farthest = std::max(farthest, x);
-    else
-      ++unreached;
-  }
-  {
-    std::ostringstream os;
-    os.precision(6);
-    os << "distances from point " << o.source << ": the farthest point at " << farthest << " ("
-       << format_seconds(seconds_since(t)) << ")";
-    report.say(os.str());
-  }
-  if (unreached > 0)
-    report.warn(std::to_string(unreached) + " point(s) were not reached from point " + std::to_string(o.source) +
-                ": their lines are 'inf'; try a larger --band-radius or a smaller --grid-spacing");
-
-  t = Clock::now();
-  try {
-    MS::write_values(o.output, distances);
-  } catch (const std::bad_alloc&) {
-    throw Failure("ran out of memory writing '" + o.output + "'; nothing was written");
-  } catch (const std::exception& e) {
-    throw Failure(e.what());
-  }
-  report.say("wrote " + std::to_string(distances.size()) + " distances to '" + o.output + "' (" +
-             format_seconds(seconds_since(t)) + ")");
-  report.say("done in " + format_seconds(seconds_since(start)));
-  return exit_success;
-}
 
 }  // namespace
 

@@ -11,9 +11,10 @@ marching in the offset band of the cloud, or the extrinsic baseline.
 \cgalHeading{How the engine uses a model}
 
 - `reset()` is called on the point set of every level: before the refinement
-  of each iteration (except the first when
-  `Subdivision_options::oracle_is_reset` is set) and before each of the
-  `Subdivision_options::averaging_steps` averaging steps.  The queries refer
+  of each iteration and before each of the
+  `Subdivision_parameters::averaging_steps` averaging steps.  When
+  `Subdivision_parameters::natural_neighbor_pairs` is given, the first reset
+  is the optional `reset(points, pairs)`.  The queries refer
   to the points of the last reset by their index, 0 to `number_of_points()` - 1.
 - Between two resets the engine only calls the `const` queries.  With
   `CGAL::Parallel_tag` it calls them concurrently from several threads (the

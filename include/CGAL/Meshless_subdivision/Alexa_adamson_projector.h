@@ -159,6 +159,31 @@ class Point_hash_grid {
 }  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionProjectors
+/// Where each iteration of `Alexa_adamson_projector` steps, from the frame
+/// (a(x'), the normal space) at the current point x'.
+enum class Projection_step {
+  /// onto the plane through a(x') (Algorithm 3 as written): the plane's
+  /// surface lies about h^2 / (2R) inside a surface of curvature radius R
+  /// (a(x) averages points that curve away)
+  plane,
+  /// onto the weighted least-squares quadric fitted to the points in the
+  /// frame, above the tangent coordinates of x (an MLS step, without the
+  /// plane's bias; the default).  That step moves x' around a surface of
+  /// curvature radius R by a factor -D/R of its offset from the foot of x
+  /// (D: the distance from x to the surface): it diverges, oscillating, when
+  /// x is farther than R from the surface, as between two thin parts.
+  quadric,
+  /// onto the quadric's point nearest to x (a few Newton steps from the
+  /// tangent coordinates of x'): no such limit on the convex side of the
+  /// surface.  Not the default: on camel it made the result worse (see the
+  /// design document), because the spurious sheets of the implicit surface
+  /// inside legs of radius about h then catch more points.  With `quadric`
+  /// and a `reach`, a projection that lands out of reach is tried again
+  /// with this step.
+  nearest_point_on_quadric
+};
+
+/// \ingroup PkgMeshlessSubdivisionProjectors
 /// The settings of `Alexa_adamson_projector`.
 struct Alexa_adamson_parameters {
   /// the Gaussian width h of theta(d) = exp(-d^2/h^2); 0 chooses
@@ -176,12 +201,8 @@ struct Alexa_adamson_parameters {
   double tolerance = 1e-9;
   /// the most iterations of Algorithm 3
   int max_iterations = 100;
-  /// whether each step lands on a weighted least-squares quadric fitted to
-  /// the points in the frame at a(x') (an MLS step), rather than on the
-  /// plane through a(x') as in Algorithm 3: the plane's surface lies about
-  /// h^2 / (2R) inside a surface of curvature radius R (a(x) averages points
-  /// that curve away), the quadric's has no such bias
-  bool quadratic_fit = true;
+  /// where each iteration steps (see `Projection_step`)
+  Projection_step step = Projection_step::quadric;
   /// whether the iteration starts at the point of the cloud nearest to x
   /// rather than at a(x) (Algorithm 3, line 1).  Between the two faces of a
   /// part thinner than about 2 h, a(x) averages both faces and lies midway,
@@ -190,25 +211,13 @@ struct Alexa_adamson_parameters {
   /// the nearest point, the frames average the nearest face and the
   /// iteration lands on it.  Near the surface both starts reach the same point.
   bool start_at_nearest_point = true;
-  /// whether, with `quadratic_fit`, each step goes to the point of the
-  /// quadric nearest to x (a few Newton steps from the tangent coordinates
-  /// of x'), rather than to the quadric's point above the tangent
-  /// coordinates of x.  The latter moves x' around a surface of curvature
-  /// radius R by a factor -D/R of its offset from the foot of x (D: the
-  /// distance from x to the surface): it diverges, oscillating, when x is
-  /// farther than R from the surface, as between two thin parts.  The
-  /// nearest point has no such limit on the convex side of the surface.
-  /// Off by default: on camel it made the result worse (see the design
-  /// document), because the spurious sheets of the implicit surface inside
-  /// legs of radius about h then catch more points.
-  bool nearest_point_on_quadric = false;
   /// a projection should land within `reach` times the mean distance from a
   /// point to its nearest neighbour of a point of the cloud (0: no check).
   /// A sampled surface is within its covering radius (about 0.7 mean
   /// spacings for a farthest point sampling) of a sample, but the implicit
   /// surface has sheets away from every sample: across the gap between two
   /// thin parts, where the iteration does not contract (see
-  /// `nearest_point_on_quadric`), and near the axis of a part whose radius
+  /// `Projection_step::nearest_point_on_quadric`), and near the axis of a part whose radius
   /// is about h (a leg sampled by rings of 8 points), where the Gaussian
   /// sees the whole cross-section.  A projection that lands farther is done
   /// again with the nearest-point step, then from the foot of x on the
@@ -231,14 +240,14 @@ struct Alexa_adamson_parameters {
 /// instead (`start_at_nearest_point`), which keeps points between the
 /// faces of a thin part off the spurious sheet midway between them.
 ///
-/// With `quadratic_fit` (the default) each iteration goes instead to the
+/// With `Projection_step::quadric` (the default) each iteration goes instead to the
 /// quadric fitted to the normal coordinates of the points in the frame at
 /// a(x'), above the tangent coordinates of x, until x' moves less than
 /// tolerance * h: the same frame, without the h^2/(2R) inward bias of the
 /// plane through a(x').  That step moves x' around a surface of curvature
 /// radius R by -D/R times its offset (D: the distance from x to the
 /// surface), which does not contract from D >= R, as between the thin legs
-/// of a shape whose radius is about h.  With `nearest_point_on_quadric`
+/// of a shape whose radius is about h.  With `Projection_step::nearest_point_on_quadric`
 /// the step goes to the quadric's point nearest to x instead, so that
 /// x' - x is normal to the fitted surface and the iteration converges from
 /// any distance on the convex side of a surface (not the default: see
@@ -320,17 +329,17 @@ class Alexa_adamson_projector {
   /// returns the projection of `x` onto the implicit surface.
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {
-    const bool nearest_step = parameters_.quadratic_fit && parameters_.nearest_point_on_quadric;
-    if (!(parameters_.reach > 0.)) return iterate(x, nearest_step);
+    const Projection_step step = parameters_.step;
+    if (!(parameters_.reach > 0.)) return iterate(x, step);
     const double reach = parameters_.reach * spacing_;
     Vector best;
     double best_d = std::numeric_limits<double>::infinity();
     // the iteration from `start`; true when it ends within reach of a point
     // (it is then `best`), else `best` keeps the end nearest to a point
-    auto ends_within_reach = [&](const Vector& start, bool step) {
+    auto ends_within_reach = [&](const Vector& start, Projection_step with) {
       Vector z;
       try {
-        z = iterate(start, step);
+        z = iterate(start, with);
       } catch (const std::runtime_error&) {  // the iteration left the cloud's support
         return false;
       }
@@ -341,19 +350,20 @@ class Alexa_adamson_projector {
       }
       return dz <= reach;
     };
-    if (ends_within_reach(x, nearest_step)) return best;
+    if (ends_within_reach(x, step)) return best;
     // the iteration ended on a sheet of the implicit surface away from the
     // points, or left them: again with the nearest-point step (when the step
     // was the other), then from x's foot on the tangent plane at the point
     // nearest to x.  (Not from that point itself: where the surface is far
     // from the points, a sparse spot, it would land on the point.)
-    if (parameters_.quadratic_fit && !nearest_step && ends_within_reach(x, true)) return best;
+    if (step == Projection_step::quadric && ends_within_reach(x, Projection_step::nearest_point_on_quadric))
+      return best;
     Frame f;
     if (!frame(x, f)) throw_far(x);
     const Vector q = grid_.points()[nearest_in(f)];
     if (frame(q, f)) {  // else q is a stray point, without the neighbours of a tangent plane
       const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
-      if (ends_within_reach(Vector(x - n * (n.transpose() * (x - q))), nearest_step)) return best;
+      if (ends_within_reach(Vector(x - n * (n.transpose() * (x - q))), step)) return best;
     }
     if (!(best_d < std::numeric_limits<double>::infinity())) throw_far(x);
     return best;
@@ -389,9 +399,8 @@ class Alexa_adamson_projector {
     return std::sqrt(d2);
   }
 
-  // Algorithm 3, with the changes of the parameters (the quadric's nearest
-  // point as the step when `nearest_step`), from x
-  Vector iterate(const Vector& x, bool nearest_step) const {
+  // Algorithm 3, with the changes of the parameters and the step `step`, from x
+  Vector iterate(const Vector& x, Projection_step step) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     Frame f;
     if (!frame(x, f)) throw_far(x);
@@ -401,7 +410,7 @@ class Alexa_adamson_projector {
     for (int it = 0; it < parameters_.max_iterations; ++it) {
       if (!frame(y, f)) throw_far(y);
       const auto n = f.basis.leftCols(c);
-      if (!parameters_.quadratic_fit) {
+      if (step == Projection_step::plane) {
         if ((n.transpose() * (f.a - y)).norm() < eps) break;
         y = x - n * (n.transpose() * (x - f.a));  // onto the support plane through a(y), normal space at y
         continue;
@@ -411,7 +420,8 @@ class Alexa_adamson_projector {
       if (!fit_quadric(f, coef))  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
       else
-        s = nearest_step ? nearest_on_quadric(f, coef, x, y) : quadric_above(f, coef, x);
+        s = step == Projection_step::nearest_point_on_quadric ? nearest_on_quadric(f, coef, x, y)
+                                                              : quadric_above(f, coef, x);
       const double moved = (s - y).norm();
       y = s;
       if (moved < eps) break;

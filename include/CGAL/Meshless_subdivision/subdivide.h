@@ -145,11 +145,18 @@ T& unwrap_reference(std::reference_wrapper<T>& t) {
   return t.get();
 }
 
+// whether the averaging masks of `Masks` are one-ring masks (N_p or {p} ∪ N_p):
+// the optional `one_ring_averaging` of `SubdivisionMasks`, false when absent
+template <class Masks, class = void>
+struct has_one_ring_averaging : std::false_type {};
+template <class Masks>
+struct has_one_ring_averaging<Masks, typename std::enable_if<Masks::one_ring_averaging>::type> : std::true_type {};
+
 // resets `oracle` on `points` before the averaging: telling it so when it
 // can use it and the masks' averaging masks are one-ring masks
 template <class Oracle, class Masks>
 void reset_for_averaging(Oracle& oracle, const Point_vector<Oracle::dimension>& points, const Masks&) {
-  if constexpr (has_reset_for_use<Oracle>::value && Masks::one_ring_averaging)
+  if constexpr (has_reset_for_use<Oracle>::value && has_one_ring_averaging<Masks>::value)
     oracle.reset(points, Centroid_use::averaging);
   else
     oracle.reset(points);
