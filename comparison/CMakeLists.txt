@@ -13,6 +13,6 @@ target_link_libraries(Meshless_subdivision_comparison INTERFACE
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 meshless_program(sphere_experiment SOURCES sphere_experiment.cpp
                  LIBRARIES Meshless_subdivision_comparison)
-meshless_program(real_shapes_experiment SOURCES real_shapes_experiment.cpp
+meshless_program(real_shapes_experiment SOURCES real_shapes_experiment.cpp real_shapes_meshless.cpp real_shapes_loop.cpp
                  LIBRARIES Meshless_subdivision_comparison Boost::program_options)
 target_include_directories(real_shapes_experiment PRIVATE ${PROJECT_SOURCE_DIR}/tools)

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The real-shape experiment (after the paper's Sec. 6, Figs. 9-12): for each
 // mesh of CGAL's data set, the dense cloud is the mesh's vertex set and the
@@ -24,7 +24,7 @@
 // missing mesh); 3 a failure while computing or writing (the table then says
 // which shape failed and why; the other shapes are still run).
 
-#include "tool_support.h"
+#include "real_shapes_experiment.h"
 
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
@@ -65,25 +65,31 @@ namespace MS = CGAL::Meshless_subdivision;
 namespace po = boost::program_options;
 using namespace tool;
 
-namespace {
+namespace real_shapes {
 
-std::string fmt(const char* format, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, x);
-  return buf;
+Set_measures measure(const MS::Point_vector<3>& pts, const MS::Surface_distance& surface, double seconds) {
+  Set_measures m;
+  m.size = pts.size();
+  m.seconds = seconds;
+  const std::vector<double> d = surface.distances<CGAL::Parallel_tag>(pts);
+  m.distance = surface.statistics_of(d);
+  if (!d.empty()) m.farthest = pts[std::size_t(std::max_element(d.begin(), d.end()) - d.begin())];
+  const std::vector<double> rho = MS::rho_hat_up_to<3>(pts, 10, false);
+  m.rho1 = rho[0];
+  m.rho_mean = 0.;
+  for (double r : rho) m.rho_mean += r / double(rho.size());
+  return m;
 }
 
-/// a percentage with three significant digits or two decimals
-std::string pct(double x) { return fmt(x < 0.0995 ? "%.3f" : "%.2f", x); }
+/// returns the path of the mesh `name` under `dir` (DIR/name.off or DIR/meshes/name.off).
 
-/// What the experiment knows of a shape of CGAL's data set: why it is in
-/// the experiment, its base-set size, and a view that shows it well.
-struct Shape_entry {
-  const char* name;
-  const char* kind;
-  std::size_t base_size;
-  double yaw, pitch;
-};
+}  // namespace real_shapes
+
+namespace {
+
+using namespace real_shapes;
+
+
 const Shape_entry shape_table[] = {
     // the default five.  The base sizes make the covering radius of P0 about
     // 0.6-0.8% of the bounding-box diagonal: both methods round sharp edges
@@ -121,90 +127,9 @@ const Shape_entry* find_shape(const std::string& name) {
   return nullptr;
 }
 
-struct Options {
-  std::string data = "data/meshes", output = "out/real_shapes";
-  std::vector<std::string> shapes;
-  std::size_t base_size = 0;  // 0: the shape's own
-  int threads = 0;
-  double memory_budget_gib = 0.;  // 0: the oracle's default
-  bool quiet = false;
-};
-
-class Reporter {
- public:
-  explicit Reporter(bool quiet) : quiet_(quiet) {}
-  void say(const std::string& line) const {
-    if (!quiet_) std::cerr << line << std::endl;
-  }
-  void warn(const std::string& line) const { std::cerr << program << ": warning: " << line << std::endl; }
-
- private:
-  bool quiet_;
-};
-
 // ---------------------------------------------------------------------------
 // One shape
 
-/// The measures of one point set.
-/// A `SubdivisionVisitor` that calls `after` after each reset of the oracle.
-struct Band_visitor {
-  std::function<void(const MS::Progress&)> after;
-  template <class Oracle>
-  void before_reset(const Oracle&, const MS::Progress&) {}
-  template <class Oracle>
-  void after_reset(const Oracle&, const MS::Progress& at) {
-    after(at);
-  }
-};
-
-struct Set_measures {
-  std::size_t size = 0;
-  double seconds = 0.;  // the time that made the set from the previous level
-  MS::Surface_distance_statistics distance;
-  double rho1 = 0., rho_mean = 0.;  // rho_hat(1), and the mean of rho_hat(1..10), Euclidean
-  MS::Vector<3> farthest = MS::Vector<3>::Zero();  // the point farthest from the surface
-};
-
-struct Shape_result {
-  std::string name, kind, error;
-  std::size_t dense = 0, duplicates = 0, mesh_faces = 0;
-  long euler = 0;
-  bool closed = false;
-  double diagonal = 0.;
-  double simplification_seconds = 0., covering_radius = 0., band_seconds = 0.;
-  std::size_t band_vertices = 0;
-  double afsr_seconds = 0.;
-  MS::Advancing_front_report afsr;
-  Set_measures base, meshless[2], loop[2];
-  std::vector<std::string> notes;
-};
-
-Set_measures measure(const MS::Point_vector<3>& pts, const MS::Surface_distance& surface, double seconds) {
-  Set_measures m;
-  m.size = pts.size();
-  m.seconds = seconds;
-  const std::vector<double> d = surface.distances<CGAL::Parallel_tag>(pts);
-  m.distance = surface.statistics_of(d);
-  if (!d.empty()) m.farthest = pts[std::size_t(std::max_element(d.begin(), d.end()) - d.begin())];
-  const std::vector<double> rho = MS::rho_hat_up_to<3>(pts, 10, false);
-  m.rho1 = rho[0];
-  m.rho_mean = 0.;
-  for (double r : rho) m.rho_mean += r / double(rho.size());
-  return m;
-}
-
-/// writes the triangle mesh as OFF, atomically.
-void write_off(const std::string& path, const MS::Point_vector<3>& points,
-               const std::vector<std::array<std::size_t, 3>>& triangles) {
-  MS::internal::write_atomically(path, [&](std::ostream& os) {
-    os.precision(17);
-    os << "OFF\n" << points.size() << ' ' << triangles.size() << " 0\n";
-    for (const auto& p : points) os << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    for (const auto& t : triangles) os << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-  });
-}
-
-/// returns the path of the mesh `name` under `dir` (DIR/name.off or DIR/meshes/name.off).
 std::string mesh_path(const std::string& dir, const std::string& name) {
   for (const std::string& p : {dir + "/" + name + ".off", dir + "/meshes/" + name + ".off",
                                dir + "/data/meshes/" + name + ".off"})
@@ -241,102 +166,12 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
              " faces, " + (r.closed ? "closed" : "with border") + ", Euler characteristic " +
              std::to_string(r.euler) + " (" + fmt("%.2f", seconds_since(t)) + " s)");
 
-  // 2. the base set: intrinsic farthest point simplification
-  const std::size_t size = o.base_size ? o.base_size : entry.base_size;
-  if (size >= r.dense)
-    throw Bad_input(std::string(entry.name) + ": --base-size " + std::to_string(size) + " is not below the " +
-                    std::to_string(r.dense) + " points of the mesh");
-  MS::Farthest_point_simplification_parameters fp;
-  fp.size = size;
-  if (o.memory_budget_gib > 0.) fp.band.memory_budget_gib = o.memory_budget_gib;
-  MS::Farthest_point_simplification_result simp;
-  const MS::Point_vector<3> base = MS::farthest_point_simplified<3>(dense, fp, &simp);
-  r.simplification_seconds = simp.seconds;
-  r.band_seconds = simp.band_seconds;
-  r.covering_radius = simp.covering_radius;
-  r.band_vertices = simp.band_vertices;
-  for (const auto& w : simp.warnings) r.notes.push_back("simplification band: " + w);
-  report.say("  farthest point simplification to " + std::to_string(base.size()) + " points: covering radius " +
-             fmt("%.4g", simp.covering_radius) + " (" + fmt("%.3f", 100. * simp.covering_radius / r.diagonal) +
-             "% of the diagonal), " + std::to_string(simp.band_vertices) + " band vertices, " +
-             std::to_string(simp.natural_neighbor_pairs.size()) + " natural-neighbour pairs (" +
-             fmt("%.1f", simp.seconds) + " s)");
-  r.base = measure(base, surface, simp.seconds);
-  MS::write_points<3>(out + "_P0.ply", base);
-
-  // 3. meshless subdivision, two iterations, level by level
-  std::vector<MS::Point_vector<3>> meshless{base};
-  {
-    MS::Fast_marching_oracle_parameters op;
-    if (o.memory_budget_gib > 0.) op.memory_budget_gib = o.memory_budget_gib;
-    MS::Fast_marching_oracle<3> oracle(op);
-    t = Clock::now();
-    const auto band = [&oracle]() {
-      return "dx " + fmt("%.4g", oracle.grid_spacing()) + ", r " + fmt("%.4g", oracle.band_radius()) + ", " +
-             std::to_string(oracle.number_of_band_vertices()) + " band vertices";
-    };
-    for (int level = 1; level <= 2; ++level) {
-      MS::Point_vector<3> p = meshless.back();
-      // the first level reuses the simplification's Voronoi diagram
-      MS::Subdivision_parameters sp;
-      if (level == 1) sp.natural_neighbor_pairs = simp.natural_neighbor_pairs;
-      Band_visitor visitor{[&](const MS::Progress& at) {
-        if (level == 1 && at.step == 0) report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
-      }};
-      if (level > 1) t = Clock::now();
-      const MS::Subdivision_report levels = MS::subdivide<CGAL::Parallel_tag>(
-          p, oracle, MS::Natural_neighbour_masks<>(), CGAL::parameters::visitor(visitor), sp);
-      const double s = seconds_since(t);
-      for (const auto& w : oracle.warnings()) r.notes.push_back("meshless P" + std::to_string(level) + " band: " + w);
-      if (!levels.merged.empty() && levels.merged[0] > 0)
-        r.notes.push_back("meshless P" + std::to_string(level) + ": " + std::to_string(levels.merged[0]) +
-                          " coinciding points merged");
-      report.say("  meshless iteration " + std::to_string(level) + ": " + std::to_string(meshless.back().size()) +
-                 " -> " + std::to_string(p.size()) + " points (" + fmt("%.1f", s) + " s; the last band: " + band() +
-                 ")");
-      r.meshless[level - 1] = measure(p, surface, s);
-      MS::write_points<3>(out + "_meshless_P" + std::to_string(level) + ".ply", p);
-      meshless.push_back(std::move(p));
-    }
-  }
+  // 2. the base set and 3. meshless subdivision, two iterations
+  const std::vector<MS::Point_vector<3>> meshless = meshless_levels(o, report, entry, dense, surface, out, r);
+  const MS::Point_vector<3>& base = meshless[0];
 
   // 4. Loop subdivision of the advancing front mesh of P0, two iterations
-  std::vector<MS::Point_vector<3>> loop{base};
-  {
-    t = Clock::now();
-    MS::Triangle_mesh_data m = MS::advancing_front_mesh(base, MS::Advancing_front_parameters(), &r.afsr);
-    r.afsr_seconds = seconds_since(t);
-    const auto& top = r.afsr.topology;
-    report.say("  advancing front mesh of P0: " + std::to_string(m.triangles.size()) + " triangles, " +
-               std::to_string(r.afsr.unreferenced_points) + " points left out, " + std::to_string(top.border_cycles) +
-               " holes, Euler characteristic " + std::to_string(top.euler_characteristic) + " (" +
-               fmt("%.2f", r.afsr_seconds) + " s)");
-    if (r.afsr.long_triangles_removed > 0)
-      r.notes.push_back("AFSR made " + std::to_string(r.afsr.long_triangles_removed) +
-                        " triangles with an edge over the bound " + fmt("%.4g", r.afsr.max_edge_length) +
-                        " (5 mean nearest-neighbour distances); removed");
-    if (r.afsr.unreferenced_points > 0)
-      r.notes.push_back("AFSR left " + std::to_string(r.afsr.unreferenced_points) +
-                        " base points out of its mesh (dropped for Loop)");
-    if (!top.closed())
-      r.notes.push_back("AFSR mesh has " + std::to_string(top.border_cycles) + " hole(s), " +
-                        std::to_string(top.border_edges) + " border edges (Loop's border rules apply)");
-    if (top.euler_characteristic != r.euler)
-      r.notes.push_back("AFSR mesh has Euler characteristic " + std::to_string(top.euler_characteristic) +
-                        ", the original " + std::to_string(r.euler));
-    write_off(out + "_afsr_P0.off", m.points, m.triangles);
-    for (int level = 1; level <= 2; ++level) {
-      t = Clock::now();
-      m = MS::loop_subdivide(m.points, m.triangles, 1, MS::Loop_implementation::cgal);
-      const double s = seconds_since(t);
-      report.say("  Loop iteration " + std::to_string(level) + ": " + std::to_string(m.points.size()) + " points (" +
-                 fmt("%.2f", s) + " s)");
-      r.loop[level - 1] = measure(m.points, surface, s + (level == 1 ? r.afsr_seconds : 0.));
-      MS::write_points<3>(out + "_loop_P" + std::to_string(level) + ".ply", m.points);
-      loop.push_back(m.points);
-    }
-    write_off(out + "_loop_P2.off", m.points, m.triangles);
-  }
+  const std::vector<MS::Point_vector<3>> loop = loop_levels(report, base, surface, out, r);
 
   // where each method's P2 is farthest from the surface
   for (const auto& [method, set] : {std::pair<const char*, const Set_measures*>{"meshless", &r.meshless[1]},

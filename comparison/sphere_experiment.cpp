@@ -206,9 +206,9 @@ int main(int argc, char** argv) {
     std::vector<double> meshless_time, midpoint_time;
     std::size_t merged = 0, midpoint_merged = 0;
     if (weights_name == "uniform")
-      run(Uniform_weights(), meshless, meshless_time, merged);
+      run(Natural_neighbour_masks<Uniform_weights>(), meshless, meshless_time, merged);
     else
-      run(Reciprocal_distance_weights(), meshless, meshless_time, merged);
+      run(Natural_neighbour_masks<Reciprocal_distance_weights>(), meshless, meshless_time, merged);
     run(Midpoint_masks(), midpoint, midpoint_time, midpoint_merged);
 
     // Loop subdivision of the convex hull of the base set (its points keep their positions).

@@ -14,7 +14,10 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
+#include <array>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace tool {
 namespace subdivide_tool {
@@ -95,6 +98,13 @@ class Reporter {
   int iteration_ = 0, iterations_ = 0;
   std::string phase_;
 };
+
+/// with --simplify N: replaces `points` by N of them chosen by intrinsic
+/// farthest point simplification and returns the natural-neighbour pairs of
+/// its geodesic Voronoi diagram (empty without --simplify;
+/// meshless_subdivide_simplify.h).
+template <int m>
+std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporter& report, MS::Point_vector<m>& points);
 
 /// the exact sphere oracle: puts the points on the unit sphere or refuses
 /// them, then subdivides them (meshless_subdivide_run.h).

@@ -15,7 +15,6 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
-#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
 #include <CGAL/tags.h>
@@ -170,35 +169,6 @@ void handle_duplicates(const Options& o, Reporter& report, MS::Point_vector<m>& 
   report.warn("merged " + std::to_string(removed) + " duplicate point" + (removed == 1 ? "" : "s") + after +
               " (kept the first of each): " + std::to_string(before) + " -> " + std::to_string(points.size()) +
               " points");
-}
-
-/// with --simplify N: replaces `points` by N of them chosen by intrinsic
-/// farthest point simplification and returns the natural-neighbour pairs of
-/// its geodesic Voronoi diagram (empty without --simplify).
-template <int m>
-std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
-  if (o.simplify == 0) return {};
-  if (o.simplify > points.size())
-    throw Bad_input("--simplify " + std::to_string(o.simplify) + " asks for more points than the " +
-                    std::to_string(points.size()) + " of '" + o.input + "': give N below " +
-                    std::to_string(points.size()) + ", or drop --simplify");
-  MS::Farthest_point_simplification_parameters sp;
-  sp.size = o.simplify;
-  const MS::Farthest_point_simplification_result r =
-      simplify_points<m>(points, sp, o.input, o.band, report.bar(),
-                         "simplifying " + std::to_string(points.size()) + " -> " + std::to_string(o.simplify) +
-                             " points");
-  std::ostringstream os;
-  os.precision(4);
-  os << "  band of the input: grid spacing dx = " << r.grid_spacing << ", band radius r = " << r.band_radius << ", "
-     << r.band_vertices << " band vertices; covering radius " << r.covering_radius << ", "
-     << r.natural_neighbor_pairs.size() << " natural-neighbour pairs";
-  report.say(os.str());
-  MS::Point_vector<m> base;
-  base.reserve(r.indices.size());
-  for (std::size_t i : r.indices) base.push_back(points[i]);
-  points.swap(base);
-  return r.natural_neighbor_pairs;
 }
 
 /// the sphere oracle: puts the points on the unit sphere, or refuses them.
