@@ -3,7 +3,7 @@
 // curvature of its own.  The fast-marching oracle works in any ambient
 // dimension m (here 4, with the manifold dimension 2 of its parameters), on
 // points given as std::array<double, 4>.  Checks that one iteration gives
-// about 4n points (genus 1), every one near the torus.
+// about 4n points (genus 1), every one within 0.005 of the torus.
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
@@ -27,7 +27,10 @@ int main() {
     }
 
   MS::Fast_marching_oracle_parameters parameters;
-  parameters.manifold_dimension = 2;  // (the default) a surface of R^4
+  parameters.manifold_dimension = 2;     // (the default) a surface of R^4
+  parameters.grid_spacing_factor = 0.5;  // grid spacing: half the nearest-neighbour distance (default
+                                         // a quarter); a band in R^4 has many vertices: twice as fast,
+                                         // as accurate here
   MS::Fast_marching_oracle<4> oracle(parameters);
   const std::vector<Point_4> result = MS::subdivide_point_set(points, oracle);
 
@@ -36,5 +39,6 @@ int main() {
     worst = std::max(worst, std::hypot(std::hypot(p[0], p[1]) - s, std::hypot(p[2], p[3]) - s));
   std::cout << points.size() << " points -> " << result.size() << " points, at most " << worst
             << " from the torus\n";
-  return result.size() >= 38 * points.size() / 10 && result.size() <= 4 * points.size() && worst < 0.005 ? 0 : 1;
+  const bool count_ok = result.size() >= 38 * points.size() / 10 && result.size() <= 4 * points.size();
+  return count_ok && worst < 0.005 ? 0 : 1;  // the lattice spacing is 0.185
 }
