@@ -4,7 +4,8 @@
 // Here Gaussian weights exp(-(d/h)^2) of the geodesic distance d, on the unit
 // sphere with the exact sphere oracle.  Checks that one iteration maps n
 // points to 4n - 6 points on the sphere, and that the weights were used (the
-// points differ from those of the uniform weights).
+// points differ from those of the uniform weights).  (To change the
+// neighbourhoods themselves, model SubdivisionMasks instead: see Masks.h.)
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>

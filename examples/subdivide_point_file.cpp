@@ -2,7 +2,7 @@
 // runs one iteration with the fast-marching oracle (geodesics from the points
 // alone, default parameters) and writes the result with CGAL's IO.
 //
-//   subdivide_point_file [INPUT [OUTPUT]]    (.xyz, .ply, .off; default: a torus sample)
+//   subdivide_point_file [INPUT [OUTPUT]]    (.xyz, .ply or .off)
 //
 // Without INPUT it writes 600 points of a torus (radii 1 and 0.4) to a
 // temporary .xyz file first, and checks that the result has about 4 times as
@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,7 @@ int main(int argc, char** argv) {
   std::cout << input << ": " << points.size() << " points -> " << output << ": " << result.size() << " points\n";
   if (!sample) return 0;
 
-  // a closed surface of genus 1: 4n new points, less the few the engine merges
+  // n + one point per natural-neighbour pair: 4n on a closed surface of genus 1 (3n pairs)
   double worst = 0.;  // the largest distance to the torus
   for (const Point_3& p : result)
     worst = std::max(worst, std::abs(std::hypot(std::hypot(p.x(), p.y()) - 1., p.z()) - 0.4));
