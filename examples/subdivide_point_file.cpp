@@ -6,7 +6,7 @@
 //
 // Without INPUT it writes 600 points of a torus (radii 1 and 0.4) to a
 // temporary .xyz file first, and checks that the result has about 4 times as
-// many points, all near the torus.
+// many points, all near the torus (then removes the temporary files).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/read_points.h>
 #include <CGAL/IO/write_points.h>
@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <iterator>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,9 @@ typedef K::Point_3 Point_3;
 namespace MS = CGAL::Meshless_subdivision;
 
 int main(int argc, char** argv) {
-  const std::string temp = std::filesystem::temp_directory_path().string() + "/meshless_example_torus";
+  // (a name of its own for each run, so that runs at the same time do not share files)
+  const std::string temp = (std::filesystem::temp_directory_path() /
+                            ("meshless_example_torus_" + std::to_string(std::random_device()()))).string();
   const bool sample = argc < 2;
   const std::string input = sample ? temp + ".xyz" : argv[1];
   const std::string output = argc > 2 ? argv[2] : temp + "_subdivided.ply";
@@ -53,6 +56,8 @@ int main(int argc, char** argv) {
   for (const Point_3& p : result)
     worst = std::max(worst, std::abs(std::hypot(std::hypot(p.x(), p.y()) - 1., p.z()) - 0.4));
   std::cout << "largest distance to the torus: " << worst << "\n";
+  std::filesystem::remove(input);  // the sample leaves nothing behind
+  std::filesystem::remove(output);
   const bool count_ok = result.size() >= 38 * points.size() / 10 && result.size() <= 4 * points.size();
   return count_ok && worst < 0.015 ? 0 : 1;  // the sample spacing is 0.17
 }
