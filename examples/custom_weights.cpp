@@ -1,6 +1,7 @@
 // A weights policy of one's own: any class with `needs_distances` and
-// `double operator()(double d)` models SubdivisionWeights, and the engine
-// uses it in the paper's rules (the centroids of the natural neighbourhoods).
+// `double operator()(double d)` models SubdivisionWeights, and the paper's
+// rules (Natural_neighbour_masks: the centroids of the natural neighbourhoods)
+// take their weights from it.
 // Here Gaussian weights exp(-(d/h)^2) of the geodesic distance d, on the unit
 // sphere with the exact sphere oracle.  Checks that one iteration maps n
 // points to 4n - 6 points on the sphere, and that the weights were used (the
@@ -28,8 +29,9 @@ int main() {
   MS::Exact_sphere_oracle<3> oracle;  // exact geodesics of S^2
 
   MS::Point_vector<3> gaussian = input, uniform = input;
-  MS::subdivide(gaussian, oracle, Gaussian_weights{0.1});  // h: 0.6 of the spacing (0.17)
-  MS::subdivide(uniform, oracle, MS::Uniform_weights());
+  const MS::Natural_neighbour_masks<Gaussian_weights> masks(Gaussian_weights{0.1});  // h: 0.6 of the spacing
+  MS::subdivide(gaussian, oracle, masks);
+  MS::subdivide(uniform, oracle);  // the default: Natural_neighbour_masks<Uniform_weights>
 
   double off_sphere = 0., moved = 0.;  // the largest | |p| - 1 |, and the largest change from uniform
   for (std::size_t i = 0; i < gaussian.size(); ++i) {

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <vector>
 
 namespace MS = CGAL::Meshless_subdivision;
@@ -32,7 +33,8 @@ int main() {
                                          // a quarter); a band in R^4 has many vertices: twice as fast,
                                          // as accurate here
   MS::Fast_marching_oracle<4> oracle(parameters);
-  const std::vector<Point_4> result = MS::subdivide_point_set(points, oracle);
+  std::vector<Point_4> result;
+  MS::subdivide_point_set(points, oracle, std::back_inserter(result));
 
   double worst = 0.;  // the distance to the torus: both circles have radius 1/sqrt(2)
   for (const Point_4& p : result)

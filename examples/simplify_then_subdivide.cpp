@@ -29,11 +29,10 @@ int main() {
             << r.covering_radius << ", " << r.natural_neighbor_pairs.size() << " natural-neighbour pairs\n";
 
   MS::Fast_marching_oracle<3> oracle;
-  oracle.reset(points, r.natural_neighbor_pairs);  // the simplification's neighbours, not recomputed
-  MS::Subdivision_options options;
-  options.oracle_is_reset = true;  // the first iteration uses the reset above
+  MS::Subdivision_parameters parameters;  // the first iteration resets the oracle with these pairs
+  parameters.natural_neighbor_pairs = r.natural_neighbor_pairs;  // (oracle.reset(points, pairs))
   const std::size_t n = points.size();
-  MS::subdivide(points, oracle, MS::Uniform_weights(), options);
+  MS::subdivide(points, oracle, MS::Natural_neighbour_masks<>(), CGAL::parameters::default_values(), parameters);
 
   double worst = 0.;  // the largest distance to the ellipsoid, to first order |f| / |grad f|
   for (const auto& p : points) {

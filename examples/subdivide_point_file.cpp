@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   MS::Fast_marching_oracle<3> oracle;  // default parameters: the grid and band follow the points
-  std::vector<Point_3> result = MS::subdivide_point_set(points, oracle);
+  std::vector<Point_3> result;  // the paper's rules (uniform weights), one iteration
+  MS::subdivide_point_set(points, oracle, std::back_inserter(result));
   if (!CGAL::IO::write_points(output, result, CGAL::parameters::stream_precision(17))) return 1;
   std::cout << input << ": " << points.size() << " points -> " << output << ": " << result.size() << " points\n";
   if (!sample) return 0;
