@@ -30,7 +30,7 @@ int main() {
 
   MS::Fast_marching_oracle<3> oracle;
   MS::Subdivision_parameters parameters;  // the first iteration resets the oracle with these pairs
-  parameters.natural_neighbor_pairs = r.natural_neighbor_pairs;  // (oracle.reset(points, pairs))
+  parameters.natural_neighbor_pairs = r.natural_neighbor_pairs;  // (it calls oracle.reset(points, pairs))
   const std::size_t n = points.size();
   MS::subdivide(points, oracle, MS::Natural_neighbour_masks<>(), CGAL::parameters::default_values(), parameters);
 
