@@ -21,6 +21,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <utility>
+#include <cstring>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -41,6 +44,34 @@ namespace tool {
 namespace MS = CGAL::Meshless_subdivision;
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
+
+/// returns the message `text` of the library with the parameters it names
+/// (`band_radius`, `grid_spacing`, ...) replaced by the tools' options that
+/// set them (`--band-radius`, `--grid-spacing`, ...).
+inline std::string with_options(std::string text) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"band_radius", "--band-radius"},
+      {"grid_spacing_factor", "--grid-spacing-factor"},
+      {"grid_spacing", "--grid-spacing"},
+      {"memory_budget_gib", "--memory-budget"},
+      {"manifold_dimension", "--manifold-dimension"},
+  };
+  auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const auto& [name, option] : names) {
+    const std::string from = name;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+      const bool starts = at == 0 || !is_name_char(text[at - 1]);
+      const bool ends = at + from.size() == text.size() || !is_name_char(text[at + from.size()]);
+      if (starts && ends) {
+        text.replace(at, from.size(), option);
+        at += std::strlen(option);
+      } else {
+        at += from.size();
+      }
+    }
+  }
+  return text;
+}
 
 /// the name of the running tool, for messages (set by `run_main()`)
 inline const char* program = "";
@@ -361,7 +392,7 @@ class Progress_bar {
   }
   void warn(const std::string& line) {
     clear_line();
-    std::cerr << program << ": warning: " << line << std::endl;
+    std::cerr << program << ": warning: " << with_options(line) << std::endl;
   }
 
   /// ends the phase under way, if any, and starts `phase`.
@@ -474,16 +505,16 @@ int run_main(const char* name, const std::string& out_of_memory_hint, Body body)
   try {
     return body();
   } catch (const Bad_input& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
+    std::cerr << program << ": error: " << with_options(e.what()) << std::endl;
     return exit_bad_input;
   } catch (const Failure& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
+    std::cerr << program << ": error: " << with_options(e.what()) << std::endl;
     return exit_failure;
   } catch (const std::bad_alloc&) {
     std::cerr << program << ": error: ran out of memory; " << out_of_memory_hint << std::endl;
     return exit_failure;
   } catch (const std::exception& e) {
-    std::cerr << program << ": error: " << e.what() << std::endl;
+    std::cerr << program << ": error: " << with_options(e.what()) << std::endl;
     return exit_failure;
   } catch (...) {
     std::cerr << program << ": error: an unknown failure" << std::endl;
