@@ -13,6 +13,8 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 
+#include <CGAL/tags.h>
+
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -46,12 +48,13 @@ namespace Meshless_subdivision {
 /// need).
 /// \tparam m the ambient dimension.
 /// \tparam Projector a model of `Projector` onto the sampled manifold.
-template <int m, class Projector = Alexa_adamson_projector<m>>
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or
+/// `CGAL::Parallel_tag`, as for `Fast_marching_oracle`.
+template <int m, class Projector = Alexa_adamson_projector<m>, class ConcurrencyTag = CGAL::Sequential_tag>
 class Extrinsic_oracle {
  public:
   static constexpr int dimension = m;
   typedef Meshless_subdivision::Vector<m> Vector;
-  typedef Fast_marching_oracle<m, Projector> Intrinsic_oracle;
 
   /// creates an oracle with the fast-marching settings `parameters` and the
   /// projector `projector`.
@@ -101,27 +104,15 @@ class Extrinsic_oracle {
     return oracle_.distances_from(i, max_distance);
   }
 
-  /// returns the grid spacing dx of the last `reset()`.
-  double grid_spacing() const { return oracle_.grid_spacing(); }
-  /// returns the largest ball radius r of the band of the last `reset()`.
-  double band_radius() const { return oracle_.band_radius(); }
-  /// returns the half-width of the thin band around the implicit surface (0: none).
-  double surface_band_half_width() const { return oracle_.surface_band_half_width(); }
-  /// returns the mean nearest-neighbour distance of the points.
-  double mean_nearest_neighbor_distance() const { return oracle_.mean_nearest_neighbor_distance(); }
-  /// returns the noise estimate of the last `reset()`.
-  double noise_level() const { return oracle_.noise_level(); }
-  /// returns the number of grid vertices in the band.
-  std::size_t number_of_band_vertices() const { return oracle_.number_of_band_vertices(); }
   /// returns the warnings of the last `reset()`.
   const std::vector<std::string>& warnings() const { return oracle_.warnings(); }
+  /// returns the figures of the last `reset()` (see `Fast_marching_oracle::statistics()`).
+  Fast_marching_statistics statistics() const { return oracle_.statistics(); }
   /// returns the projector.
   const Projector& projector() const { return oracle_.projector(); }
-  /// returns the fast-marching oracle that holds the band and the neighbours.
-  const Intrinsic_oracle& intrinsic_oracle() const { return oracle_; }
 
  private:
-  Intrinsic_oracle oracle_;
+  Fast_marching_oracle<m, Projector, ConcurrencyTag> oracle_;
 };
 
 }  // namespace Meshless_subdivision

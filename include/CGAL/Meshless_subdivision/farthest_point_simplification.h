@@ -10,11 +10,15 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_FARTHEST_POINT_SIMPLIFICATION_H
 #define CGAL_MESHLESS_SUBDIVISION_FARTHEST_POINT_SIMPLIFICATION_H
 
-#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Offset_band.h>
+#include <CGAL/Meshless_subdivision/internal/Point_field_reader.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+
+#include <CGAL/tags.h>
 
 #include <algorithm>
 #include <array>
@@ -137,155 +141,6 @@ struct Farthest_point_simplification_result {
   double band_seconds = 0.;
 };
 
-namespace internal {
-
-/// The field of a labelled fast march read at the input points.  Every
-/// point is attached to the 2^m corners of its grid cell or, when some
-/// corner is not in the band, to the band vertices of the 4^m vertices
-/// around its cell; a list per band vertex of the points attached to it
-/// finds the points whose value a march may have changed.
-///
-/// The value at a point p is min over the labels L of its corners of d_L(p),
-/// the distance to source s_L, each estimated from the corners c of label L
-/// alone: d_L(p) = sum_c w_c T(c) |p - s_L| / |c - s_L| / sum_c w_c, with
-/// w_c the multilinear weights of p in its cell (Gaussian weights of width dx
-/// for an incomplete cell), i.e. the ratio of geodesic to Euclidean distance
-/// interpolated rather than the distance itself.  Multilinear interpolation
-/// of the field T = min_L d_L would cut its peaks: at a point where cells
-/// meet, the farthest points of farthest point sampling, it mixes the
-/// corners of several sources and comes out low by up to about dx / 2 (3%
-/// of the covering radius of 2144 points on the 20000-point sphere); the
-/// ratio also removes the interpolation error of the cone at a source.
-template <int m>
-class Point_field_reader {
- public:
-  typedef Sparse_band_grid<m> Grid;
-  static constexpr int corners = 1 << m;
-
-  Point_field_reader(const Grid& grid, const Point_vector<m>& points) : grid_(&grid), points_(&points) {
-    const std::size_t n = points.size();
-    point_begin_.assign(n + 1, 0);
-    complete_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      Vector<m> f;
-      const typename Grid::Coordinates c = grid.cell(points[i], f);
-      bool complete = true;
-      std::uint32_t slots[corners];
-      double w[corners];
-      for (int q = 0; q < corners; ++q) {
-        typename Grid::Coordinates cc = c;
-        double wq = 1.;
-        for (int a = 0; a < m; ++a) {
-          cc[a] += (q >> a) & 1;
-          wq *= ((q >> a) & 1) ? f[a] : 1. - f[a];
-        }
-        const std::uint32_t v = grid.vertex(cc);
-        if (v == Grid::invalid || !grid.in_band(v)) complete = false;
-        slots[q] = v;
-        w[q] = wq;
-      }
-      if (complete) {
-        complete_[i] = 1;
-        for (int q = 0; q < corners; ++q) {
-          slots_.push_back(slots[q]);
-          weights_.push_back(w[q]);
-        }
-      } else {
-        std::array<int, m> o;
-        o.fill(-1);
-        for (;;) {
-          typename Grid::Coordinates cc = c;
-          for (int a = 0; a < m; ++a) cc[a] += o[a];
-          const std::uint32_t v = grid.vertex(cc);
-          if (v != Grid::invalid && grid.in_band(v)) {
-            slots_.push_back(v);
-            weights_.push_back(0.);
-          }
-          int a = 0;
-          for (; a < m; ++a) {
-            if (++o[a] <= 2) break;
-            o[a] = -1;
-          }
-          if (a == m) break;
-        }
-      }
-      point_begin_[i + 1] = slots_.size();
-    }
-    // the points attached to every slot (compressed rows)
-    if (slots_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-      throw std::length_error("farthest point simplification: more than 2^32 point-vertex attachments");
-    vertex_begin_.assign(grid.number_of_allocated_slots() + 1, 0);
-    for (std::uint32_t v : slots_) ++vertex_begin_[v + 1];
-    for (std::size_t s = 1; s < vertex_begin_.size(); ++s) vertex_begin_[s] += vertex_begin_[s - 1];
-    vertex_points_.resize(slots_.size());
-    std::vector<std::uint32_t> fill(vertex_begin_.begin(), vertex_begin_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = point_begin_[i]; k < point_begin_[i + 1]; ++k)
-        vertex_points_[fill[slots_[k]]++] = std::uint32_t(i);
-  }
-
-  /// calls `f(i)` for every point attached to slot `v`.
-  template <class F>
-  void for_each_point_of(std::uint32_t v, const F& f) const {
-    for (std::size_t k = vertex_begin_[v]; k < vertex_begin_[v + 1]; ++k) f(std::size_t(vertex_points_[k]));
-  }
-
-  /// returns the field of the labelled march `fm` at point `i` (infinity
-  /// when no attached vertex is reached); `source(label)` returns the
-  /// position of the source of label `label`.
-  template <class Marching, class Source>
-  double value(const Marching& fm, std::size_t i, const Source& source) const {
-    const std::size_t b = point_begin_[i], e = point_begin_[i + 1];
-    const Vector<m>& p = (*points_)[i];
-    const double inv_h2 = 1. / (grid_->spacing() * grid_->spacing());
-    constexpr std::size_t most = std::size_t(1) << (2 * m);  // 4^m attached vertices at most
-    std::uint32_t labels[most];
-    double sum[most], weight[most];
-    std::size_t count = 0;
-    for (std::size_t k = b; k < e; ++k) {
-      const std::uint32_t v = slots_[k];
-      if (!fm.is_finalised(v)) continue;
-      const std::uint32_t l = fm.label(v);
-      const Vector<m> c = grid_->position(v);
-      const Vector<m>& s = source(l);
-      const double w = complete_[i] ? weights_[k] : std::exp(-(c - p).squaredNorm() * inv_h2);
-      const double chord = (c - s).norm(), to_p = (p - s).norm();
-      const double estimate = chord > 0. ? fm.value(v) * (to_p / chord) : to_p;
-      std::size_t j = 0;
-      while (j < count && labels[j] != l) ++j;
-      if (j == count) {
-        labels[count] = l;
-        sum[count] = 0.;
-        weight[count] = 0.;
-        ++count;
-      }
-      sum[j] += w * estimate;
-      weight[j] += w;
-    }
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < count; ++j)
-      if (weight[j] > 0.) best = std::min(best, sum[j] / weight[j]);
-    return best;
-  }
-
-  /// returns the number of points that are not inside a cell of band vertices.
-  std::size_t number_of_incomplete_points() const {
-    return std::size_t(std::count(complete_.begin(), complete_.end(), std::uint8_t(0)));
-  }
-
- private:
-  const Grid* grid_;
-  const Point_vector<m>* points_;
-  std::vector<std::size_t> point_begin_;
-  std::vector<std::uint32_t> slots_;
-  std::vector<double> weights_;
-  std::vector<std::uint8_t> complete_;
-  std::vector<std::uint32_t> vertex_begin_;
-  std::vector<std::uint32_t> vertex_points_;
-};
-
-}  // namespace internal
-
 /// \ingroup PkgMeshlessSubdivisionOracles
 /// Intrinsic farthest point simplification (Moenning and Dodgson; paper
 /// Sec. 5.2): chooses base points among `points`, one at a time, each at the
@@ -293,9 +148,8 @@ class Point_field_reader {
 /// until `parameters.size` points are chosen or the covering radius is at
 /// most `parameters.spacing`.  Only selects input points, never moves them.
 ///
-/// Algorithm.  The offset band of `points` is built as by
-/// `Fast_marching_oracle::build_band()` (the same defaults, checks and
-/// errors).  One fast march from `points[first]` gives the geodesic distance
+/// Algorithm.  The offset band of `points` is built as the first stage of
+/// `Fast_marching_oracle::reset()` (the same defaults, checks and errors).  One fast march from `points[first]` gives the geodesic distance
 /// D(x) on the whole band; then, for every new point s, `add_source()` of
 /// `internal::Fast_marching` computes the distance to s alone, only where
 /// it lowers D, i.e. over the new geodesic Voronoi cell of s (the front
@@ -330,8 +184,8 @@ class Point_field_reader {
 /// 12 2^m bytes per input point for the point-vertex attachments.  On 20000
 /// points of the unit sphere (2 million band vertices), 2144 points took
 /// 10 to 19 s on a shared 2-core machine, of which 3 to 7 s built the band.
-/// Sequential except for building the band; the result does not depend on
-/// the number of threads.
+/// Sequential except for building the band (on `ConcurrencyTag`); the result
+/// does not depend on the number of threads.
 ///
 /// Guarantee.  In an exact metric, the chosen set S of covering radius r is
 /// an r-net: every input point is within r of S, and any two chosen points
@@ -350,19 +204,21 @@ class Point_field_reader {
 /// `size` exceeds the number of points or is below d + 2, when `first` is
 /// not an index of `points`, when `spacing` is negative, NaN or infinite,
 /// when a chosen point has no band vertex within the source radius, and for
-/// the errors of `Fast_marching_oracle::build_band()` (fewer than d + 2
-/// points, NaN coordinates, duplicates, a band that does not connect the
-/// points); `std::length_error` when the band exceeds the memory budget.
+/// the errors of the band of `Fast_marching_oracle::reset()` (fewer than
+/// d + 2 points, NaN coordinates, duplicates, a band that does not connect
+/// the points); `std::length_error` when the band exceeds the memory budget.
 ///
 /// \tparam m the ambient dimension.
-template <int m>
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or
+/// `CGAL::Parallel_tag` (the band's loops on TBB's threads, when TBB is linked).
+template <int m, class ConcurrencyTag = CGAL::Sequential_tag>
 Farthest_point_simplification_result farthest_point_simplification(
     const Point_vector<m>& points,
     const Farthest_point_simplification_parameters& parameters = Farthest_point_simplification_parameters()) {
   typedef std::chrono::steady_clock Clock;
   const Clock::time_point start = Clock::now();
   const std::size_t n = points.size();
-  Fast_marching_oracle<m> oracle(parameters.band);  // checks the manifold dimension
+  internal::Offset_band<m, ConcurrencyTag> band(parameters.band);  // checks the manifold dimension
   const int d = parameters.band.manifold_dimension;
   const std::size_t min_size = std::size_t(d + 2);
   const char* what = "farthest point simplification: ";
@@ -387,17 +243,17 @@ Farthest_point_simplification_result farthest_point_simplification(
                                 " is not an index of the " + std::to_string(n) + " points");
 
   Farthest_point_simplification_result result;
-  oracle.build_band(points);
-  const internal::Sparse_band_grid<m>& grid = oracle.grid();
-  result.grid_spacing = oracle.grid_spacing();
-  result.band_radius = oracle.band_radius();
+  band.build(points);
+  const internal::Sparse_band_grid<m>& grid = band.grid();
+  result.grid_spacing = band.dx();
+  result.band_radius = band.radius();
   result.band_vertices = grid.number_of_band_vertices();
-  result.warnings = oracle.warnings();
+  result.warnings = band.warnings();
   result.band_seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   const double source_radius =
       (parameters.source_radius > 0. ? parameters.source_radius : parameters.band.map_source_radius) *
-      oracle.grid_spacing();
+      band.dx();
   const internal::Point_field_reader<m> reader(grid, points);
   internal::Fast_marching<m> fm(grid, true);
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
@@ -507,12 +363,14 @@ Farthest_point_simplification_result farthest_point_simplification(
 /// parameters)`, in the order chosen (copies of input points, bitwise);
 /// `result`, if given, receives the whole result (the natural-neighbour
 /// pairs index the returned points).
-template <int m>
+/// \tparam m the ambient dimension.
+/// \tparam ConcurrencyTag as for `farthest_point_simplification()`.
+template <int m, class ConcurrencyTag = CGAL::Sequential_tag>
 Point_vector<m> farthest_point_simplified(
     const Point_vector<m>& points,
     const Farthest_point_simplification_parameters& parameters = Farthest_point_simplification_parameters(),
     Farthest_point_simplification_result* result = nullptr) {
-  Farthest_point_simplification_result r = farthest_point_simplification<m>(points, parameters);
+  Farthest_point_simplification_result r = farthest_point_simplification<m, ConcurrencyTag>(points, parameters);
   Point_vector<m> out;
   out.reserve(r.indices.size());
   for (std::size_t i : r.indices) out.push_back(points[i]);

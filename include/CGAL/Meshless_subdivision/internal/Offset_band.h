@@ -1,0 +1,435 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The first stage of the fast-marching oracle: the offset band of a point
+// cloud (paper Sec. 4 and 6.2.1): the checks of the points, the density and
+// the defaults, the implicit surface from local PCA, the noise estimate and
+// the sparse grid of the band.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_OFFSET_BAND_H
+#define CGAL_MESHLESS_SUBDIVISION_INTERNAL_OFFSET_BAND_H
+
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
+
+#include <CGAL/tags.h>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <iostream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// prints the time of each phase of the oracle's reset when
+/// CGAL_MESHLESS_SUBDIVISION_VERBOSE is defined.
+struct Phase_timer {
+  std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+  void operator()(const char* what) {
+#ifdef CGAL_MESHLESS_SUBDIVISION_VERBOSE
+    const auto now = std::chrono::steady_clock::now();
+    std::cerr << "[Fast_marching_oracle] " << what << ": " << std::chrono::duration<double>(now - t).count()
+              << " s\n";
+    t = now;
+#else
+    (void)what;
+#endif
+  }
+};
+
+/// A union-find over indices.
+struct Union_find {
+  std::vector<std::size_t> parent;
+  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
+  std::size_t find(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  bool unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return false;
+    parent[std::max(a, b)] = std::min(a, b);
+    return true;
+  }
+};
+
+/// The offset band of a point cloud sampling a d-manifold of R^m: the grid
+/// vertices within r_i of some point p_i (the union of balls), of which, with
+/// a thin band, only those near the implicit surface of the points (see
+/// `Fast_marching_oracle`).  `build()` is `estimate_surface()` then
+/// `build_grid()`; a retry with another thin band width calls `build_grid()`
+/// alone.  The parallel loops run on `ConcurrencyTag`.
+template <int m, class ConcurrencyTag = CGAL::Sequential_tag>
+class Offset_band {
+ public:
+  typedef Meshless_subdivision::Vector<m> Vector;
+  typedef Eigen::Matrix<double, m, m> Matrix;
+  typedef Sparse_band_grid<m> Grid;
+
+  /// a band with the settings `parameters`; throws `std::invalid_argument`
+  /// for a manifold dimension outside [1, m - 1].
+  explicit Offset_band(const Fast_marching_oracle_parameters& parameters) : parameters_(parameters) {
+    if (parameters_.manifold_dimension < 1 || parameters_.manifold_dimension >= m)
+      throw std::invalid_argument("the manifold dimension must be in [1, " + std::to_string(m - 1) + "]");
+  }
+
+  /// computes the band of `points` with the thin band of the settings.
+  void build(const Point_vector<m>& points) {
+    estimate_surface(points);
+    build_grid(parameters_.surface_band_width);
+  }
+
+  /// the first part of the band: the checks of the points, the density, the
+  /// defaults, the implicit surface (the local PCA) and the noise estimate;
+  /// clears the warnings.
+  void estimate_surface(const Point_vector<m>& points) {
+    Phase_timer timer;
+    const int d = parameters_.manifold_dimension;
+    const std::size_t n = points.size();
+    warnings_.clear();
+    if (n < std::size_t(d + 2))
+      throw std::invalid_argument("the fast-marching oracle needs at least " + std::to_string(d + 2) +
+                                  " points, got " + std::to_string(n));
+    for (std::size_t i = 0; i < n; ++i)
+      if (!points[i].allFinite())
+        throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
+    points_ = points;
+
+    // nearest neighbours: duplicates, the density, the local PCA
+    K_nearest_neighbors<m> knn;
+    const std::size_t k = std::min<std::size_t>(std::max(parameters_.pca_neighbors, 3), n - 1);
+    knn.compute(points_, k);
+    double mean_nn = 0.;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (knn.distance[i * k] == 0.) {
+        std::size_t j = knn.index[i * k];
+        std::ostringstream os;
+        os << "points " << std::min(i, j) << " and " << std::max(i, j)
+           << " are the same point; remove duplicate points from the input";
+        throw std::invalid_argument(os.str());
+      }
+      mean_nn += knn.distance[i * k];
+    }
+    mean_nn /= double(n);
+    mean_nn_ = mean_nn;
+    dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : parameters_.grid_spacing_factor * mean_nn;
+    if (!(dx_ > 0.) || !std::isfinite(dx_)) throw std::invalid_argument("the grid spacing must be positive");
+    if (!parameters_.point_radii.empty()) {
+      if (parameters_.point_radii.size() != n)
+        throw std::invalid_argument("point_radii has " + std::to_string(parameters_.point_radii.size()) +
+                                    " radii for " + std::to_string(n) + " points");
+      radii_ = parameters_.point_radii;
+    } else {
+      double r = parameters_.band_radius;
+      if (!(r > 0.)) {
+        r = 0.;
+        for (std::size_t i = 0; i < n; ++i) r = std::max(r, knn.distance[i * k + std::min<std::size_t>(2, k - 1)]);
+        r += 2. * dx_;
+      }
+      radii_.assign(n, r);
+    }
+    r_ = *std::max_element(radii_.begin(), radii_.end());
+
+    // a band that cannot connect the points: the union of balls is connected
+    // iff every edge of the Euclidean minimum spanning tree is shorter than
+    // the sum of the radii of its ends
+    const double mst = longest_mst_edge(knn);
+    connecting_radius_ = 0.5 * mst * 1.1 + 2. * dx_;
+    if (parameters_.expect_connected) {
+      Union_find uf(n);
+      std::size_t comps = n;
+      std::vector<std::array<std::size_t, 2>> candidates;
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < k; ++j) {
+          const std::size_t q = knn.index[i * k + j];
+          if (knn.distance[i * k + j] < radii_[i] + radii_[q] && uf.unite(i, q)) --comps;
+        }
+      if (comps > 1 && !balls_connected(uf, comps)) throw_disconnected("the balls of the band", connecting_radius_);
+    }
+
+    timer("knn");
+    // per-point normal-space projectors by local PCA
+    normal_projectors_.assign(n, Matrix::Zero());
+    std::vector<double> pca_residuals(n, 0.);
+    parallel_for<ConcurrencyTag>(0, n, [&](std::size_t i) {
+      Vector c = points_[i];
+      for (std::size_t j = 0; j < k; ++j) c += points_[knn.index[i * k + j]];
+      c /= double(k + 1);
+      Matrix cov = (points_[i] - c) * (points_[i] - c).transpose();
+      for (std::size_t j = 0; j < k; ++j) {
+        const Vector e = points_[knn.index[i * k + j]] - c;
+        cov.noalias() += e * e.transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Matrix> es(cov);
+      const auto nrm = es.eigenvectors().leftCols(m - d);
+      normal_projectors_[i] = nrm * nrm.transpose();
+      // the RMS distance of the neighbourhood to its tangent plane: noise (and curvature)
+      pca_residuals[i] = std::sqrt(std::max(0., es.eigenvalues().head(m - d).sum()) / double(k + 1));
+    });
+    h_surface_ = parameters_.surface_bandwidth_factor * mean_nn;
+    surface_grid_.build(points_, 3. * h_surface_);
+
+    // the noise: how far the points are from their implicit surface
+    double noise = 0.;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double s = surface_distance(points_[i]);
+      if (s > noise) {
+        noise = s;
+        worst = i;
+      }
+    }
+    const double pca_noise =
+        std::accumulate(pca_residuals.begin(), pca_residuals.end(), 0.) / double(n);  // the mean over the points
+    if (pca_noise > noise) {
+      noise = pca_noise;
+      worst = std::size_t(std::max_element(pca_residuals.begin(), pca_residuals.end()) - pca_residuals.begin());
+    }
+    noise_ = noise;
+    // The amplitude of the noise: the residual of a plane fitted to k + 1
+    // noisy points is about 0.8 sigma, and the points spread to about
+    // 3 sigma; the paper needs the noise bounded by the band radius (Sec. 4).
+    noise_amplitude_ = std::max(noise, 3. * pca_noise);
+    if (noise_amplitude_ > r_) {
+      std::ostringstream os;
+      os << "the noise of the points (around point " << worst << ") reaches about " << noise_amplitude_
+         << " from their implicit surface (3 x the mean RMS residual of the local tangent planes), more than the "
+            "band radius "
+         << r_ << ": the noise is larger than the band and the distances lose their meaning; increase --band-radius";
+      warnings_.push_back(os.str());
+    }
+    timer("surface");
+  }
+
+  /// the second part of the band: the sparse grid of the union of balls,
+  /// with a thin band of half-width `surface_band_width` dx (0: none)
+  void build_grid(double surface_band_width) {
+    Phase_timer timer;
+    // The thin band keeps the vertices within w of the implicit surface; it
+    // must hold every point with room for its source vertices, so noisy
+    // points widen it (the bias of the distances grows with it).
+    const bool thin = surface_band_width > 0.;
+    const double w = std::max(surface_band_width * dx_, noise_ + parameters_.source_radius * dx_);
+    surface_band_half_width_ = thin ? w : 0.;
+    const double budget = parameters_.memory_budget_gib * 1073741824.;
+    const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
+    grid_ = Grid();
+    if (thin)
+      grid_.template build<ConcurrencyTag>(
+          points_, radii_, dx_, budget, fraction,
+          [&](const Vector& centre, double reach) {
+            // the points that can matter anywhere within reach of the centre
+            std::vector<std::size_t> near;
+            surface_grid_.for_each_in_ball(centre, 3. * h_surface_ + reach,
+                                           [&](std::size_t j, double) { near.push_back(j); });
+            // (the block test takes the smooth estimate alone: the distance to
+            // the nearest point's plane jumps where the nearest point changes)
+            return [this, near](const Vector& x, bool lipschitz_part = false) {
+              return surface_distance(x, near, lipschitz_part);
+            };
+          },
+          w);
+    else
+      grid_.template build<ConcurrencyTag>(
+          points_, radii_, dx_, budget, fraction,
+          [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0.);
+
+    timer("band");
+  }
+
+  /// returns the settings.
+  const Fast_marching_oracle_parameters& parameters() const { return parameters_; }
+  /// returns the points of the last build.
+  const Point_vector<m>& points() const { return points_; }
+  /// returns the sparse grid of the band.
+  const Grid& grid() const { return grid_; }
+  /// returns the grid spacing dx.
+  double dx() const { return dx_; }
+  /// returns the largest ball radius r.
+  double radius() const { return r_; }
+  /// returns the half-width of the thin band (0: none).
+  double surface_band_half_width() const { return surface_band_half_width_; }
+  /// returns the mean nearest-neighbour distance of the points.
+  double mean_nearest_neighbor_distance() const { return mean_nn_; }
+  /// returns the noise estimate (see `Fast_marching_statistics::noise_level`).
+  double noise_level() const { return noise_; }
+  /// returns the estimated amplitude of the noise.
+  double noise_amplitude() const { return noise_amplitude_; }
+  /// returns a band radius that would connect the points (from the Euclidean
+  /// minimum spanning tree).
+  double connecting_radius() const { return connecting_radius_; }
+  /// returns the hash grid of the points, of cell 3 h.
+  const Point_hash_grid<m>& point_grid() const { return surface_grid_; }
+  /// returns the warnings of the last `estimate_surface()`.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// returns the estimated distance from `x` to the implicit surface of the
+  /// points (see `Fast_marching_oracle`; infinity far from the points).
+  double surface_distance(const Vector& x) const {
+    thread_local std::vector<std::size_t> near;
+    near.clear();
+    surface_grid_.for_each_in_ball(x, 3. * h_surface_, [&](std::size_t j, double) { near.push_back(j); });
+    return surface_distance(x, near);
+  }
+
+  // the component of v in the tangent space at g (the m-d largest
+  // eigenvectors of the averaged normal projector span the normal space)
+  Vector tangent(const Vector& g, const Vector& v) const {
+    Vector a;
+    Matrix p;
+    if (!surface_frame(g, a, p)) return v;
+    Eigen::SelfAdjointEigenSolver<Matrix> es(p);
+    const auto nrm = es.eigenvectors().rightCols(m - parameters_.manifold_dimension);
+    return v - nrm * (nrm.transpose() * v);
+  }
+
+  // The sums behind the implicit surface at x: over the points p_j within
+  // the support 3 h of x, the Gaussian weights w_j = exp(-|p_j - x|^2 / h^2),
+  // their sums of w_j p_j and of w_j P_j (the normal-space projectors), and
+  // the nearest point (the smallest index among equally near ones).
+  struct Surface_sums {
+    double weight = 0.;
+    Vector a = Vector::Zero();
+    Matrix p = Matrix::Zero();
+    std::size_t nearest = std::numeric_limits<std::size_t>::max();
+    double nearest_d2 = std::numeric_limits<double>::infinity();
+  };
+
+  // adds point j, at squared distance d2 from x, to the sums (nothing beyond the support)
+  void add_to_surface_sums(Surface_sums& s, std::size_t j, double d2) const {
+    if (d2 > 9. * h_surface_ * h_surface_) return;
+    const double inv_h2 = 1. / (h_surface_ * h_surface_);
+    const double w = std::exp(-d2 * inv_h2);
+    s.weight += w;
+    s.a += w * points_[j];
+    s.p += w * normal_projectors_[j];
+    if (d2 < s.nearest_d2 || (d2 == s.nearest_d2 && j < s.nearest)) {
+      s.nearest_d2 = d2;
+      s.nearest = j;
+    }
+  }
+
+  // a(x) and the averaged normal projector P(x); false far from the points
+  bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
+    Surface_sums s;
+    surface_grid_.for_each_in_ball(x, 3. * h_surface_,
+                                   [&](std::size_t j, double d2) { add_to_surface_sums(s, j, d2); });
+    if (!(s.weight > 0.)) return false;
+    a = s.a / s.weight;
+    p = s.p / s.weight;
+    return true;
+  }
+
+  // surface_distance(x) over the candidate points `near` (a superset of
+  // the points within the support of x); with `smooth_only`, the first
+  // estimate alone, sqrt((x-a)^T P (x-a)), a lower bound that varies
+  // continuously with x
+  double surface_distance(const Vector& x, const std::vector<std::size_t>& near, bool smooth_only = false) const {
+    Surface_sums s;
+    for (std::size_t j : near) add_to_surface_sums(s, j, (points_[j] - x).squaredNorm());
+    if (!(s.weight > 0.)) return std::numeric_limits<double>::infinity();
+    const Vector e = x - s.a * (1. / s.weight);
+    const double smooth = std::max(0., e.dot(s.p * e) / s.weight);
+    if (smooth_only) return std::sqrt(smooth);
+    const Vector f = x - points_[s.nearest];
+    return std::sqrt(std::max(smooth, f.dot(normal_projectors_[s.nearest] * f)));
+  }
+
+
+  /// throws `std::invalid_argument`: the band of `what` does not connect
+  /// the points (into `comps` components, when not 0), `radius` would.
+  [[noreturn]] void throw_disconnected(const char* what, double radius, std::size_t comps = 0) const {
+    std::ostringstream os;
+    os << what << " (radius " << r_ << ", grid spacing " << dx_ << ") does not connect the points";
+    if (comps) os << ": it has " << comps << " components";
+    os << "; a band radius of about " << radius
+       << " (half the longest edge of the Euclidean minimum spanning tree, plus a margin) would connect them: "
+          "increase --band-radius, or set expect_connected to false if the points sample several separate parts";
+    throw std::invalid_argument(os.str());
+  }
+
+ private:
+  double longest_mst_edge(const K_nearest_neighbors<m>& knn) const {
+    const std::size_t n = points_.size(), k = knn.k;
+    std::vector<std::pair<double, std::array<std::size_t, 2>>> edges;
+    edges.reserve(n * k);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < k; ++j) edges.push_back({knn.distance[i * k + j], {i, knn.index[i * k + j]}});
+    std::sort(edges.begin(), edges.end());
+    Union_find uf(n);
+    std::size_t comps = n;
+    double longest = 0.;
+    for (const auto& e : edges)
+      if (uf.unite(e.second[0], e.second[1])) {
+        longest = std::max(longest, e.first);
+        --comps;
+      }
+    if (comps == 1) return longest;
+    // the k-nearest-neighbour graph falls apart: Prim's algorithm on all pairs
+    std::vector<double> best(n, std::numeric_limits<double>::infinity());
+    std::vector<bool> in(n, false);
+    best[0] = 0.;
+    longest = 0.;
+    for (std::size_t it = 0; it < n; ++it) {
+      std::size_t u = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!in[i] && (u == n || best[i] < best[u])) u = i;
+      in[u] = true;
+      longest = std::max(longest, best[u]);
+      for (std::size_t i = 0; i < n; ++i)
+        if (!in[i]) best[i] = std::min(best[i], (points_[i] - points_[u]).norm());
+    }
+    return longest;
+  }
+
+  // whether the union of balls is connected, given the components of the
+  // k-nearest-neighbour pairs whose balls meet (exact, by all pairs between components)
+  bool balls_connected(Union_find& uf, std::size_t comps) const {
+    const std::size_t n = points_.size();
+    for (std::size_t i = 0; i < n && comps > 1; ++i)
+      for (std::size_t j = i + 1; j < n && comps > 1; ++j)
+        if (uf.find(i) != uf.find(j) && (points_[i] - points_[j]).norm() < radii_[i] + radii_[j] && uf.unite(i, j))
+          --comps;
+    return comps == 1;
+  }
+
+  // the connected components of the natural-neighbour graph: each point's
+
+  Fast_marching_oracle_parameters parameters_;
+  Point_vector<m> points_;
+  std::vector<double> radii_;
+  std::vector<Matrix, Eigen::aligned_allocator<Matrix>> normal_projectors_;
+  Point_hash_grid<m> surface_grid_;
+  double h_surface_ = 0.;
+  double surface_band_half_width_ = 0.;
+  double noise_amplitude_ = 0.;
+  double mean_nn_ = 0.;
+  double dx_ = 0.;
+  double r_ = 0.;
+  double connecting_radius_ = 0.;
+  double noise_ = 0.;
+  Grid grid_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace internal
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_INTERNAL_OFFSET_BAND_H
