@@ -97,7 +97,7 @@ BENCHMARK(BM_fast_marching_local_maps)->Unit(benchmark::kMillisecond);
 
 void BM_oracle_reset(benchmark::State& state) {
   const Point_vector<3> pts = regular_sphere_points<3>(std::size_t(state.range(0)), 1);
-  Fast_marching_oracle<3> o;
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> o;
   std::map<std::string, double> phases;
   for (auto _ : state) {
     std::ostringstream log;
@@ -113,11 +113,11 @@ void BM_oracle_reset(benchmark::State& state) {
     }
   }
   for (const auto& p : phases) state.counters["s_" + p.first] = p.second / double(state.iterations());
-  state.counters["band_vertices"] = double(o.number_of_band_vertices());
-  state.counters["grid_spacing"] = o.grid_spacing();
-  state.counters["bytes_per_band_vertex"] = o.bytes_per_band_vertex();
-  state.counters["local_map_MiB"] = double(o.local_map_bytes()) / 1048576.;
-  state.counters["local_map_vertices"] = double(o.number_of_local_map_vertices());
+  state.counters["band_vertices"] = double(o.statistics().band_vertices);
+  state.counters["grid_spacing"] = o.statistics().grid_spacing;
+  state.counters["bytes_per_band_vertex"] = o.statistics().bytes_per_band_vertex;
+  state.counters["local_map_MiB"] = double(o.statistics().local_map_bytes) / 1048576.;
+  state.counters["local_map_vertices"] = double(o.statistics().local_map_vertices);
 }
 BENCHMARK(BM_oracle_reset)->Arg(2144)->Arg(8570)->Unit(benchmark::kSecond)->Iterations(1);
 

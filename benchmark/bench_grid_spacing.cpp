@@ -62,7 +62,7 @@ void BM_meshless_iteration(benchmark::State& state) {
   Point_vector<3> p;
   for (auto _ : state) {
     p = base_set();
-    Fast_marching_oracle<3> oracle(parameters(factor));
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle(parameters(factor));
     subdivide<CGAL::Parallel_tag>(p, oracle);
   }
   state.counters["output"] = double(p.size());
@@ -95,7 +95,7 @@ Accuracy accuracy(int factor, const std::array<double, 10>& exact_rho, const Exa
   for (int k = 0; k < 10; ++k) a.rho_difference = std::max(a.rho_difference, std::abs(rho[k] - exact_rho[k]));
 
   const Point_vector<3>& base = base_set();
-  Fast_marching_oracle<3> neighbours(parameters(factor));
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> neighbours(parameters(factor));
   neighbours.reset(base);
   std::size_t common = 0, found = 0, truth = 0;
   for (std::size_t i = 0; i < base.size(); ++i) {
@@ -113,7 +113,7 @@ Accuracy accuracy(int factor, const std::array<double, 10>& exact_rho, const Exa
   Fast_marching_oracle_parameters full = parameters(factor);
   full.map_extent_factor = 0.;  // no maps: distances only
   full.map_margin = 1.;
-  Fast_marching_oracle<3> distances(full);
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> distances(full);
   distances.reset(sphere_8570);
   const std::size_t sources[2] = {0, 4321};
   for (int s = 0; s < 2; ++s) {
@@ -140,7 +140,8 @@ Accuracy accuracy(int factor, const std::array<double, 10>& exact_rho, const Exa
     const Point_vector<3> loop = loop_subdivide(noisy, directions.hull_triangles(), 1).points;
     Alexa_adamson_parameters smoothing;
     smoothing.bandwidth_factor = 3.;
-    Fast_marching_oracle<3> oracle{parameters(factor), Alexa_adamson_projector<3>(smoothing)};
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle{parameters(factor),
+                                                                           Alexa_adamson_projector<3>(smoothing)};
     Point_vector<3> q = noisy;
     subdivide<CGAL::Parallel_tag>(q, oracle);
     const Mean_std h_in = height_statistics<3>(noisy), h_out = height_statistics<3>(q);

@@ -48,7 +48,7 @@ void BM_meshless_iteration(benchmark::State& state) {
   std::size_t out = 0;
   for (auto _ : state) {
     Point_vector<3> p = c.points;
-    Fast_marching_oracle<3> oracle;
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle;
     subdivide<CGAL::Parallel_tag>(p, oracle);
     out = p.size();
   }
@@ -82,12 +82,13 @@ BENCHMARK(BM_edge_aware_upsample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
 int memory_run() {
   const Point_vector<3> big = torus_points(200000, 1., 0.4);
   const double before = peak_rss_gib();
-  Fast_marching_oracle<3> oracle;
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle;
   oracle.reset(big);
   std::printf("\n200K-point torus (%zu points): oracle reset, peak resident memory %.2f GiB (%.2f GiB before the "
               "reset, the points), %zu band vertices, %.1f bytes per band vertex, local maps %.2f GiB\n",
-              big.size(), peak_rss_gib(), before, oracle.number_of_band_vertices(), oracle.bytes_per_band_vertex(),
-              double(oracle.local_map_bytes()) / (1024. * 1024. * 1024.));
+              big.size(), peak_rss_gib(), before, oracle.statistics().band_vertices,
+              oracle.statistics().bytes_per_band_vertex,
+              double(oracle.statistics().local_map_bytes) / (1024. * 1024. * 1024.));
   return 0;
 }
 

@@ -237,7 +237,7 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
   fp.size = size;
   if (o.memory_budget_gib > 0.) fp.band.memory_budget_gib = o.memory_budget_gib;
   MS::Farthest_point_simplification_result simp;
-  const MS::Point_vector<3> base = MS::farthest_point_simplified<3>(dense, fp, &simp);
+  const MS::Point_vector<3> base = MS::farthest_point_simplified<3, CGAL::Parallel_tag>(dense, fp, &simp);
   r.simplification_seconds = simp.seconds;
   r.band_seconds = simp.band_seconds;
   r.covering_radius = simp.covering_radius;
@@ -256,12 +256,13 @@ void run_shape(const Options& o, const Reporter& report, const Shape_entry& entr
   {
     MS::Fast_marching_oracle_parameters op;
     if (o.memory_budget_gib > 0.) op.memory_budget_gib = o.memory_budget_gib;
-    MS::Fast_marching_oracle<3> oracle(op);
+    MS::Fast_marching_oracle<3, MS::Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle(op);
     t = Clock::now();
     oracle.reset(base, simp.natural_neighbor_pairs);
     const auto band = [&oracle]() {
-      return "dx " + fmt("%.4g", oracle.grid_spacing()) + ", r " + fmt("%.4g", oracle.band_radius()) + ", " +
-             std::to_string(oracle.number_of_band_vertices()) + " band vertices";
+      const MS::Fast_marching_statistics s = oracle.statistics();
+      return "dx " + fmt("%.4g", s.grid_spacing) + ", r " + fmt("%.4g", s.band_radius) + ", " +
+             std::to_string(s.band_vertices) + " band vertices";
     };
     report.say("  oracle on P0: " + band() + " (" + fmt("%.1f", seconds_since(t)) + " s)");
     for (int level = 1; level <= 2; ++level) {

@@ -81,7 +81,8 @@ void noise_experiment(const Point_vector<3>& base, const std::string& out_dir, s
     // the input's.)
     Alexa_adamson_parameters smoothing;
     smoothing.bandwidth_factor = 3.;
-    Fast_marching_oracle<3> oracle{Fast_marching_oracle_parameters{}, Alexa_adamson_projector<3>(smoothing)};
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle{Fast_marching_oracle_parameters{},
+                                                                           Alexa_adamson_projector<3>(smoothing)};
     sets[2] = noisy;
     subdivide<CGAL::Parallel_tag>(sets[2], oracle);
     rows[l].seconds[2] = seconds_since(t0);

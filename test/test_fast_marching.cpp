@@ -12,6 +12,7 @@
 #include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
@@ -35,6 +36,10 @@
 using namespace CGAL::Meshless_subdivision;
 
 namespace {
+
+// the oracle as the tools run it: its reset() on TBB's threads
+template <int m>
+using Parallel_oracle = Fast_marching_oracle<m, Alexa_adamson_projector<m>, CGAL::Parallel_tag>;
 
 struct Error_stats {
   double mean = 0., max = 0., bias = 0.;
@@ -73,9 +78,9 @@ const Point_vector<3>& sphere_2144() {
 }
 
 // one oracle on the 2144-point sphere, with default parameters, shared by the tests
-const Fast_marching_oracle<3>& oracle_2144() {
-  static Fast_marching_oracle<3> o = [] {
-    Fast_marching_oracle<3> x;
+const Parallel_oracle<3>& oracle_2144() {
+  static Parallel_oracle<3> o = [] {
+    Parallel_oracle<3> x;
     x.reset(sphere_2144());
     return x;
   }();
@@ -537,15 +542,16 @@ TEST(Fast_marching_oracle, SphereGeodesicDistances) {
   Fast_marching_oracle_parameters prm;
   prm.map_extent_factor = 0.;  // this test uses fresh full maps only
   prm.map_margin = 1.;
-  Fast_marching_oracle<3> o(prm);
+  Parallel_oracle<3> o(prm);
   o.reset(pts);
   for (std::size_t src : {std::size_t(0), std::size_t(4321)}) {
     const std::vector<double> d = o.distances_from(src);
     const Error_stats s = relative_errors(d, n, 0.3, [&](std::size_t j) {
       return internal::great_circle_distance<3>(pts[src], pts[j]);
     });
-    std::cout << "sphere 8570: dx " << o.grid_spacing() << " r " << o.band_radius() << " band vertices "
-              << o.number_of_band_vertices() << ": mean relative error " << s.mean << ", max " << s.max
+    std::cout << "sphere 8570: dx " << o.statistics().grid_spacing << " r " << o.statistics().band_radius
+              << " band vertices "
+              << o.statistics().band_vertices << ": mean relative error " << s.mean << ", max " << s.max
               << ", bias " << s.bias << " over " << s.count << " points\n";
     EXPECT_GT(s.count, 7000);
     EXPECT_LE(s.mean, 0.02);
@@ -565,7 +571,7 @@ TEST(Fast_marching_oracle, FlatTorusInR4) {
       pts.push_back(Vector<4>(std::cos(a), std::sin(a), std::cos(b), std::sin(b)) * (scale / std::sqrt(2.)));
       angles.push_back({a, b});
     }
-  Fast_marching_oracle<4> o;
+  Parallel_oracle<4> o;
   o.reset(pts);
   auto wrap = [](double t) {
     t = std::fmod(std::abs(t), 2. * M_PI);
@@ -576,15 +582,17 @@ TEST(Fast_marching_oracle, FlatTorusInR4) {
     const double da = wrap(angles[j].first - angles[0].first), db = wrap(angles[j].second - angles[0].second);
     return scale * std::sqrt(da * da + db * db) / std::sqrt(2.);
   });
-  std::cout << "flat torus in R^4 (" << pts.size() << " points): dx " << o.grid_spacing() << " band vertices "
-            << o.number_of_band_vertices() << ", " << o.bytes_per_band_vertex()
+  std::cout << "flat torus in R^4 (" << pts.size() << " points): dx " << o.statistics().grid_spacing
+            << " band vertices "
+            << o.statistics().band_vertices << ", " << o.statistics().bytes_per_band_vertex
             << " bytes/vertex: mean relative error " << s.mean << ", max " << s.max << ", bias " << s.bias << "\n";
   EXPECT_LE(s.mean, 0.03);
   // the memory estimate checked against the budget covers the maps, without
   // refusing levels that fit (1.14 x measured)
-  std::cout << "local maps: " << o.local_map_bytes() << " bytes, estimated " << o.local_map_bytes_estimate() << "\n";
-  EXPECT_GE(o.local_map_bytes_estimate(), double(o.local_map_bytes()));
-  EXPECT_LE(o.local_map_bytes_estimate(), 1.5 * double(o.local_map_bytes()));
+  std::cout << "local maps: " << o.statistics().local_map_bytes << " bytes, estimated "
+            << o.statistics().local_map_bytes_estimate << "\n";
+  EXPECT_GE(o.statistics().local_map_bytes_estimate, double(o.statistics().local_map_bytes));
+  EXPECT_LE(o.statistics().local_map_bytes_estimate, 1.5 * double(o.statistics().local_map_bytes));
   // every point has neighbours; the lattice has 6 each
   double degree = 0.;
   for (std::size_t i = 0; i < pts.size(); ++i) degree += double(o.natural_neighbors(i).size());
@@ -614,16 +622,18 @@ TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
     truth += b.size();
   }
   const double recall = double(common) / double(truth), extra = double(found - common) / double(truth);
-  std::cout << "sphere 2144: dx " << o.grid_spacing() << " r " << o.band_radius() << " band vertices "
-            << o.number_of_band_vertices() << ": Delaunay edges found " << recall * 100. << "%, extra pairs "
+  std::cout << "sphere 2144: dx " << o.statistics().grid_spacing << " r " << o.statistics().band_radius
+            << " band vertices "
+            << o.statistics().band_vertices << ": Delaunay edges found " << recall * 100. << "%, extra pairs "
             << extra * 100. << "%\n";
   EXPECT_GE(recall, 0.97);
   EXPECT_LE(extra, 0.05);
   EXPECT_TRUE(o.warnings().empty());
   // the memory estimate of the maps covers them (1.17 x measured here)
-  std::cout << "local maps: " << o.local_map_bytes() << " bytes, estimated " << o.local_map_bytes_estimate() << "\n";
-  EXPECT_GE(o.local_map_bytes_estimate(), double(o.local_map_bytes()));
-  EXPECT_LE(o.local_map_bytes_estimate(), 1.5 * double(o.local_map_bytes()));
+  std::cout << "local maps: " << o.statistics().local_map_bytes << " bytes, estimated "
+            << o.statistics().local_map_bytes_estimate << "\n";
+  EXPECT_GE(o.statistics().local_map_bytes_estimate, double(o.statistics().local_map_bytes));
+  EXPECT_LE(o.statistics().local_map_bytes_estimate, 1.5 * double(o.statistics().local_map_bytes));
 }
 
 // Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood
@@ -644,7 +654,7 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
   Fast_marching_oracle_parameters prm;
   prm.band_radius = 0.09;
   prm.expect_connected = false;
-  Fast_marching_oracle<3> o(prm);
+  Parallel_oracle<3> o(prm);
   o.reset(pts);
   std::size_t across = 0, pairs = 0;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -657,7 +667,7 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
   // with expect_connected, the two sheets are refused, naming a radius
   Fast_marching_oracle_parameters one = prm;
   one.expect_connected = true;
-  Fast_marching_oracle<3> o1(one);
+  Parallel_oracle<3> o1(one);
   try {
     o1.reset(pts);
     ADD_FAILURE() << "two separate sheets accepted as one manifold";
@@ -685,10 +695,12 @@ TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   for (const auto& p : sheet(20, 0.1, gap)) pts.push_back(p);
   Fast_marching_oracle_parameters prm;
   prm.expect_connected = false;
-  Fast_marching_oracle<3> o(prm);
+  Parallel_oracle<3> o(prm);
   o.reset(pts);
-  ASSERT_GT(o.band_radius(), 0.5 * gap);  // the union of balls crosses the gap
-  EXPECT_GT(o.surface_distance(Vector<3>(0.95, 0.95, 0.5 * gap)), o.surface_band_half_width());
+  ASSERT_GT(o.statistics().band_radius, 0.5 * gap);  // the union of balls crosses the gap
+  internal::Offset_band<3> band(prm);  // the oracle's first stage: its implicit surface
+  band.estimate_surface(pts);
+  EXPECT_GT(band.surface_distance(Vector<3>(0.95, 0.95, 0.5 * gap)), o.statistics().surface_band_half_width);
   auto on_rim = [](const Vector<3>& p) {
     return std::min({p.x(), p.y(), 1.9 - p.x(), 1.9 - p.y()}) < 0.05;
   };
@@ -754,7 +766,7 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
   }
   std::cout << "centroids on sphere 2144: max distance to the Karcher mean " << worst << " (mean " << mean / count
             << "); projected Euclidean centroid: " << worst_g0 << "; descent failures "
-            << o.number_of_descent_failures() << "\n";
+            << o.statistics().descent_failures << "\n";
   // the mean spacing is 0.075: within 3% (max) and 1.3% (mean) of it; the
   // descent measured 1.2e-3 and 3.9e-4 (with multilinear gradients of the
   // distance maps it was 9.5e-3 and 3.5e-3)
@@ -773,11 +785,11 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
 TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   const Point_vector<3>& pts = sphere_2144();
   const auto& full = oracle_2144();
-  Fast_marching_oracle<3> avg;
+  Parallel_oracle<3> avg;
   avg.reset(pts, Centroid_use::averaging);
-  std::cout << "local map vertices: " << full.number_of_local_map_vertices() << " for any centroid, "
-            << avg.number_of_local_map_vertices() << " for the averaging\n";
-  EXPECT_LT(double(avg.number_of_local_map_vertices()), 0.8 * double(full.number_of_local_map_vertices()));
+  std::cout << "local map vertices: " << full.statistics().local_map_vertices << " for any centroid, "
+            << avg.statistics().local_map_vertices << " for the averaging\n";
+  EXPECT_LT(double(avg.statistics().local_map_vertices), 0.8 * double(full.statistics().local_map_vertices));
   double worst = 0.;
   for (std::size_t p = 0; p < pts.size(); ++p) {
     ASSERT_EQ(avg.natural_neighbors(p), full.natural_neighbors(p));
@@ -789,10 +801,10 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
     one_ring.insert(one_ring.begin(), p);
     worst = std::max(worst, (avg.weighted_centroid(one_ring, w) - full.weighted_centroid(one_ring, w)).norm());
   }
-  const std::size_t misses = avg.number_of_map_misses(), failures = avg.number_of_descent_failures(),
-                    extensions = avg.number_of_map_extensions();
+  const std::size_t misses = avg.statistics().map_misses, failures = avg.statistics().descent_failures,
+                    extensions = avg.statistics().map_extensions;
   std::cout << "averaging centroids, shorter maps against full maps: max difference " << worst << " (dx "
-            << full.grid_spacing() << "), map misses " << misses << ", extensions " << extensions << "\n";
+            << full.statistics().grid_spacing << "), map misses " << misses << ", extensions " << extensions << "\n";
   EXPECT_EQ(worst, 0.);
   EXPECT_EQ(misses, 0u);
   EXPECT_EQ(failures, 0u);
@@ -809,19 +821,19 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
           std::max(worst_refinement, (avg.weighted_centroid(joint, w) - full.weighted_centroid(joint, w)).norm());
     }
   // (the counters add up since the reset)
-  const std::size_t extended = avg.number_of_map_extensions() - extensions;
+  const std::size_t extended = avg.statistics().map_extensions - extensions;
   std::cout << "refinement centroids on the averaging maps: " << extended
             << " maps extended, max difference to the full maps' " << worst_refinement << ", map misses "
-            << avg.number_of_map_misses() - misses << ", descent failures "
-            << avg.number_of_descent_failures() - failures << "\n";
+            << avg.statistics().map_misses - misses << ", descent failures "
+            << avg.statistics().descent_failures - failures << "\n";
   EXPECT_GT(extended, 0u);
   EXPECT_EQ(worst_refinement, 0.);
-  EXPECT_EQ(avg.number_of_map_misses(), misses);
-  EXPECT_EQ(avg.number_of_descent_failures(), failures);
+  EXPECT_EQ(avg.statistics().map_misses, misses);
+  EXPECT_EQ(avg.statistics().descent_failures, failures);
   // the geodesic distances (for weights that need them) too: to the
   // neighbours, which the shortened maps reach, and across the 2-ring, which
   // they need not (extended maps, or the path through a common neighbour)
-  const std::size_t before = avg.number_of_map_extensions();
+  const std::size_t before = avg.statistics().map_extensions;
   std::size_t pairs = 0, differ = 0;
   for (std::size_t p = 0; p < pts.size(); p += 7) {
     std::set<std::size_t> ring;  // the 1- and 2-ring of p, each point once
@@ -836,9 +848,9 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
     }
   }
   std::cout << "geodesic distances on the averaging maps: " << pairs << " pairs (1- and 2-ring), " << differ
-            << " differ from the full maps', " << avg.number_of_map_extensions() - before << " maps extended\n";
+            << " differ from the full maps', " << avg.statistics().map_extensions - before << " maps extended\n";
   EXPECT_EQ(differ, 0u);
-  EXPECT_GT(avg.number_of_map_extensions(), before);
+  EXPECT_GT(avg.statistics().map_extensions, before);
 }
 
 // A mask whose Euclidean centroid lies beyond the projector's reach (points
@@ -847,7 +859,7 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
 // in both oracles; each such start is counted.
 TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
   const Point_vector<3>& pts = sphere_2144();
-  Fast_marching_oracle<3> o;
+  Parallel_oracle<3> o;
   o.reset(pts);
   // p, its antipode q, and a neighbour of each
   std::size_t q = 1;
@@ -860,19 +872,19 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
   for (std::size_t k = 0; k < mask.size(); ++k) e += w[k] * pts[mask[k]];
   ASSERT_LT(e.norm(), 0.2);  // far inside: beyond the projector's reach
   EXPECT_THROW(o.projector().project(e), std::runtime_error);
-  EXPECT_EQ(o.number_of_far_starts(), 0u);
+  EXPECT_EQ(o.statistics().far_starts, 0u);
   const Vector<3> g = o.weighted_centroid(mask, w);
-  EXPECT_EQ(o.number_of_far_starts(), 1u);
+  EXPECT_EQ(o.statistics().far_starts, 1u);
   EXPECT_NEAR(g.norm(), 1., 2e-3);
   // the nearest mask point to e is p (weight 0.3 pulls e towards it): g stays on p's side
   EXPECT_GT(g.dot(pts[0]), 0.9);
-  Extrinsic_oracle<3> x;
+  Extrinsic_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> x;
   x.reset(pts);
   const Vector<3> gx = x.weighted_centroid(mask, w);
   EXPECT_NEAR(gx.norm(), 1., 2e-3);
   EXPECT_GT(gx.dot(pts[0]), 0.9);
   o.reset(pts);
-  EXPECT_EQ(o.number_of_far_starts(), 0u);
+  EXPECT_EQ(o.statistics().far_starts, 0u);
 }
 
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.
@@ -919,15 +931,15 @@ TEST(Fast_marching_oracle, ThinBandThatBreaksIsRebuiltThicker) {
   prm.point_radii.assign(pts.size(), 4.);
   prm.grid_spacing = 0.35;
   prm.expect_connected = false;
-  Fast_marching_oracle<3> apart(prm);
+  Parallel_oracle<3> apart(prm);
   apart.reset(pts);
-  auto across = [&](const Fast_marching_oracle<3>& o) {
+  auto across = [&](const Parallel_oracle<3>& o) {
     std::size_t c = 0;
     for (std::size_t i = 0; i < half; ++i)
       for (std::size_t j : o.natural_neighbors(i)) c += j >= half;
     return c;
   };
-  auto rebuilt = [](const Fast_marching_oracle<3>& o) {
+  auto rebuilt = [](const Parallel_oracle<3>& o) {
     std::vector<std::string> w;
     for (const auto& s : o.warnings())
       if (s.find("the band is built again") != std::string::npos) w.push_back(s);
@@ -935,10 +947,10 @@ TEST(Fast_marching_oracle, ThinBandThatBreaksIsRebuiltThicker) {
   };
   EXPECT_EQ(across(apart), 0u);  // the thin band keeps the two lattices apart
   EXPECT_TRUE(rebuilt(apart).empty());
-  EXPECT_GT(apart.surface_band_half_width(), 0.);
+  EXPECT_GT(apart.statistics().surface_band_half_width, 0.);
 
   prm.expect_connected = true;
-  Fast_marching_oracle<3> joined(prm);
+  Parallel_oracle<3> joined(prm);
   joined.reset(pts);
   const std::vector<std::string> w = rebuilt(joined);
   ASSERT_EQ(w.size(), 3u);
@@ -946,7 +958,7 @@ TEST(Fast_marching_oracle, ThinBandThatBreaksIsRebuiltThicker) {
   EXPECT_NE(w[0].find("dx thick"), std::string::npos) << w[0];
   EXPECT_NE(w[1].find("dx thick"), std::string::npos) << w[1];
   EXPECT_NE(w[2].find("whole union of balls"), std::string::npos) << w[2];
-  EXPECT_EQ(joined.surface_band_half_width(), 0.);
+  EXPECT_EQ(joined.statistics().surface_band_half_width, 0.);
   // the facing columns of the two lattices are neighbours across the gap
   EXPECT_GE(across(joined), 8u);
   // the next reset starts again from the thin band of the parameters
@@ -1105,11 +1117,33 @@ TEST(Fast_marching_oracle, BadInput) {
   }
 }
 
+// The default oracle runs reset() on this thread: the same band, neighbours,
+// distances and centroids as on TBB's threads, bit for bit.
+TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
+  const Point_vector<3> pts = regular_sphere_points<3>(600, 11);
+  Fast_marching_oracle<3> sequential;
+  Parallel_oracle<3> parallel;
+  sequential.reset(pts);
+  parallel.reset(pts, Centroid_use::averaging);
+  sequential.reset(pts, Centroid_use::averaging);  // (a second reset of the same oracle)
+  ASSERT_EQ(sequential.statistics().band_vertices, parallel.statistics().band_vertices);
+  EXPECT_EQ(sequential.statistics().local_map_vertices, parallel.statistics().local_map_vertices);
+  EXPECT_EQ(sequential.statistics().local_map_bytes, parallel.statistics().local_map_bytes);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    ASSERT_EQ(sequential.natural_neighbors(i), parallel.natural_neighbors(i));
+    std::vector<std::size_t> mask = parallel.natural_neighbors(i);
+    const std::vector<double> w(mask.size(), 1. / double(mask.size()));
+    const Vector<3> a = sequential.weighted_centroid(mask, w), b = parallel.weighted_centroid(mask, w);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0) << "point " << i;
+    EXPECT_EQ(sequential.geodesic_distance(i, mask[0]), parallel.geodesic_distance(i, mask[0]));
+  }
+}
+
 // Noise larger than the thin band is reported.
 TEST(Fast_marching_oracle, NoiseWarning) {
   // clean points: no warning
   Point_vector<3> pts = regular_sphere_points<3>(1000, 3);
-  Fast_marching_oracle<3> clean;
+  Parallel_oracle<3> clean;
   clean.reset(pts);
   EXPECT_TRUE(clean.warnings().empty());
   // radial noise of 0.08 in a band of radius 0.13 (it still connects the
@@ -1118,11 +1152,12 @@ TEST(Fast_marching_oracle, NoiseWarning) {
   for (auto& p : pts) p *= 1. + 0.08 * normal();
   Fast_marching_oracle_parameters prm;
   prm.band_radius = 0.13;
-  Fast_marching_oracle<3> o(prm);
+  Parallel_oracle<3> o(prm);
   o.reset(pts);
-  std::cout << "noisy sphere: noise amplitude " << o.noise_amplitude() << ", band radius " << o.band_radius()
-            << ", band half-width " << o.surface_band_half_width() << "\n";
-  EXPECT_GT(o.noise_amplitude(), o.band_radius());
+  std::cout << "noisy sphere: noise amplitude " << o.statistics().noise_amplitude << ", band radius "
+            << o.statistics().band_radius
+            << ", band half-width " << o.statistics().surface_band_half_width << "\n";
+  EXPECT_GT(o.statistics().noise_amplitude, o.statistics().band_radius);
   ASSERT_FALSE(o.warnings().empty());
   EXPECT_NE(o.warnings()[0].find("noise"), std::string::npos);
 }

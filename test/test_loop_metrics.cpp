@@ -832,13 +832,13 @@ TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
   Point_vector<3> exact_points = base, fm_points = base;
   Exact_sphere_oracle<3> exact;
   subdivide(exact_points, exact);
-  Fast_marching_oracle<3> oracle;
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle;
   Subdivision_report report;
   Subdivision_options options;
   options.report = &report;
   ASSERT_TRUE(subdivide<CGAL::Parallel_tag>(fm_points, oracle, Uniform_weights(), options));
   std::cout << "fast marching P1: " << fm_points.size() << " points, " << report.pairs[0] << " pairs, "
-            << oracle.number_of_descent_failures() << " descent failures\n";
+            << oracle.statistics().descent_failures << " descent failures\n";
   EXPECT_NEAR(double(fm_points.size()), 8570., 0.03 * 8570.);
   double mean_h = 0.;
   for (const auto& p : fm_points) mean_h += p.norm();
@@ -849,9 +849,9 @@ TEST(Fast_marching_oracle, SubdivisionOfTheSphereMatchesTheExactOracle) {
   EXPECT_EQ(distinct.size(), fm_points.size());
   const auto re = rho_hat<3>(exact_points, true), rf = rho_hat<3>(fm_points, true);
   for (int k = 0; k < 10; ++k) EXPECT_NEAR(rf[k], re[k], 0.03) << "k = " << k + 1;
-  EXPECT_EQ(oracle.number_of_descent_failures(), 0u);
+  EXPECT_EQ(oracle.statistics().descent_failures, 0u);
   // the engine's last reset was for the averaging (shorter maps): no step of
   // its descents went beyond a map, and no map had to be extended
-  EXPECT_EQ(oracle.number_of_map_misses(), 0u);
-  EXPECT_EQ(oracle.number_of_map_extensions(), 0u);
+  EXPECT_EQ(oracle.statistics().map_misses, 0u);
+  EXPECT_EQ(oracle.statistics().map_extensions, 0u);
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
+#include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -106,10 +107,10 @@ void expect_non_increasing(const std::vector<double>& r) {
 // vertices against 98.3%).
 TEST(Fast_marching, IncrementalSourcesMatchTheMultiSourceRun) {
   const Point_vector<3> pts = regular_sphere_points<3>(2144, 5);
-  Fast_marching_oracle<3> oracle;
-  oracle.build_band(pts);
-  const auto& grid = oracle.grid();
-  const double dx = oracle.grid_spacing(), radius = 2. * dx;
+  internal::Offset_band<3, CGAL::Parallel_tag> band(Fast_marching_oracle_parameters{});  // the oracle's band
+  band.build(pts);
+  const auto& grid = band.grid();
+  const double dx = band.dx(), radius = 2. * dx;
   internal::Fast_marching<3> inc(grid, true), ref(grid, true);
   inc.add_source(pts[0], radius, 0);
   ref.run(Point_vector<3>(1, pts[0]), radius);
@@ -191,7 +192,7 @@ TEST(Farthest_point_simplification, Sphere20000To2144) {
   Farthest_point_simplification_parameters prm;
   prm.size = 2144;
   Farthest_point_simplification_result res;
-  const Point_vector<3> base = farthest_point_simplified<3>(pts, prm, &res);
+  const Point_vector<3> base = farthest_point_simplified<3, CGAL::Parallel_tag>(pts, prm, &res);
   std::cout << "sphere 20000 -> 2144: " << res.seconds << " s (band " << res.band_seconds << " s; dx "
             << res.grid_spacing << ", r " << res.band_radius << ", " << res.band_vertices << " band vertices, "
             << res.vertex_updates << " vertex updates = " << double(res.vertex_updates) / double(res.band_vertices)
@@ -264,8 +265,8 @@ TEST(Farthest_point_simplification, DenseCloudBandFitsPointsInRows) {
       pts.push_back(Vector<3>(std::cos(t), std::sin(t), 0.05 * k));
     }
   auto worst_error = [&](const Fast_marching_oracle_parameters& prm) {
-    Fast_marching_oracle<3> o(prm);
-    o.build_band(pts);
+    internal::Offset_band<3> o(prm);  // the oracle's first stage: its implicit surface
+    o.estimate_surface(pts);
     double worst = 0.;
     for (int a = 0; a < 40; ++a)
       for (double z : {0.6, 1.0, 1.4})
@@ -294,7 +295,7 @@ TEST(Farthest_point_simplification, StoppingRules) {
   Farthest_point_simplification_parameters prm;
   prm.size = 300;
   prm.first = 1234;
-  const auto sized = farthest_point_simplification<3>(pts, prm);
+  const auto sized = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   ASSERT_EQ(sized.indices.size(), 300u);
   EXPECT_EQ(sized.indices[0], 1234u);
   ASSERT_EQ(sized.covering_radii.size(), 300u);
@@ -307,7 +308,7 @@ TEST(Farthest_point_simplification, StoppingRules) {
   sp.first = 1234;
   sp.spacing = 0.5 * (sized.covering_radii[199] + sized.covering_radii[198]);
   ASSERT_LT(sized.covering_radii[199], sized.covering_radii[198]);
-  const auto spaced = farthest_point_simplification<3>(pts, sp);
+  const auto spaced = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, sp);
   EXPECT_LE(spaced.covering_radius, sp.spacing);
   ASSERT_EQ(spaced.indices.size(), 200u);
   EXPECT_TRUE(std::equal(spaced.indices.begin(), spaced.indices.end(), sized.indices.begin()));
@@ -323,13 +324,13 @@ TEST(Farthest_point_simplification, StoppingRules) {
   // both: the size first, or the spacing first
   Farthest_point_simplification_parameters both = sp;
   both.size = 150;
-  EXPECT_EQ(farthest_point_simplification<3>(pts, both).indices.size(), 150u);
+  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size(), 150u);
   both.size = 250;
-  EXPECT_EQ(farthest_point_simplification<3>(pts, both).indices.size(), 200u);
+  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size(), 200u);
   // a spacing beyond the first covering radius still gives d + 2 points
   Farthest_point_simplification_parameters wide;
   wide.spacing = 10.;
-  EXPECT_EQ(farthest_point_simplification<3>(pts, wide).indices.size(), 4u);
+  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, wide).indices.size(), 4u);
 }
 
 // Rotations and scalings, on an asymmetric surface.  Scalings give the
@@ -349,11 +350,11 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   const Point_vector<3>& pts = bumpy_2000();
   Farthest_point_simplification_parameters prm;
   prm.size = 150;
-  const auto ref = farthest_point_simplification<3>(pts, prm);
+  const auto ref = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   auto transformed = [&](const Eigen::Matrix3d& a) {
     Point_vector<3> q;
     for (const auto& p : pts) q.push_back(a * p);
-    return farthest_point_simplification<3>(q, prm);
+    return farthest_point_simplification<3, CGAL::Parallel_tag>(q, prm);
   };
   auto prefix = [&](const std::vector<std::size_t>& a) {
     std::size_t k = 0;
@@ -380,13 +381,14 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
             << s1.covering_radius / 2. << ", " << s2.covering_radius / 3.7 << ", " << r2.covering_radius << "\n";
   // the band, rotated, against the band of the rotated points
   {
-    Fast_marching_oracle<3> a, b;
-    a.build_band(pts);
+    const Fast_marching_oracle_parameters prm;
+    internal::Offset_band<3, CGAL::Parallel_tag> a(prm), b(prm);  // the oracle's band
+    a.build(pts);
     Point_vector<3> q;
     for (const auto& p : pts) q.push_back(cube * p);
-    b.build_band(q);
-    const double dx = a.grid_spacing();
-    ASSERT_EQ(dx, b.grid_spacing());
+    b.build(q);
+    const double dx = a.dx();
+    ASSERT_EQ(dx, b.dx());
     auto key = [dx](const Vector<3>& x) {
       return std::array<long, 3>{std::lround(4. * x[0] / dx), std::lround(4. * x[1] / dx), std::lround(4. * x[2] / dx)};
     };
@@ -396,11 +398,11 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
     std::size_t missing = 0;
     for (std::uint32_t v = 0; v < a.grid().number_of_slots(); ++v)
       if (a.grid().in_band(v)) missing += in_b.count(key(cube * a.grid().position(v))) == 0;
-    const double n = double(a.number_of_band_vertices());
+    const double n = double(a.grid().number_of_band_vertices());
     std::cout << "band of 2000 bumpy points (" << n << " vertices), rotated by the cube rotation: " << missing
-              << " vertices differ; sizes " << n << " and " << b.number_of_band_vertices() << "\n";
+              << " vertices differ; sizes " << n << " and " << b.grid().number_of_band_vertices() << "\n";
     EXPECT_LE(double(missing), 1e-3 * n);
-    EXPECT_NEAR(double(b.number_of_band_vertices()), n, 5e-3 * n);
+    EXPECT_NEAR(double(b.grid().number_of_band_vertices()), n, 5e-3 * n);
   }
   EXPECT_GE(prefix(r1.indices), 5u);
   EXPECT_GE(shared(r1.indices), 130u);
@@ -446,7 +448,7 @@ TEST(Farthest_point_simplification, CliffordTorusInR4) {
   Farthest_point_simplification_parameters prm;
   prm.size = 40;
   prm.band.manifold_dimension = 2;
-  const auto res = farthest_point_simplification<4>(pts, prm);
+  const auto res = farthest_point_simplification<4, CGAL::Parallel_tag>(pts, prm);
   ASSERT_EQ(res.indices.size(), 40u);
   EXPECT_EQ(std::set<std::size_t>(res.indices.begin(), res.indices.end()).size(), 40u);
   expect_non_increasing(res.covering_radii);
@@ -495,7 +497,7 @@ TEST(Farthest_point_simplification, CliffordTorusInR4) {
   Farthest_point_simplification_parameters sp = prm;
   sp.size = 0;
   sp.spacing = res.covering_radii[29];
-  const auto spaced = farthest_point_simplification<4>(pts, sp);
+  const auto spaced = farthest_point_simplification<4, CGAL::Parallel_tag>(pts, sp);
   EXPECT_LE(spaced.covering_radius, sp.spacing);
   ASSERT_EQ(spaced.indices.size(), 30u);
   EXPECT_TRUE(std::equal(spaced.indices.begin(), spaced.indices.end(), res.indices.begin()));
@@ -511,7 +513,7 @@ TEST(Farthest_point_simplification, SeparateParts) {
   Farthest_point_simplification_parameters prm;
   prm.size = 20;
   prm.band.expect_connected = false;
-  const auto res = farthest_point_simplification<3>(pts, prm);
+  const auto res = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   ASSERT_EQ(res.indices.size(), 20u);
   EXPECT_LT(res.indices[0], half);
   EXPECT_GE(res.indices[1], half);
@@ -537,7 +539,7 @@ TEST(Farthest_point_simplification, ProgressAndCancel) {
     seen.push_back(f);
     return true;
   };
-  const auto full = farthest_point_simplification<3>(pts, prm);
+  const auto full = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   ASSERT_FALSE(seen.empty());
   EXPECT_FALSE(full.cancelled);
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
@@ -545,7 +547,7 @@ TEST(Farthest_point_simplification, ProgressAndCancel) {
   EXPECT_EQ(seen.back(), 1.);
   EXPECT_LE(seen.size(), 201u);
   prm.progress = [&](double f) { return f < 0.5; };
-  const auto part = farthest_point_simplification<3>(pts, prm);
+  const auto part = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   EXPECT_TRUE(part.cancelled);
   ASSERT_EQ(part.indices.size(), 100u);  // cancelled when 100 of 200 were chosen
   EXPECT_TRUE(std::equal(part.indices.begin(), part.indices.end(), full.indices.begin()));
@@ -559,8 +561,8 @@ TEST(Farthest_point_simplification, PairsFeedTheOracle) {
   Farthest_point_simplification_parameters prm;
   prm.size = 250;
   Farthest_point_simplification_result res;
-  const Point_vector<3> base = farthest_point_simplified<3>(pts, prm, &res);
-  Fast_marching_oracle<3> oracle;
+  const Point_vector<3> base = farthest_point_simplified<3, CGAL::Parallel_tag>(pts, prm, &res);
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle;
   oracle.reset(base, res.natural_neighbor_pairs);
   ASSERT_EQ(oracle.number_of_points(), 250u);
   std::size_t degree = 0;
@@ -573,7 +575,7 @@ TEST(Farthest_point_simplification, Errors) {
   const Point_vector<3> pts = regular_sphere_points<3>(300, 9, 4);
   auto message = [&](const Farthest_point_simplification_parameters& prm) -> std::string {
     try {
-      farthest_point_simplification<3>(pts, prm);
+      farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
@@ -595,15 +597,15 @@ TEST(Farthest_point_simplification, Errors) {
   EXPECT_NE(message(prm).find("spacing must be"), std::string::npos) << message(prm);
   prm.spacing = 0.;
   prm.band.manifold_dimension = 3;  // not below the ambient dimension
-  EXPECT_THROW(farthest_point_simplification<3>(pts, prm), std::invalid_argument);
+  EXPECT_THROW(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm), std::invalid_argument);
   prm.band.manifold_dimension = 2;
   // the band's own errors come through
   Point_vector<3> dup = pts;
   dup[7] = dup[3];
-  EXPECT_THROW(farthest_point_simplification<3>(dup, prm), std::invalid_argument);
+  EXPECT_THROW(farthest_point_simplification<3, CGAL::Parallel_tag>(dup, prm), std::invalid_argument);
   // the whole input is allowed
   prm.size = 300;
-  const auto all = farthest_point_simplification<3>(pts, prm);
+  const auto all = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   EXPECT_EQ(all.indices.size(), 300u);
   EXPECT_EQ(all.covering_radius, 0.);
 }

@@ -146,14 +146,16 @@ int run(const Options& o) {
   parameters.map_margin = 1.;
 
   t = Clock::now();
-  std::unique_ptr<MS::Fast_marching_oracle<m>> oracle;
+  typedef MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
+  std::unique_ptr<Oracle> oracle;
   try {
-    oracle = std::make_unique<MS::Fast_marching_oracle<m>>(parameters, o.band.template projector<m>());
+    oracle = std::make_unique<Oracle>(parameters, o.band.template projector<m>());
     oracle->reset(points);
   } catch (const std::invalid_argument& e) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what());
   } catch (const std::length_error& e) {
-    throw Bad_input(std::string("'") + o.input + "': " + e.what() + o.band.memory_hint(oracle->grid_spacing()));
+    throw Bad_input(std::string("'") + o.input + "': " + e.what() +
+                    o.band.memory_hint(oracle->statistics().grid_spacing));
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, or lower "
                   "--memory-budget below the free memory");

@@ -306,7 +306,7 @@ class Reporting_oracle {
       else
         oracle_.reset(points, use);
     } catch (const std::length_error& e) {
-      throw Bad_input(where + e.what() + options_.band.memory_hint(oracle_.grid_spacing()));
+      throw Bad_input(where + e.what() + options_.band.memory_hint(oracle_.statistics().grid_spacing));
     } catch (const std::invalid_argument& e) {
       if (input) throw Bad_input(where + e.what());
       throw;  // the subdivision made points the oracle refuses: a failure while computing
@@ -537,9 +537,11 @@ int run(const Options& o) {
   if (o.oracle == "sphere") {
     run_sphere<m>(o, report, points);
   } else if (o.oracle == "fast-marching") {
-    run_point_cloud<m, MS::Fast_marching_oracle<m>>(o, report, points);
+    run_point_cloud<m, MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag>>(
+        o, report, points);
   } else if (o.oracle == "extrinsic") {
-    run_point_cloud<m, MS::Extrinsic_oracle<m>>(o, report, points);
+    run_point_cloud<m, MS::Extrinsic_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag>>(
+        o, report, points);
   } else {
     throw Bad_input("unknown oracle '" + o.oracle + "'; choose sphere, fast-marching or extrinsic");
   }

@@ -284,9 +284,9 @@ template <class Oracle>
 std::string describe_band(const Oracle& oracle) {
   std::ostringstream os;
   os.precision(4);
-  os << "grid spacing dx = " << oracle.grid_spacing() << ", band radius r = " << oracle.band_radius()
-     << ", band half-width " << oracle.surface_band_half_width() << ", " << oracle.number_of_band_vertices()
-     << " band vertices";
+  const MS::Fast_marching_statistics s = oracle.statistics();
+  os << "grid spacing dx = " << s.grid_spacing << ", band radius r = " << s.band_radius << ", band half-width "
+     << s.surface_band_half_width << ", " << s.band_vertices << " band vertices";
   return os.str();
 }
 
@@ -439,7 +439,8 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
   };
   bar.start(phase);
   try {
-    MS::Farthest_point_simplification_result r = MS::farthest_point_simplification<m>(points, parameters);
+    MS::Farthest_point_simplification_result r =
+        MS::farthest_point_simplification<m, CGAL::Parallel_tag>(points, parameters);
     bar.finish();
     return r;
   } catch (const std::length_error& e) {
