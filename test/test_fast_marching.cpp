@@ -1139,6 +1139,32 @@ TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
   }
 }
 
+// The extrinsic oracle computes no local map on reset; its geodesic
+// distances, from maps marched when asked, are the fast-marching oracle's
+// bit for bit, for a reset for any centroid and one for the averaging.
+TEST(Fast_marching_oracle, ExtrinsicOracleMarchesMapsWhenAsked) {
+  const Point_vector<3> pts = regular_sphere_points<3>(600, 11);
+  for (Centroid_use use : {Centroid_use::any, Centroid_use::averaging}) {
+    Parallel_oracle<3> o;
+    Extrinsic_oracle<3> x;
+    o.reset(pts, use);
+    x.reset(pts, use);
+    EXPECT_GT(o.statistics().local_map_bytes, 0u);
+    EXPECT_EQ(x.statistics().local_map_bytes, 0u);
+    EXPECT_EQ(x.statistics().local_map_vertices, 0u);
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < pts.size(); i += 7) {
+      ASSERT_EQ(o.natural_neighbors(i), x.natural_neighbors(i));
+      for (std::size_t j : o.natural_neighbors(i))
+        for (std::size_t k : o.natural_neighbors(j)) {
+          ASSERT_EQ(o.geodesic_distance(i, k), x.geodesic_distance(i, k)) << i << " " << k;
+          ++compared;
+        }
+    }
+    EXPECT_GT(compared, 2000u);
+  }
+}
+
 // Noise larger than the thin band is reported.
 TEST(Fast_marching_oracle, NoiseWarning) {
   // clean points: no warning

@@ -15,6 +15,7 @@
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_statistics.h>
+#include <CGAL/Meshless_subdivision/Geodesic_centroids.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Local_distance_maps.h>
 #include <CGAL/Meshless_subdivision/internal/Map_descent.h>
@@ -74,7 +75,14 @@ namespace Meshless_subdivision {
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or
 /// `CGAL::Parallel_tag`: the loops of `reset()` (the band, the local maps)
 /// run on TBB's threads with the latter when TBB is linked.
-template <int m, class Projector = Alexa_adamson_projector<m>, class ConcurrencyTag = CGAL::Sequential_tag>
+/// \tparam CentroidPolicy `Geodesic_centroids` (the default: the descent of
+/// Algorithm 2) or `Extrinsic_centroids` (g_0 alone, see `Extrinsic_oracle`):
+/// a class with a `static constexpr bool local_maps_on_reset` (whether
+/// `reset()` computes the local distance maps of every point, or a distance
+/// marches those it reads) and a `static Vector centroid(const Vector& g_0,
+/// const Descend& descend)`, `descend(g)` returning the descent from g.
+template <int m, class Projector = Alexa_adamson_projector<m>, class ConcurrencyTag = CGAL::Sequential_tag,
+          class CentroidPolicy = Geodesic_centroids>
 class Fast_marching_oracle {
  public:
   static constexpr int dimension = m;
@@ -190,9 +198,14 @@ class Fast_marching_oracle {
   }
 
   /// returns the weighted geodesic centroid of the points `indices` with
-  /// weights `weights` (summing to 1), by Algorithm 2.  Thread-safe.
+  /// weights `weights` (summing to 1), by Algorithm 2 (by `CentroidPolicy`
+  /// from g_0, the projection of the weighted Euclidean centroid).
+  /// Thread-safe.
   Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
-    return descent_.weighted_centroid(band_, maps_, projector_, indices, weights);
+    const Vector start = descent_.start(band_, projector_, indices, weights);
+    return CentroidPolicy::centroid(start, [&](const Vector& g) {
+      return descent_.descend(band_, maps_, projector_, indices, weights, g);
+    });
   }
 
   /// returns the geodesic distances from point `i` to every point (infinity
@@ -241,7 +254,7 @@ class Fast_marching_oracle {
   void finish_reset(Centroid_use use) {
     warnings_.insert(warnings_.end(), band_.warnings().begin(), band_.warnings().end());
     neighbors_.repair(band_, warnings_);
-    maps_.compute(band_, neighbors_.graph(), use);
+    maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset);
     projector_.reset(band_.points());
     descent_.clear_counts();
   }

@@ -150,9 +150,11 @@ class Local_distance_maps {
 
   /// computes the extents, checks the memory estimate against the budget
   /// (`std::length_error` beyond it, before marching) and marches the maps
-  /// of the points of `band` with natural neighbours `graph`.
+  /// of the points of `band` with natural neighbours `graph`; with `on_demand`,
+  /// only the extents: `read_map()` then marches the map of a point (to its
+  /// full extent) for each read that needs it, and no budget is checked.
   template <class Band>
-  void compute(const Band& band, const Neighbor_graph& graph, Centroid_use use) {
+  void compute(const Band& band, const Neighbor_graph& graph, Centroid_use use, bool on_demand = false) {
     Phase_timer timer;
     const Fast_marching_oracle_parameters& parameters_ = band.parameters();
     const Point_vector<m>& points_ = band.points();
@@ -214,7 +216,15 @@ class Local_distance_maps {
       estimate += w > 0. ? 3. * std::max(per_point, slab * area) : 4.5 * per_point * std::max(1., area / cell);
     }
     const double grid_bytes = grid_.bytes_per_band_vertex() * double(grid_.number_of_band_vertices());
-    map_bytes_estimate_ = estimate;
+    map_bytes_estimate_ = on_demand ? 0. : estimate;
+    on_demand_ = on_demand;
+    map_extensions_ = 0;
+    map_bytes_ = 0;
+    if (on_demand) {
+      extents_ = full_extents_;
+      maps_.clear();
+      return;
+    }
     if (estimate + grid_bytes > budget) {
       std::ostringstream os;
       os.precision(3);
@@ -231,19 +241,19 @@ class Local_distance_maps {
     }
     workspaces_.clear();  // (freed before the centroids: an extended map allocates its thread's again)
     timer("maps");
-    map_bytes_ = 0;
     for (const auto& mp : maps_) map_bytes_ += mp.bytes();
-    map_extensions_ = 0;
   }
 
   /// returns `read(map, strict)` on the map of point i: its map in `extended`
   /// if there is one, else its own map, read strictly when shortened (false
   /// unless every band vertex the read needs is reached), and, when that
-  /// fails, the map of i's full extent, appended to `extended`.
+  /// fails, the map of i's full extent, appended to `extended` (at once when
+  /// the maps are computed on demand).
   template <class Band, class Read>
   bool read_map(const Band& band, std::size_t i, Extended_maps& extended, const Read& read) const {
     for (const auto& e : extended)
       if (e.first == i) return read(e.second, false);
+    if (on_demand_) return read(extended_map(band, i, extended, false), false);
     if (!(extents_[i] < full_extents_[i])) return read(maps_[i], false);
     return read(maps_[i], true) || read(extended_map(band, i, extended), false);
   }
@@ -260,7 +270,7 @@ class Local_distance_maps {
     for (const auto& mp : maps_) s += mp.values.size();
     return s;
   }
-  /// returns how many maps were extended since `compute()`.
+  /// returns how many shortened maps were extended since `compute()`.
   std::size_t number_of_extensions() const { return map_extensions_; }
 
  private:
@@ -294,8 +304,8 @@ class Local_distance_maps {
   // appends to `extended` the map of point i up to its full extent, on this
   // thread's workspace
   template <class Band>
-  const Map& extended_map(const Band& band, std::size_t i, Extended_maps& extended) const {
-    ++map_extensions_;
+  const Map& extended_map(const Band& band, std::size_t i, Extended_maps& extended, bool count = true) const {
+    if (count) ++map_extensions_;
     extended.emplace_back(i, Map());
     std::unique_ptr<Marching> own;  // (without TBB callers may be on several threads: one per extension)
     march_map(band, workspace(band, own), i, full_extents_[i], extended.back().second);
@@ -307,6 +317,7 @@ class Local_distance_maps {
   std::vector<double> full_extents_;  // the extents of Centroid_use::any (= extents_ unless averaging)
   std::size_t map_bytes_ = 0;
   double map_bytes_estimate_ = 0.;
+  bool on_demand_ = false;
   mutable Atomic_counter map_extensions_;
   // the fast-marching workspaces of the local maps and of the extended
   // ones, one per thread (see workspace()): a copy of the oracle starts

@@ -88,16 +88,24 @@ class Map_descent {
                             " are beyond each other's local distance map (farther than the 2-ring)");
   }
 
-  /// returns the weighted geodesic centroid of the points `indices` with
-  /// weights `weights` (summing to 1), by Algorithm 2.  Thread-safe.
-  template <class Band, class Maps, class Projector>
-  Vector weighted_centroid(const Band& band, const Maps& maps, const Projector& projector,
-                           const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
+  /// returns g_0 of Algorithm 2 for the points `indices` with weights
+  /// `weights` (summing to 1): the projection of their weighted Euclidean
+  /// centroid (see `project_or_nearest_of()`, far starts counted).  Thread-safe.
+  template <class Band, class Projector>
+  Vector start(const Band& band, const Projector& projector, const std::vector<std::size_t>& indices,
+               const std::vector<double>& weights) const {
     const Point_vector<m>& points = band.points();
     Vector e = Vector::Zero();
     for (std::size_t k = 0; k < indices.size(); ++k) e += weights[k] * points[indices[k]];
-    // (g_0: see internal::project_or_nearest_of(), far starts counted)
-    Vector g = project_or_nearest_of(projector, points, indices, e, &far_starts_);
+    return project_or_nearest_of(projector, points, indices, e, &far_starts_);
+  }
+
+  /// returns the weighted geodesic centroid of the points `indices` with
+  /// weights `weights` by the descent of Algorithm 2 from `g` (g_0: see
+  /// `start()`).  Thread-safe.
+  template <class Band, class Maps, class Projector>
+  Vector descend(const Band& band, const Maps& maps, const Projector& projector,
+                 const std::vector<std::size_t>& indices, const std::vector<double>& weights, Vector g) const {
     double j0;
     Vector v;
     typename Maps::Extended_maps extended;  // (empty unless a shortened map is extended)
