@@ -31,6 +31,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
+/// \ingroup PkgMeshlessSubdivisionOracles
 /// What `Exact_sphere_oracle::reset()` does with a point that is not on the unit sphere.
 enum class Off_sphere_policy {
   refuse,  ///< throw `std::invalid_argument` naming the first such point
@@ -69,12 +70,11 @@ Vector<m> sphere_exp(const Vector<m>& g, const Vector<m>& u) {
 /// throws if two points are equal, naming both.
 template <int m>
 void check_distinct(const Point_vector<m>& points) {
-  const std::vector<std::size_t> order = lexicographic_order<m>(points);
-  for (std::size_t k = 1; k < order.size(); ++k)
-    if (points[order[k]] == points[order[k - 1]]) {
+  const std::vector<std::size_t> first = first_occurrences<m>(points);
+  for (std::size_t j = 0; j < first.size(); ++j)
+    if (first[j] != j) {
       std::ostringstream os;
-      os << "points " << order[k - 1] << " and " << order[k]
-         << " are the same point; remove duplicate points from the input";
+      os << "points " << first[j] << " and " << j << " are the same point; remove duplicate points from the input";
       throw std::invalid_argument(os.str());
     }
 }
@@ -196,11 +196,14 @@ struct Sphere_hull<3> {
 /// Delaunay triangulation (the convex hull of the points), weighted geodesic
 /// centroids = weighted Karcher means by the Buss–Fillmore iteration
 /// (paper Sec. 6.1).
+/// \cgalModels `DistanceOracle`
 /// \tparam m the ambient dimension, at least 3.
 template <int m>
 class Exact_sphere_oracle {
  public:
+  /// the ambient dimension m
   static constexpr int dimension = m;
+  /// a point of R^m
   typedef Meshless_subdivision::Vector<m> Vector;
 
   /// creates an oracle; `tolerance` is how far from 1 the norm of an input

@@ -39,7 +39,7 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
-/// \ingroup PkgMeshlessSubdivisionOracles
+/// \ingroup PkgMeshlessSubdivisionSimplification
 /// The settings of `farthest_point_simplification()`.  At least one of
 /// `size` and `spacing` must be given; with both, the simplification stops
 /// as soon as either is reached.
@@ -101,7 +101,7 @@ struct Farthest_point_simplification_parameters {
   std::function<bool(double fraction)> progress;
 };
 
-/// \ingroup PkgMeshlessSubdivisionOracles
+/// \ingroup PkgMeshlessSubdivisionSimplification
 /// The result of `farthest_point_simplification()`.
 struct Farthest_point_simplification_result {
   /// the chosen points, indices into the input, in the order chosen
@@ -141,7 +141,7 @@ struct Farthest_point_simplification_result {
   double band_seconds = 0.;
 };
 
-/// \ingroup PkgMeshlessSubdivisionOracles
+/// \ingroup PkgMeshlessSubdivisionSimplification
 /// Intrinsic farthest point simplification (Moenning and Dodgson; paper
 /// Sec. 5.2): chooses base points among `points`, one at a time, each at the
 /// input point farthest in geodesic distance from those already chosen,
@@ -358,7 +358,7 @@ Farthest_point_simplification_result farthest_point_simplification(
   return result;
 }
 
-/// \ingroup PkgMeshlessSubdivisionOracles
+/// \ingroup PkgMeshlessSubdivisionSimplification
 /// returns the points chosen by `farthest_point_simplification(points,
 /// parameters)`, in the order chosen (copies of input points, bitwise);
 /// `result`, if given, receives the whole result (the natural-neighbour
