@@ -85,7 +85,9 @@ template <int m, class Projector = Alexa_adamson_projector<m>, class Concurrency
           class CentroidPolicy = Geodesic_centroids>
 class Fast_marching_oracle {
  public:
+  /// the ambient dimension m
   static constexpr int dimension = m;
+  /// a point of R^m
   typedef Meshless_subdivision::Vector<m> Vector;
 
 
