@@ -50,7 +50,7 @@ std::vector<MS::Point_vector<3>> meshless_levels(const Options& o, const Reporte
   fp.size = size;
   if (o.memory_budget_gib > 0.) fp.band.memory_budget_gib = o.memory_budget_gib;
   MS::Farthest_point_simplification_result simp;
-  const MS::Point_vector<3> base = MS::farthest_point_simplified<3>(dense, fp, &simp);
+  const MS::Point_vector<3> base = MS::farthest_point_simplified<3, CGAL::Parallel_tag>(dense, fp, &simp);
   r.simplification_seconds = simp.seconds;
   r.band_seconds = simp.band_seconds;
   r.covering_radius = simp.covering_radius;
@@ -69,11 +69,12 @@ std::vector<MS::Point_vector<3>> meshless_levels(const Options& o, const Reporte
   {
     MS::Fast_marching_oracle_parameters op;
     if (o.memory_budget_gib > 0.) op.memory_budget_gib = o.memory_budget_gib;
-    MS::Fast_marching_oracle<3> oracle(op);
+    MS::Fast_marching_oracle<3, MS::Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle(op);
     t = Clock::now();
     const auto band = [&oracle]() {
-      return "dx " + fmt("%.4g", oracle.grid_spacing()) + ", r " + fmt("%.4g", oracle.band_radius()) + ", " +
-             std::to_string(oracle.number_of_band_vertices()) + " band vertices";
+      const MS::Fast_marching_statistics s = oracle.statistics();
+      return "dx " + fmt("%.4g", s.grid_spacing) + ", r " + fmt("%.4g", s.band_radius) + ", " +
+             std::to_string(s.band_vertices) + " band vertices";
     };
     for (int level = 1; level <= 2; ++level) {
       MS::Point_vector<3> p = meshless.back();

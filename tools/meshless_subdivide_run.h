@@ -117,7 +117,7 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
     report.end_phase();
     if (!visitor.failed_in_reset()) throw Failure(std::string("the subdivision failed: ") + e.what());
     double dx = 0.;
-    if constexpr (!std::is_same<Oracle, MS::Exact_sphere_oracle<m>>::value) dx = oracle.grid_spacing();
+    if constexpr (!std::is_same<Oracle, MS::Exact_sphere_oracle<m>>::value) dx = oracle.statistics().grid_spacing;
     throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(dx));
   } catch (const std::invalid_argument& e) {
     report.end_phase();
@@ -217,12 +217,14 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
 
 template <int m>
 void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
-  run_point_cloud<m, MS::Fast_marching_oracle<m>>(o, report, points);
+  typedef MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
+  run_point_cloud<m, Oracle>(o, report, points);
 }
 
 template <int m>
 void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
-  run_point_cloud<m, MS::Extrinsic_oracle<m>>(o, report, points);
+  typedef MS::Extrinsic_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
+  run_point_cloud<m, Oracle>(o, report, points);
 }
 
 }  // namespace subdivide_tool

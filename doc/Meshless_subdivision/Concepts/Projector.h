@@ -29,7 +29,7 @@ reliably), `project()` throws `std::runtime_error`, and the oracles recover:
 
 - for g_0, they project instead the points of the mask in increasing
   distance to e, and take the first that projects (or, when none does, the
-  nearest point itself); `Fast_marching_oracle::number_of_far_starts()`
+  nearest point itself); `Fast_marching_statistics::far_starts`
   counts these;
 - in the descent, the trial step is refused and a shorter one tried.
 
