@@ -242,7 +242,7 @@ TEST_F(IO_test, TextThatIsNotNumbersIsRefusedWithItsLineAndToken) {
 
 TEST_F(IO_test, ShortLinesAreRefusedWithTheLineNumber) {
   write_text("a.xyz", "1 0 0\n0 1\n0 0 1\n0 0 -1\n");
-  EXPECT_REFUSED(MS::read_points<3>(path("a.xyz")), "line 2", "2 numbers", "needs 3", "--dimension");
+  EXPECT_REFUSED(MS::read_points<3>(path("a.xyz")), "line 2", "2 numbers", "needs 3", "its dimension m");
   write_text("b.xyz", "1 0 0\n0 1 0\n0 0 1\n0 0 -1\n");
   EXPECT_REFUSED(MS::read_points<4>(path("b.xyz")), "line 1", "needs 4");
 }
@@ -296,7 +296,7 @@ TEST_F(IO_test, TruncatedAndMalformedPlyIsRefused) {
   EXPECT_REFUSED(MS::read_points<3>(path("h.ply")), "format");
   // 3D points asked for in R^4
   MS::write_points<3>(path("i.ply"), p);
-  EXPECT_REFUSED(MS::read_points<4>(path("i.ply")), "'x0'", "--dimension 3");
+  EXPECT_REFUSED(MS::read_points<4>(path("i.ply")), "'x0'", "points of dimension 3");
 }
 
 TEST_F(IO_test, TruncatedAndMalformedOffIsRefused) {

@@ -55,6 +55,9 @@ inline std::string with_options(std::string text) {
       {"grid_spacing", "--grid-spacing"},
       {"memory_budget_gib", "--memory-budget"},
       {"manifold_dimension", "--manifold-dimension"},
+      {"say so (its dimension m)", "say so (--dimension)"},
+      {"read it as points of dimension 3", "read it with --dimension 3"},
+      {"read it with that dimension m", "read it with --dimension m"},
   };
   auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
   for (const auto& [name, option] : names) {

@@ -270,8 +270,8 @@ Farthest_point_simplification_result farthest_point_simplification(
     if (fm.add_source(points[i], source_radius, label) == 0) {
       std::ostringstream os;
       os << what << "point " << i << " has no band vertex within " << source_radius
-         << ": it is off the band (noise larger than the band?); increase --band-radius or the surface band "
-            "width, or decrease --grid-spacing";
+         << ": it is off the band (noise larger than the band?); increase band_radius or the surface band "
+            "width, or decrease grid_spacing";
       throw std::invalid_argument(os.str());
     }
     result.indices.push_back(i);

@@ -230,7 +230,7 @@ class Local_distance_maps {
       os.precision(3);
       os << "the local distance maps of grid spacing " << dx_ << " need about " << estimate / 1073741824.
          << " GiB besides the grid's " << grid_bytes / 1073741824. << " GiB, more than the budget "
-         << budget / 1073741824. << " GiB; increase --grid-spacing";
+         << budget / 1073741824. << " GiB; increase grid_spacing";
       throw std::length_error(os.str());
     }
     maps_.assign(n, Map());

@@ -211,7 +211,7 @@ class Offset_band {
       os << "the noise of the points (around point " << worst << ") reaches about " << noise_amplitude_
          << " from their implicit surface (3 x the mean RMS residual of the local tangent planes), more than the "
             "band radius "
-         << r_ << ": the noise is larger than the band and the distances lose their meaning; increase --band-radius";
+         << r_ << ": the noise is larger than the band and the distances lose their meaning; increase band_radius";
       warnings_.push_back(os.str());
     }
     timer("surface");
@@ -360,7 +360,7 @@ class Offset_band {
     if (comps) os << ": it has " << comps << " components";
     os << "; a band radius of about " << radius
        << " (half the longest edge of the Euclidean minimum spanning tree, plus a margin) would connect them: "
-          "increase --band-radius, or set expect_connected to false if the points sample several separate parts";
+          "increase band_radius, or set expect_connected to false if the points sample several separate parts";
     throw std::invalid_argument(os.str());
   }
 

@@ -243,7 +243,7 @@ class Sparse_band_grid {
       os.precision(3);
       os << "the grid of spacing " << dx << " and band radius " << rmax << " needs about " << est / 1073741824.
          << " GiB, more than the budget " << budget_bytes / 1073741824.
-         << " GiB; increase --grid-spacing or reduce --band-radius";
+         << " GiB; increase grid_spacing or reduce band_radius";
       *this = Sparse_band_grid();  // (nothing of the refused band is kept)
       throw std::length_error(os.str());
     };
@@ -273,7 +273,7 @@ class Sparse_band_grid {
       refuse(candidate_bytes());
     }
     if (block_coords_.size() >= std::size_t(invalid / block_size))
-      throw std::length_error("the band has more than 2^32 vertex slots; increase --grid-spacing");
+      throw std::length_error("the band has more than 2^32 vertex slots; increase grid_spacing");
     // The filter's test of whole blocks first (a whole block is dropped
     // when the lower bound of the estimate at its centre exceeds
     // max_distance by more than 1.5 half-diagonals), so that the union of
@@ -447,7 +447,7 @@ class Sparse_band_grid {
       if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
         std::ostringstream os;
         os << "the grid of spacing " << dx << " has more than " << (std::int64_t(1) << key_bits) * block_side
-           << " vertices along axis " << k << "; increase --grid-spacing";
+           << " vertices along axis " << k << "; increase grid_spacing";
         throw std::length_error(os.str());
       }
     }

@@ -73,8 +73,8 @@ class Voronoi_neighbors {
         std::ostringstream os;
         os << missing.size() << " point(s), the first point " << missing[0] << ", have no band vertex within "
            << source_radius
-           << ": they are off the band (noise larger than the band?); increase --band-radius or the surface band "
-              "width, or decrease --grid-spacing";
+           << ": they are off the band (noise larger than the band?); increase band_radius or the surface band "
+              "width, or decrease grid_spacing";
         throw std::invalid_argument(os.str());
       }
       // (from each pair with the number of band edges across which its labels meet)
@@ -160,7 +160,7 @@ class Voronoi_neighbors {
         os << "point " << i << " has no natural neighbour: the band (radius " << r << ", grid spacing " << dx
            << ") does not connect it to the other points; a band radius of about " << connecting_radius
            << " (half the longest edge of the Euclidean minimum spanning tree, plus a margin) would connect "
-              "them: increase --band-radius";
+              "them: increase band_radius";
         throw std::invalid_argument(os.str());
       }
     if (parameters.expect_connected) {

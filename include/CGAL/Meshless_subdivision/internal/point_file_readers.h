@@ -212,7 +212,7 @@ Point_vector<m> read_columns(const std::string& path) {
       std::ostringstream os;
       os << "line " << line_number << " of " << file_name(path) << " has " << tokens.size()
          << (tokens.size() == 1 ? " number" : " numbers") << ", but a point of R^" << m << " needs " << m
-         << "; fix that line, or, if the file holds points of another dimension, say so (--dimension)";
+         << "; fix that line, or, if the file holds points of another dimension, say so (its dimension m)";
       throw std::invalid_argument(os.str());
     }
     points.push_back(p);
@@ -308,8 +308,8 @@ void check_ply_coordinates(const std::string& path, const Ply_header& h) {
                                      [](const std::pair<std::string, std::string>& p) { return p.second == "x"; });
       const bool has_x0 = std::any_of(h.vertex_properties.begin(), h.vertex_properties.end(),
                                       [](const std::pair<std::string, std::string>& p) { return p.second == "x0"; });
-      if (m != 3 && has_x) hint = "; it holds 3D points (x, y, z): read it with dimension 3 (--dimension 3)";
-      if (m == 3 && has_x0) hint = "; it holds points x0, x1, ... of another dimension: say which (--dimension)";
+      if (m != 3 && has_x) hint = "; it holds 3D points (x, y, z): read it as points of dimension 3";
+      if (m == 3 && has_x0) hint = "; it holds points x0, x1, ... of another dimension: read it with that dimension m";
       throw std::invalid_argument("the PLY file " + file_name(path) + " has no vertex property '" + name +
                                   "': points of R^" + std::to_string(m) + " need the properties " +
                                   (m == 3 ? std::string("x, y, z") : "x0 .. x" + std::to_string(m - 1)) + hint);

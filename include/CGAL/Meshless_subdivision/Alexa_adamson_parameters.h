@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The settings of the Alexa-Adamson projector (Alexa_adamson_projector.h).
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PARAMETERS_H
+#define CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PARAMETERS_H
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// \ingroup PkgMeshlessSubdivisionProjectors
+/// Where each iteration of `Alexa_adamson_projector` steps, from the frame
+/// (a(x'), the normal space) at the current point x'.
+enum class Projection_step {
+  /// onto the plane through a(x') (Algorithm 3 as written): the plane's
+  /// surface lies about h^2 / (2R) inside a surface of curvature radius R
+  /// (a(x) averages points that curve away)
+  plane,
+  /// onto the weighted least-squares quadric fitted to the points in the
+  /// frame, above the tangent coordinates of x (an MLS step, without the
+  /// plane's bias; the default).  That step moves x' around a surface of
+  /// curvature radius R by a factor -D/R of its offset from the foot of x
+  /// (D: the distance from x to the surface): it diverges, oscillating, when
+  /// x is farther than R from the surface, as between two thin parts.
+  quadric,
+  /// onto the quadric's point nearest to x (a few Newton steps from the
+  /// tangent coordinates of x'): no such limit on the convex side of the
+  /// surface.  Not the default: on camel it made the result worse (see the
+  /// design document), because the spurious sheets of the implicit surface
+  /// inside legs of radius about h then catch more points.  With `quadric`
+  /// and a `reach`, a projection that lands out of reach is tried again
+  /// with this step.
+  nearest_point_on_quadric
+};
+
+/// \ingroup PkgMeshlessSubdivisionProjectors
+/// The settings of `Alexa_adamson_projector`.
+struct Alexa_adamson_parameters {
+  /// the Gaussian width h of theta(d) = exp(-d^2/h^2); 0 chooses
+  /// `bandwidth_factor` times the mean distance from a point to its nearest neighbour
+  double bandwidth = 0.;
+  /// h relative to the mean nearest-neighbour distance when `bandwidth` is 0
+  double bandwidth_factor = 1.5;
+  /// the points farther than `support` h from x are ignored (their weight is below exp(-9))
+  double support = 3.;
+  /// the dimension d of the sampled manifold: the normal space is spanned by
+  /// the m-d eigenvectors of smallest eigenvalue of the weighted covariance
+  int manifold_dimension = 2;
+  /// the iteration stops when |N^T (a(x') - x')| (or, with the quadric, the
+  /// step) is below tolerance * h
+  double tolerance = 1e-9;
+  /// the most iterations of Algorithm 3
+  int max_iterations = 100;
+  /// where each iteration steps (see `Projection_step`)
+  Projection_step step = Projection_step::quadric;
+  /// whether the iteration starts at the point of the cloud nearest to x
+  /// rather than at a(x) (Algorithm 3, line 1).  Between the two faces of a
+  /// part thinner than about 2 h, a(x) averages both faces and lies midway,
+  /// where the implicit surface has a spurious sheet (the plane through a(x)
+  /// passes through x): Algorithm 3 leaves such an x inside the part.  From
+  /// the nearest point, the frames average the nearest face and the
+  /// iteration lands on it.  Near the surface both starts reach the same point.
+  bool start_at_nearest_point = true;
+  /// a projection should land within `reach` times the mean distance from a
+  /// point to its nearest neighbour of a point of the cloud (0: no check).
+  /// A sampled surface is within its covering radius (about 0.7 mean
+  /// spacings for a farthest point sampling) of a sample, but the implicit
+  /// surface has sheets away from every sample: across the gap between two
+  /// thin parts, where the iteration does not contract (see
+  /// `Projection_step::nearest_point_on_quadric`), and near the axis of a part whose radius
+  /// is about h (a leg sampled by rings of 8 points), where the Gaussian
+  /// sees the whole cross-section.  A projection that lands farther is done
+  /// again with the nearest-point step, then from the foot of x on the
+  /// tangent plane at the point nearest to x; the first that lands within
+  /// reach is kept (when none does, the one nearest to a point of the cloud).
+  double reach = 1.2;
+};
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_ALEXA_ADAMSON_PARAMETERS_H

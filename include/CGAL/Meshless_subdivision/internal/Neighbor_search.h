@@ -1,0 +1,158 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The neighbour queries of the package: the k nearest neighbours of every
+// point (a CGAL kd-tree) and fixed-radius queries on a uniform hash grid.
+// The offset band, the Voronoi repair and the projector use them.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_NEIGHBOR_SEARCH_H
+#define CGAL_MESHLESS_SUBDIVISION_INTERNAL_NEIGHBOR_SEARCH_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+
+#include <CGAL/Epick_d.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/Search_traits_d.h>
+#include <CGAL/property_map.h>
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// The `k` nearest neighbours of every point of a set (itself excluded), by
+/// a CGAL kd-tree: `index[i*k + j]` and `distance[i*k + j]` for the j-th
+/// nearest neighbour of point i, in increasing distance.
+template <int m>
+struct K_nearest_neighbors {
+  std::size_t k = 0;
+  std::vector<std::size_t> index;
+  std::vector<double> distance;
+
+  /// computes the neighbours; `k` is clamped to the number of points minus one.
+  void compute(const Point_vector<m>& points, std::size_t kk) {
+    typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
+    typedef typename K::Point_d Point_d;
+    typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Base;
+    typedef typename CGAL::Pointer_property_map<Point_d>::const_type Pmap;
+    typedef CGAL::Search_traits_adapter<std::size_t, Pmap, Base> Traits;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+    typedef typename Search::Tree Tree;
+    typedef typename Search::Distance Distance;
+    const std::size_t n = points.size();
+    k = std::min(kk, n > 0 ? n - 1 : 0);
+    index.assign(n * k, 0);
+    distance.assign(n * k, 0.);
+    if (k == 0) return;
+    std::vector<Point_d> pts;
+    pts.reserve(n);
+    for (const auto& p : points) pts.emplace_back(p.data(), p.data() + m);
+    Pmap pmap(pts.data());
+    Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
+              typename Tree::Splitter(), Traits(pmap));
+    Distance dist(pmap);
+    for (std::size_t i = 0; i < n; ++i) {
+      Search search(tree, pts[i], static_cast<unsigned int>(k + 1), 0, true, dist);
+      std::vector<std::pair<double, std::size_t>> found;
+      for (auto it = search.begin(); it != search.end(); ++it)
+        if (it->first != i) found.push_back({std::sqrt(CGAL::to_double(it->second)), it->first});
+      std::sort(found.begin(), found.end());
+      found.resize(std::min(found.size(), k));
+      for (std::size_t j = 0; j < found.size(); ++j) {
+        index[i * k + j] = found[j].second;
+        distance[i * k + j] = found[j].first;
+      }
+      for (std::size_t j = found.size(); j < k; ++j) {  // duplicates of i itself: report distance 0
+        index[i * k + j] = i;
+        distance[i * k + j] = 0.;
+      }
+    }
+  }
+};
+
+/// A uniform hash grid of points for fixed-radius queries; thread-safe const queries.
+template <int m>
+class Point_hash_grid {
+ public:
+  /// buckets (a copy of) `points` in cells of side `cell`.
+  void build(const Point_vector<m>& points, double cell) {
+    points_ = points;
+    cell_ = cell;
+    cells_.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) cells_[coords(points[i])].push_back(i);
+  }
+  /// returns the cell side.
+  double cell() const { return cell_; }
+  /// returns the points.
+  const Point_vector<m>& points() const { return points_; }
+  /// calls `f(index, squared_distance)` for every point within `radius` of `x`.
+  template <class F>
+  void for_each_in_ball(const Vector<m>& x, double radius, const F& f) const {
+    // the cells that meet the ball's bounding box, in lexicographic order
+    // (axis 0 fastest: the order of the points given to f, on which sums
+    // over them depend, is that of the cells)
+    // (with a margin against rounding at the box's faces)
+    std::array<std::int64_t, m> lo, hi, q;
+    const double box = radius * (1. + 1e-9) + 1e-12 * cell_;
+    for (int i = 0; i < m; ++i) {
+      lo[i] = std::int64_t(std::floor((x[i] - box) / cell_));
+      hi[i] = std::int64_t(std::floor((x[i] + box) / cell_));
+    }
+    q = lo;
+    const double r2 = radius * radius;
+    for (;;) {
+      auto it = cells_.find(q);
+      if (it != cells_.end())
+        for (std::size_t j : it->second) {
+          const double d2 = (points_[j] - x).squaredNorm();
+          if (d2 <= r2) f(j, d2);
+        }
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++q[i] <= hi[i]) break;
+        q[i] = lo[i];
+      }
+      if (i == m) return;
+    }
+  }
+
+ private:
+  std::array<std::int64_t, m> coords(const Vector<m>& x) const {
+    std::array<std::int64_t, m> c;
+    for (int i = 0; i < m; ++i) c[i] = std::int64_t(std::floor(x[i] / cell_));
+    return c;
+  }
+  // The cells are keyed by their coordinates, not by a hash of them: two
+  // cells whose hashes collide keep lists of their own (with a hash as the
+  // key, a query that visited both would report their points twice).
+  struct Cell_hash {
+    std::size_t operator()(const std::array<std::int64_t, m>& c) const {
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (int i = 0; i < m; ++i) {
+        h ^= std::uint64_t(c[i]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        h *= 0xff51afd7ed558ccdull;
+        h ^= h >> 33;
+      }
+      return std::size_t(h);
+    }
+  };
+  Point_vector<m> points_;
+  double cell_ = 1.;
+  std::unordered_map<std::array<std::int64_t, m>, std::vector<std::size_t>, Cell_hash> cells_;
+};
+
+}  // namespace internal
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_INTERNAL_NEIGHBOR_SEARCH_H
