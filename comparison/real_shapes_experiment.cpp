@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The real-shape experiment (after the paper's Sec. 6, Figs. 9-12): for each
 // mesh of CGAL's data set, the dense cloud is the mesh's vertex set and the

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The real-shape experiment's Loop side: the advancing front mesh of the
 // base set (CGAL's Advancing_front_surface_reconstruction), then two

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Copyright (c) 2026 The Meshless subdivision authors.
-# SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+# SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 #
 # Drives meshless_subdivide, meshless_simplify and meshless_geodesics as a user does (and checks
 # the option errors of real_shapes_experiment): good runs

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Tests of the fast-marching oracle: geodesic distances against closed forms
 // (sphere in R^3, flat torus in R^4), natural neighbours against the exact

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Loop subdivision (CGAL and OpenMesh), the Sec. 6.1 metrics, the PNG pictures,
 // and the fast-marching oracle's subdivision of the sphere measured by them.

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Tests of the intrinsic farthest point simplification (paper Sec. 5.2) and
 // of the incremental mode of the band's fast marching behind it: the

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // meshless_geodesics: the geodesic distances from one point of a point cloud
 // to all its points, by fast marching in an offset band of the points (the

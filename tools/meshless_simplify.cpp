@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // meshless_simplify: intrinsic farthest point simplification of a point
 // cloud (Moenning and Dodgson; the base sets of the paper, Sec. 5.2): each

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // meshless_simplify's options and its run in one ambient dimension, instantiated for
 // each dimension in a translation unit of its own (tool_instance.cpp.in).

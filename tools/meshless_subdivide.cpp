@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // meshless_subdivide: meshless subdivision of a point set from the command line.
 //

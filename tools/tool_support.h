@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // What the command-line tools (meshless_subdivide, meshless_simplify,
 // meshless_geodesics) share: exit codes and the two kinds of errors, number

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The almost orthogonal projection of Alexa and Adamson onto the implicit
 // surface of a point cloud (paper Sec. 6.2.4, Algorithm 3), in any

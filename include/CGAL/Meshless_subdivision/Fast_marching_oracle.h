@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The intrinsic geometry of a point cloud from the points alone (paper
 // Sec. 4, 5.3 and 6.2): fast marching in an offset band of the points,

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H
 #define CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Intrinsic farthest point simplification of a dense point cloud to a base
 // point set (paper Sec. 5.2, after Moenning and Dodgson): farthest point

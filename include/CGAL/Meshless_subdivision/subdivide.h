@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The subdivision engine: Algorithm 1 of the paper over any DistanceOracle,
 // and its front door for user point ranges, `subdivide_point_set()`.

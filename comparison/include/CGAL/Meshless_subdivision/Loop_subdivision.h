@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Loop subdivision of a triangle mesh, the mesh-based scheme the paper
 // compares meshless subdivision with (Sec. 6.1, Figs. 5-8): one interface,

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The measures of the paper's Sec. 6.1: k-th nearest-neighbour distances and
 // the density uniformity rho_hat(k) (Table 1, Fig. 4), the height function h

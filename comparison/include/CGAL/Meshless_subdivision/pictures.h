@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Pictures of the experiments as PNG files (libpng): histograms as bar
 // charts (Figs. 4 and 8) and splat renderings of point clouds, optionally

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // Fast marching restricted to the vertices of a sparse band grid (paper
 // Sec. 4 and 6.2: Memoli and Sapiro's distance maps in the offset band of a

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The third stage of the fast-marching oracle: one local distance map per
 // point (paper Sec. 6.2.3), its extent, the memory budget, the per-thread

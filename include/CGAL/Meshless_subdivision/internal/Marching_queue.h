@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The parts of a fast march that know nothing of the grid: the Godunov
 // upwind update, and the priority queues of the march's entries (a 4-ary

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The neighbour queries of the package: the k nearest neighbours of every
 // point (a CGAL kd-tree) and fixed-radius queries on a uniform hash grid.

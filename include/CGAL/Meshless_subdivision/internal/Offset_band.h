@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The first stage of the fast-marching oracle: the offset band of a point
 // cloud (paper Sec. 4 and 6.2.1): the checks of the points, the density and

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // A sparse Cartesian grid of R^m that stores only the vertices of an offset
 // band around a point cloud (paper Sec. 4 and 6.2.1): blocks of 4^m vertices

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The second stage of the fast-marching oracle: natural neighbours from the
 // discrete geodesic Voronoi diagram of the offset band (paper Sec. 6.2.2),

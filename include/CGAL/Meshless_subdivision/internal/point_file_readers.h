@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The readers behind `read_points()` (IO.h): columns, PLY (through CGAL's
 // reader) and OFF (through CGAL's reader), each refusing bad input with a

@@ -1,5 +1,5 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The writers behind `write_points()` and `write_values()` (IO.h): a
 // temporary file beside the target, flushed to the disk and renamed over it,
