@@ -107,10 +107,10 @@ void expect_non_increasing(const std::vector<double>& r) {
 // vertices against 98.3%).
 TEST(Fast_marching, IncrementalSourcesMatchTheMultiSourceRun) {
   const Point_vector<3> pts = regular_sphere_points<3>(2144, 5);
-  internal::Offset_band<3, CGAL::Parallel_tag> band(Fast_marching_oracle_parameters{});  // the oracle's band
-  band.build(pts);
-  const auto& grid = band.grid();
-  const double dx = band.dx(), radius = 2. * dx;
+  internal::Offset_band<3, CGAL::Parallel_tag> offset_band(Fast_marching_oracle_parameters{});  // the oracle's band
+  offset_band.build(pts);
+  const auto& grid = offset_band.grid();
+  const double dx = offset_band.dx(), radius = 2. * dx;
   internal::Fast_marching<3> inc(grid, true), ref(grid, true);
   inc.add_source(pts[0], radius, 0);
   ref.run(Point_vector<3>(1, pts[0]), radius);
@@ -324,13 +324,13 @@ TEST(Farthest_point_simplification, StoppingRules) {
   // both: the size first, or the spacing first
   Farthest_point_simplification_parameters both = sp;
   both.size = 150;
-  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size(), 150u);
+  EXPECT_EQ((farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size()), 150u);
   both.size = 250;
-  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size(), 200u);
+  EXPECT_EQ((farthest_point_simplification<3, CGAL::Parallel_tag>(pts, both).indices.size()), 200u);
   // a spacing beyond the first covering radius still gives d + 2 points
   Farthest_point_simplification_parameters wide;
   wide.spacing = 10.;
-  EXPECT_EQ(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, wide).indices.size(), 4u);
+  EXPECT_EQ((farthest_point_simplification<3, CGAL::Parallel_tag>(pts, wide).indices.size()), 4u);
 }
 
 // Rotations and scalings, on an asymmetric surface.  Scalings give the
@@ -597,12 +597,12 @@ TEST(Farthest_point_simplification, Errors) {
   EXPECT_NE(message(prm).find("spacing must be"), std::string::npos) << message(prm);
   prm.spacing = 0.;
   prm.band.manifold_dimension = 3;  // not below the ambient dimension
-  EXPECT_THROW(farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm), std::invalid_argument);
+  EXPECT_THROW((farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm)), std::invalid_argument);
   prm.band.manifold_dimension = 2;
   // the band's own errors come through
   Point_vector<3> dup = pts;
   dup[7] = dup[3];
-  EXPECT_THROW(farthest_point_simplification<3, CGAL::Parallel_tag>(dup, prm), std::invalid_argument);
+  EXPECT_THROW((farthest_point_simplification<3, CGAL::Parallel_tag>(dup, prm)), std::invalid_argument);
   // the whole input is allowed
   prm.size = 300;
   const auto all = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
