@@ -14,7 +14,7 @@ namespace Meshless_subdivision {
 /// weighted centroid of a neighbourhood is g_0, the projection of its
 /// weighted Euclidean centroid (the paper's Isis run, Sec. 6.1 and Fig. 12;
 /// see `Extrinsic_oracle`).  `reset()` computes no local distance map: a
-/// geodesic distance marches the maps it reads when it is asked.
+/// geodesic distance marches a point's map at its first read.
 struct Extrinsic_centroids {
   /// whether `reset()` computes the local distance maps of every point
   static constexpr bool local_maps_on_reset = false;

@@ -38,8 +38,9 @@ namespace Meshless_subdivision {
 ///
 /// `reset()` computes the band and the natural neighbours, not the local
 /// distance maps: `geodesic_distance(i, j)` (which reciprocal weights and
-/// the midpoint masks need) marches the maps of i and j when it is asked,
-/// with the values the maps of `Fast_marching_oracle` have.
+/// the midpoint masks need) marches the map of a point at its first read and
+/// keeps it until the next reset, with the values the maps of
+/// `Fast_marching_oracle` have.
 /// \tparam m the ambient dimension.
 /// \tparam Projector a model of `Projector` onto the sampled manifold.
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or

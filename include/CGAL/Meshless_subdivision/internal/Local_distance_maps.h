@@ -146,6 +146,7 @@ class Local_distance_maps {
   void clear() {
     workspaces_.clear();
     maps_.clear();
+    marched_.assign(0);
   }
 
   /// computes the extents, checks the memory estimate against the budget
@@ -223,6 +224,7 @@ class Local_distance_maps {
     if (on_demand) {
       extents_ = full_extents_;
       maps_.clear();
+      marched_.assign(n);
       return;
     }
     if (estimate + grid_bytes > budget) {
@@ -248,12 +250,13 @@ class Local_distance_maps {
   /// if there is one, else its own map, read strictly when shortened (false
   /// unless every band vertex the read needs is reached), and, when that
   /// fails, the map of i's full extent, appended to `extended` (at once when
-  /// the maps are computed on demand).
+  /// the maps are computed on demand: the map marched at its first read,
+  /// kept until the next `compute()`).
   template <class Band, class Read>
   bool read_map(const Band& band, std::size_t i, Extended_maps& extended, const Read& read) const {
     for (const auto& e : extended)
       if (e.first == i) return read(e.second, false);
-    if (on_demand_) return read(extended_map(band, i, extended, false), false);
+    if (on_demand_) return read(marched_map(band, i), false);
     if (!(extents_[i] < full_extents_[i])) return read(maps_[i], false);
     return read(maps_[i], true) || read(extended_map(band, i, extended), false);
   }
@@ -304,15 +307,51 @@ class Local_distance_maps {
   // appends to `extended` the map of point i up to its full extent, on this
   // thread's workspace
   template <class Band>
-  const Map& extended_map(const Band& band, std::size_t i, Extended_maps& extended, bool count = true) const {
-    if (count) ++map_extensions_;
+  const Map& extended_map(const Band& band, std::size_t i, Extended_maps& extended) const {
+    ++map_extensions_;
     extended.emplace_back(i, Map());
     std::unique_ptr<Marching> own;  // (without TBB callers may be on several threads: one per extension)
     march_map(band, workspace(band, own), i, full_extents_[i], extended.back().second);
     return extended.back().second;
   }
 
+  // the map of point i to its full extent, marched at its first read when
+  // the maps are computed on demand (two threads may march it at once: the
+  // first stored is kept, the same values)
+  template <class Band>
+  const Map& marched_map(const Band& band, std::size_t i) const {
+    if (const Map* map = marched_.slots[i].load(std::memory_order_acquire)) return *map;
+    std::unique_ptr<Map> map(new Map());
+    std::unique_ptr<Marching> own;  // (without TBB callers may be on several threads: one per march)
+    march_map(band, workspace(band, own), i, full_extents_[i], *map);
+    const Map* expected = nullptr;
+    if (marched_.slots[i].compare_exchange_strong(expected, map.get(), std::memory_order_acq_rel))
+      return *map.release();
+    return *expected;
+  }
+
+  // the maps marched on demand, one slot per point (a copy starts empty)
+  struct Marched_maps {
+    std::unique_ptr<std::atomic<const Map*>[]> slots;
+    std::size_t size = 0;
+    Marched_maps() = default;
+    Marched_maps(const Marched_maps& other) { assign(other.size); }
+    Marched_maps& operator=(const Marched_maps& other) {
+      if (this != &other) assign(other.size);
+      return *this;
+    }
+    ~Marched_maps() { assign(0); }
+    // n empty slots
+    void assign(std::size_t n) {
+      for (std::size_t i = 0; i < size; ++i) delete slots[i].load();
+      slots.reset(n ? new std::atomic<const Map*>[n] : nullptr);
+      for (std::size_t i = 0; i < n; ++i) slots[i].store(nullptr);
+      size = n;
+    }
+  };
+
   std::vector<Map> maps_;
+  mutable Marched_maps marched_;
   std::vector<double> extents_;
   std::vector<double> full_extents_;  // the extents of Centroid_use::any (= extents_ unless averaging)
   std::size_t map_bytes_ = 0;
