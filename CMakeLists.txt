@@ -28,11 +28,18 @@ option(MESHLESS_BUILD_EXAMPLES "Build the examples" ON)
 option(MESHLESS_BUILD_TESTS "Build the tests" ON)
 option(MESHLESS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(MESHLESS_BUILD_DOC "Build the reference documentation with Doxygen" ON)
-option(MESHLESS_PRECOMPILED_HEADERS "Precompile the CGAL, Eigen and Boost headers of the programs" ON)
-
 # ccache, with paths relative to the source tree so that clones and worktrees
 # of the project share their cache
 find_program(CCACHE_PROGRAM ccache)
+# A precompiled header saves parsing, but ccache cannot share the objects
+# built with one between build trees (each tree's .gch differs): with ccache,
+# a warm cache saves more, and the precompiled header is off by default.
+if(CCACHE_PROGRAM)
+  set(_pch_default OFF)
+else()
+  set(_pch_default ON)
+endif()
+option(MESHLESS_PRECOMPILED_HEADERS "Precompile the CGAL, Eigen and Boost headers of the programs" ${_pch_default})
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${CCACHE_PROGRAM})
