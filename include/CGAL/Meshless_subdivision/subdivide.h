@@ -253,9 +253,12 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
 /// `Subdivision_report`).  The result does not depend on the number of threads.
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
-/// \tparam Oracle a model of `DistanceOracle`. \param points the points, replaced by the subdivided points.
-/// \tparam Masks a model of `SubdivisionMasks`; the default is the paper's \param oracle the oracle, reset on every level.
-///   rules with uniform weights. \param masks the rules' masks.
+/// \tparam Oracle a model of `DistanceOracle`.
+/// \tparam Masks a model of `SubdivisionMasks`; the default is the paper's
+///   rules with uniform weights.
+/// \param points the points, replaced by the subdivided points.
+/// \param oracle the oracle, reset on every level.
+/// \param masks the rules' masks.
 /// \param np CGAL named parameters: `number_of_iterations` (default 1);
 ///   `callback`, a callable taking a `Progress` (or a `double`, the fraction
 ///   done) and returning false to cancel; `visitor`, a model of
@@ -350,10 +353,14 @@ typename std::enable_if<!internal::is_masks<NamedParameters>::value, Subdivision
 /// writes the subdivided points to `output`.
 ///
 /// \tparam PointRange a range of points, or of records holding a point read
-///   by the named parameter `point_map`. \param input the points (or records holding them).
-/// \tparam Oracle a model of `DistanceOracle` of the points' dimension. \param oracle the oracle, reset on every level.
-/// \tparam OutputIterator an output iterator of the point type. \param output where the subdivided points go.
-/// \tparam Masks a model of `SubdivisionMasks`. \param masks the rules' masks.
+///   by the named parameter `point_map`.
+/// \tparam Oracle a model of `DistanceOracle` of the points' dimension.
+/// \tparam OutputIterator an output iterator of the point type.
+/// \tparam Masks a model of `SubdivisionMasks`.
+/// \param input the points (or records holding them).
+/// \param oracle the oracle, reset on every level.
+/// \param output where the subdivided points go.
+/// \param masks the rules' masks.
 /// \param np CGAL named parameters: `point_map` (default: the identity),
 ///   `geom_traits` (a model of `MeshlessSubdivisionTraits` for the point
 ///   type; default `Default_point_traits`), and those of `subdivide()`:
