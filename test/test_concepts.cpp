@@ -9,6 +9,9 @@
 //    the exact sphere oracle.
 //  - SubdivisionWeights: weight d (the distance to the rule's reference),
 //    run by the paper's masks inside subdivide().
+//  - DistanceOracle and MeshlessSubdivisionTraits: a closed polygon with
+//    chord distances and Euclidean centroids, on a point type of its own,
+//    run by subdivide_point_set().
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
@@ -19,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -62,6 +66,43 @@ struct Pair_and_ring_masks {
 struct Distance_weights {
   static constexpr bool needs_distances = true;
   double operator()(double d) const { return d; }
+};
+
+// DistanceOracle: only what its page lists.  A closed polygon in the plane
+// z = 0 of R^3 (a 1-manifold): neighbours i-1 and i+1, chord distances,
+// Euclidean centroids.
+struct Polygon_oracle {
+  static constexpr int dimension = 3;
+  void reset(const Point_vector<3>& pts) {
+    pts_ = pts;
+    nb_.assign(pts.size(), {});
+    const std::size_t n = pts.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      nb_[i] = {(i + n - 1) % n, (i + 1) % n};
+      std::sort(nb_[i].begin(), nb_[i].end());
+    }
+  }
+  std::size_t number_of_points() const { return pts_.size(); }
+  const Point_vector<3>& points() const { return pts_; }
+  const std::vector<std::size_t>& natural_neighbors(std::size_t i) const { return nb_[i]; }
+  double geodesic_distance(std::size_t i, std::size_t j) const { return (pts_[i] - pts_[j]).norm(); }
+  Vector<3> weighted_centroid(const std::vector<std::size_t>& idx, const std::vector<double>& w) const {
+    Vector<3> c = Vector<3>::Zero();
+    for (std::size_t k = 0; k < idx.size(); ++k) c += w[k] * pts_[idx[k]];
+    return c;
+  }
+  Point_vector<3> pts_;
+  std::vector<std::vector<std::size_t>> nb_;
+};
+
+// MeshlessSubdivisionTraits: a point type the package has never seen.
+struct Traits {
+  struct Point {
+    double xyz[3];
+  };
+  static constexpr int dimension = 3;
+  static double coordinate(const Point& p, int i) { return p.xyz[i]; }
+  static Point construct(const Vector<3>& v) { return Point{{v[0], v[1], v[2]}}; }
 };
 
 }  // namespace minimal
@@ -223,4 +264,40 @@ TEST(Concepts, MinimalWeightsRunByThePapersMasks) {
   }
   for (double& x : w) x /= sum;
   EXPECT_LT(karcher_gradient(points[base.size()], base, idx, w).norm(), 1e-10);
+}
+
+TEST(Concepts, MinimalOracleAndTraitsRunByTheEngine) {
+  // a regular 10-gon: refinement puts the centroid of {i-1, i, i+1, i+2} on each
+  // edge, averaging moves each point to the mean of its two neighbours
+  std::vector<minimal::Traits::Point> pts;
+  const int n = 10;
+  for (int i = 0; i < n; ++i) pts.push_back({{std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0.}});
+  minimal::Polygon_oracle oracle;
+  Subdivision_parameters parameters;
+  parameters.averaging_steps = 0;
+  std::vector<minimal::Traits::Point> refined;
+  subdivide_point_set(pts, oracle, std::back_inserter(refined), Natural_neighbour_masks<>(),
+                      CGAL::parameters::geom_traits(minimal::Traits()), parameters);
+  ASSERT_EQ(refined.size(), 2u * n);
+  // pair {0, 1} is the first pair: N_0 ∪ N_1 = {9, 0, 1, 2} (sorted {0,1,2,9})
+  auto P = [&](int i) { return Vector<3>(pts[i].xyz[0], pts[i].xyz[1], pts[i].xyz[2]); };
+  const Vector<3> expected = (P(9) + P(0) + P(1) + P(2)) / 4.;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(refined[n].xyz[c], expected[c], 1e-15);
+  // distance weights and one averaging step: the refined 20-gon alternates
+  // the old points (radius 1) and the new ones (inside), every mask is
+  // symmetric, so the old points all come out at one radius and the new ones
+  // at another, both inside the unit circle, in the plane
+  parameters.averaging_steps = 1;
+  std::vector<minimal::Traits::Point> averaged;
+  subdivide_point_set(pts, oracle, std::back_inserter(averaged), Natural_neighbour_masks<minimal::Distance_weights>(),
+                      CGAL::parameters::geom_traits(minimal::Traits()), parameters);
+  ASSERT_EQ(averaged.size(), 2u * n);
+  auto radius = [&](std::size_t i) { return std::hypot(averaged[i].xyz[0], averaged[i].xyz[1]); };
+  for (std::size_t i = 0; i < averaged.size(); ++i) {
+    const std::size_t first = i < std::size_t(n) ? 0 : std::size_t(n);
+    EXPECT_NEAR(radius(i), radius(first), 1e-12) << i;
+    EXPECT_LT(radius(i), 1.) << i;
+    EXPECT_EQ(averaged[i].xyz[2], 0.) << i;
+  }
+  EXPECT_GT(std::abs(radius(0) - radius(n)), 1e-3);
 }

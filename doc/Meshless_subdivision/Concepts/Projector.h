@@ -53,6 +53,13 @@ public:
   /// (the sphere) may ignore them.
   void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points);
 
+  /// optional: the same as `reset(points)`, given the mean distance from a
+  /// point of `points` to its nearest neighbour (negative: not known).  The
+  /// fast-marching oracle measures it while it builds its band and calls
+  /// this overload when the projector has it, so that a projector whose
+  /// bandwidth depends on the spacing runs no neighbour search of its own.
+  void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points, double mean_spacing);
+
   /// returns the projection of `x` onto M.  Throws `std::runtime_error` when
   /// `x` is beyond the projector's reach.  Thread-safe.
   CGAL::Meshless_subdivision::Vector<dimension> project(const CGAL::Meshless_subdivision::Vector<dimension>& x) const;

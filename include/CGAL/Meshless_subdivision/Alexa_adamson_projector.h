@@ -91,18 +91,28 @@ class Alexa_adamson_projector {
   }
 
   /// rebuilds the neighbourhood search structure over `points` and chooses h.
-  void reset(const Point_vector<m>& points) {
+  void reset(const Point_vector<m>& points) { reset(points, -1.); }
+
+  /// the same as `reset(points)`, given the mean distance from a point of
+  /// `points` to its nearest neighbour when the caller has it (the
+  /// fast-marching oracle's band measures it): no nearest-neighbour search is
+  /// run again.  A negative `mean_spacing` means "not known".
+  void reset(const Point_vector<m>& points, double mean_spacing) {
     if (points.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1))
       throw std::invalid_argument("the Alexa-Adamson projector needs at least " +
                                   std::to_string(parameters_.manifold_dimension + 1) + " points");
     h_ = parameters_.bandwidth;
     spacing_ = 0.;
     if (!(h_ > 0.) || parameters_.reach > 0.) {
-      internal::K_nearest_neighbors<m> knn;
-      knn.compute(points, 1);
-      double s = 0.;
-      for (double d : knn.distance) s += d;
-      spacing_ = s / double(points.size());
+      if (mean_spacing >= 0.) {
+        spacing_ = mean_spacing;
+      } else {
+        internal::K_nearest_neighbors<m> knn;
+        knn.compute(points, 1);
+        double s = 0.;
+        for (double d : knn.distance) s += d;
+        spacing_ = s / double(points.size());
+      }
     }
     if (!(h_ > 0.)) {
       h_ = parameters_.bandwidth_factor * spacing_;
@@ -414,42 +424,6 @@ class Alexa_adamson_projector {
   double spacing_ = 0.;
   internal::Point_hash_grid<m> grid_;
 };
-
-namespace internal {
-
-/// returns g_0 of Algorithm 2 for a mask `points[indices]` of Euclidean
-/// centroid `e`: the projection of `e` by `projector`; when `e` lies beyond
-/// the projector's reach (a mask wrapped around a part thinner than its own
-/// width), the projection of the mask point nearest to `e` among those that
-/// project (tried in increasing distance to e), or, when none does (they are
-/// all stray points, beyond the projector's support from the others), the
-/// nearest point itself.  `*far_starts` (when given) counts the starts that
-/// are not the projection of `e`.
-template <class Projector, class Points, class Counter = std::size_t>
-typename Points::value_type project_or_nearest_of(const Projector& projector, const Points& points,
-                                                  const std::vector<std::size_t>& indices,
-                                                  const typename Points::value_type& e,
-                                                  Counter* far_starts = nullptr) {
-  try {
-    return projector.project(e);
-  } catch (const std::runtime_error&) {
-    if (indices.empty()) throw;
-  }
-  if (far_starts) ++*far_starts;
-  std::vector<std::pair<double, std::size_t>> order;
-  order.reserve(indices.size());
-  for (std::size_t i : indices) order.push_back({(points[i] - e).squaredNorm(), i});
-  std::sort(order.begin(), order.end());
-  for (const auto& c : order) {
-    try {
-      return projector.project(points[c.second]);
-    } catch (const std::runtime_error&) {
-    }
-  }
-  return points[order.front().second];
-}
-
-}  // namespace internal
 
 }  // namespace Meshless_subdivision
 }  // namespace CGAL

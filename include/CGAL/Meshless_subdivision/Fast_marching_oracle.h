@@ -30,10 +30,22 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Meshless_subdivision {
+
+namespace internal {
+// whether a projector has the optional `reset(points, mean_spacing)`
+template <class Projector, int m, class = void>
+struct Takes_mean_spacing : std::false_type {};
+template <class Projector, int m>
+struct Takes_mean_spacing<Projector, m,
+                          std::void_t<decltype(std::declval<Projector&>().reset(std::declval<const Point_vector<m>&>(),
+                                                                               0.))>> : std::true_type {};
+}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionOracles
 /// Model of `DistanceOracle` for a point cloud sampling a d-manifold of R^m,
@@ -257,7 +269,12 @@ class Fast_marching_oracle {
     warnings_.insert(warnings_.end(), band_.warnings().begin(), band_.warnings().end());
     neighbors_.repair(band_, warnings_);
     maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset);
-    projector_.reset(band_.points());
+    // the band has measured the points' mean nearest-neighbour distance:
+    // a projector that takes it runs no neighbour search of its own
+    if constexpr (internal::Takes_mean_spacing<Projector, m>::value)
+      projector_.reset(band_.points(), band_.mean_nearest_neighbor_distance());
+    else
+      projector_.reset(band_.points());
     descent_.clear_counts();
   }
 

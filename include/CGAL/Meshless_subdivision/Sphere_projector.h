@@ -1,5 +1,8 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The exact projector of the unit sphere, the projector of the exact sphere
+// oracle and of tests that compare an oracle with exact geometry.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H
 #define CGAL_MESHLESS_SUBDIVISION_SPHERE_PROJECTOR_H

@@ -12,6 +12,7 @@
 
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Progress.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Point_field_reader.h>
@@ -92,13 +93,15 @@ struct Farthest_point_simplification_parameters {
     return p;
   }
   /// optional: called after each choice (the first one included, at most
-  /// about a thousand times in all) with the fraction done, in
-  /// [0, 1] (the larger of chosen / size and, for the spacing, (spacing /
-  /// current covering radius)^d, the expected fraction of the points needed);
-  /// returning false cancels: the result then holds the points chosen so
-  /// far (at least the first), with their natural neighbours and covering
-  /// radius, and `cancelled` set (no exception)
-  std::function<bool(double fraction)> progress;
+  /// about a thousand times in all) with the `Progress` of the phase
+  /// "simplification" (one iteration, one step), whose fraction is the
+  /// larger of chosen / size and, for the spacing, (spacing / current
+  /// covering radius)^d, the expected fraction of the points needed; the
+  /// engine's callbacks take the same type, and a callable taking a
+  /// `double` works too.  Returning false cancels: the result then holds the
+  /// points chosen so far (at least the first), with their natural
+  /// neighbours and covering radius, and `cancelled` set (no exception)
+  std::function<bool(const Progress&)> progress;
 };
 
 /// \ingroup PkgMeshlessSubdivisionSimplification
@@ -309,7 +312,11 @@ Farthest_point_simplification_result farthest_point_simplification(
     fraction = std::min(1., std::max(0., fraction));
     if (fraction < 1. && reported >= 0. && fraction < reported + 1e-3) return true;
     reported = fraction;
-    return parameters.progress(fraction);
+    Progress at;
+    at.iteration = at.iterations = 1;
+    at.phase = "simplification";
+    at.fraction = fraction;
+    return parameters.progress(at);
   };
 
   choose(parameters.first);
@@ -353,7 +360,13 @@ Farthest_point_simplification_result farthest_point_simplification(
       for (std::size_t q : graph.neighbors(p))
         if (q > p) result.natural_neighbor_pairs.push_back({p, q});
   }
-  if (!result.cancelled && parameters.progress) parameters.progress(1.);
+  if (!result.cancelled && parameters.progress) {
+    Progress done;
+    done.iteration = done.iterations = 1;
+    done.phase = "simplification";
+    done.fraction = 1.;
+    parameters.progress(done);
+  }
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

@@ -9,6 +9,7 @@
 
 #include <CGAL/Meshless_subdivision/Masks.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Progress.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 #include <CGAL/Meshless_subdivision/internal/point_order.h>
@@ -31,27 +32,6 @@
 
 namespace CGAL {
 namespace Meshless_subdivision {
-
-/// \ingroup PkgMeshlessSubdivisionEngine
-/// Where a subdivision is, as the engine tells its `callback` and its
-/// visitor.  It converts to `double`, the fraction of the whole subdivision
-/// done, so that a CGAL-style callback taking a `double` works as it is.
-struct Progress {
-  int iteration = 0;          ///< the iteration under way, from 1
-  int iterations = 0;         ///< the iterations asked for
-  const char* phase = "";     ///< "neighbours", "refinement" or "averaging"
-  int step = 0;               ///< the phase's place in the iteration, from 0
-  int steps = 1;              ///< the phases of an iteration
-  double fraction = 0.;       ///< the fraction of the phase done, in [0, 1]
-
-  /// the fraction of the whole subdivision done, in [0, 1]
-  double overall() const {
-    if (iterations <= 0) return 1.;
-    return (double(iteration - 1) + (double(step) + fraction) / double(steps)) / double(iterations);
-  }
-  /// the same as `overall()`
-  operator double() const { return overall(); }
-};
 
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// What `subdivide()` and `subdivide_point_set()` return: the sizes and

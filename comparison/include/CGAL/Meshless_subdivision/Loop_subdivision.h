@@ -28,12 +28,11 @@
 #define CGAL_MESHLESS_SUBDIVISION_LOOP_SUBDIVISION_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -457,23 +456,13 @@ struct Edge_bounded_priority {
 };
 
 /// returns the mean distance from a point of `points` to its nearest other
-/// point (CGAL's kd-tree); 0 for fewer than 2 points.
+/// point (the package's kd-tree); 0 for fewer than 2 points.
 inline double mean_nearest_neighbor_distance(const Point_vector<3>& points) {
-  typedef CGAL::Search_traits_3<CGAL::Epick> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   if (points.size() < 2) return 0.;
-  std::vector<CGAL::Epick::Point_3> cp;
-  cp.reserve(points.size());
-  for (const auto& p : points) cp.push_back(CGAL::Epick::Point_3(p[0], p[1], p[2]));
-  Search::Tree tree(cp.begin(), cp.end());
-  tree.build();
+  K_nearest_neighbors<3> knn;
+  knn.compute(points, 1);
   double sum = 0.;
-  for (const auto& q : cp) {
-    Search search(tree, q, 2);  // the point itself (or a copy), then its nearest other point
-    double d = 0.;
-    for (auto it = search.begin(); it != search.end(); ++it) d = std::max(d, std::sqrt(it->second));
-    sum += d;
-  }
+  for (double d : knn.distance) sum += d;
   return sum / double(points.size());
 }
 

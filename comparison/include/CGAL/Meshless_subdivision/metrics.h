@@ -10,17 +10,8 @@
 #define CGAL_MESHLESS_SUBDIVISION_METRICS_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 
-#include <CGAL/Epick_d.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Fuzzy_sphere.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Search_traits_d.h>
-#include <CGAL/property_map.h>
-
-#include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
 #include <array>
@@ -54,90 +45,6 @@ struct Histogram {
 };
 
 namespace internal {
-
-/// The kd-tree point type of dimension m: `Epick::Point_3` for m = 3,
-/// `Epick_d<Dimension_tag<m>>::Point_d` otherwise.
-template <int m>
-struct Kd_base {
-  typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
-  typedef typename K::Point_d Point;
-  typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Traits;
-  static Point make(const Vector<m>& v) { return Point(v.data(), v.data() + m); }
-};
-template <>
-struct Kd_base<3> {
-  typedef CGAL::Epick K;
-  typedef K::Point_3 Point;
-  typedef CGAL::Search_traits_3<K> Traits;
-  static Point make(const Vector<3>& v) { return Point(v[0], v[1], v[2]); }
-};
-
-/// A kd-tree over the indices of a point set (CGAL `Kd_tree` with a
-/// `Search_traits_adapter`), answering "the k nearest other points of point i".
-template <int m>
-class Point_kd_tree {
-  typedef Kd_base<m> Base;
-  typedef typename Base::Point Point;
-  typedef typename CGAL::Pointer_property_map<Point>::type Point_map;
-  typedef CGAL::Search_traits_adapter<std::size_t, Point_map, typename Base::Traits> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
-  typedef typename Knn::Tree Tree;
-  typedef typename Knn::Distance Distance;
-  typedef typename Tree::Splitter Splitter;
-
- public:
-  /// builds the tree of `pts`.
-  explicit Point_kd_tree(const Point_vector<m>& pts) : pts_(pts), cpts_(make_points(pts)),
-        map_(CGAL::make_property_map(cpts_)),
-        tree_(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(cpts_.size()),
-              Splitter(), Traits(map_)) {
-    tree_.build();
-  }
-  Point_kd_tree(const Point_kd_tree&) = delete;
-  Point_kd_tree& operator=(const Point_kd_tree&) = delete;
-
-  /// returns the `k` nearest points of `q` (indices), nearest first.
-  std::vector<std::size_t> nearest(const Vector<m>& q, std::size_t k) const {
-    std::vector<std::size_t> out;
-    if (k == 0 || cpts_.empty()) return out;
-    Knn search(tree_, Base::make(q), static_cast<unsigned int>(k), 0., true, Distance(map_));
-    for (auto it = search.begin(); it != search.end(); ++it) out.push_back(it->first);
-    return out;
-  }
-
-  /// returns the `k` nearest points of point `i` other than `i` itself,
-  /// nearest first (exact duplicates of point `i` are included, at distance 0).
-  std::vector<std::size_t> nearest_others(std::size_t i, std::size_t k) const {
-    std::vector<std::size_t> out = nearest(pts_[i], k + 1);
-    auto self = std::find(out.begin(), out.end(), i);
-    if (self != out.end())
-      out.erase(self);
-    else if (out.size() > k)
-      out.pop_back();  // more than k duplicates of i tie at distance 0
-    return out;
-  }
-
-  /// returns the points within Euclidean distance `r` of `q` (closed ball), any order.
-  std::vector<std::size_t> within(const Vector<m>& q, double r) const {
-    std::vector<std::size_t> found, out;
-    tree_.search(std::back_inserter(found), CGAL::Fuzzy_sphere<Traits>(Base::make(q), r, 0., tree_.traits()));
-    for (std::size_t j : found)
-      if ((pts_[j] - q).norm() <= r) out.push_back(j);
-    return out;
-  }
-
- private:
-  static std::vector<Point> make_points(const Point_vector<m>& pts) {
-    std::vector<Point> out;
-    out.reserve(pts.size());
-    for (const auto& p : pts) out.push_back(Base::make(p));
-    return out;
-  }
-  const Point_vector<m>& pts_;
-  std::vector<Point> cpts_;
-  Point_map map_;
-  Tree tree_;
-};
 
 /// returns the points divided by their norms; throws if one is zero or not finite.
 template <int m>

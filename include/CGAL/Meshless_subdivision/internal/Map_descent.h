@@ -9,12 +9,12 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_MAP_DESCENT_H
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_MAP_DESCENT_H
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Local_distance_maps.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+#include <CGAL/Meshless_subdivision/internal/projected_start.h>
 
 #include <Eigen/Eigenvalues>
 

@@ -11,6 +11,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 
 #include <CGAL/Epick_d.h>
+#include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Search_traits_d.h>
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -30,8 +32,90 @@ namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
 
+/// A kd-tree over the indices of a point set (CGAL's `Kd_tree` with a
+/// `Search_traits_adapter` over `Epick_d` points): the package's one
+/// nearest-neighbour and ball search, for the oracle's band, the projector's
+/// spacing and the comparison's metrics.  Const queries are thread-safe.
+template <int m>
+class Point_kd_tree {
+  typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
+  typedef typename K::Point_d Point;
+  typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Base;
+  typedef typename CGAL::Pointer_property_map<Point>::type Point_map;
+  typedef CGAL::Search_traits_adapter<std::size_t, Point_map, Base> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Knn;
+  typedef typename Knn::Tree Tree;
+  typedef typename Knn::Distance Distance;
+  typedef typename Tree::Splitter Splitter;
+
+ public:
+  /// builds the tree of `pts` (which must outlive the tree).
+  explicit Point_kd_tree(const Point_vector<m>& pts)
+      : pts_(pts),
+        cpts_(make_points(pts)),
+        map_(CGAL::make_property_map(cpts_)),
+        tree_(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(cpts_.size()),
+              Splitter(), Traits(map_)) {
+    tree_.build();
+  }
+  Point_kd_tree(const Point_kd_tree&) = delete;
+  Point_kd_tree& operator=(const Point_kd_tree&) = delete;
+
+  /// returns the `k` nearest points of `q` as pairs (squared distance,
+  /// index), nearest first (as the tree orders equally near points).
+  std::vector<std::pair<double, std::size_t>> nearest_with_squared_distances(const Vector<m>& q,
+                                                                            std::size_t k) const {
+    std::vector<std::pair<double, std::size_t>> out;
+    if (k == 0 || cpts_.empty()) return out;
+    Knn search(tree_, Point(q.data(), q.data() + m), static_cast<unsigned int>(k), 0., true, Distance(map_));
+    for (auto it = search.begin(); it != search.end(); ++it) out.push_back({CGAL::to_double(it->second), it->first});
+    return out;
+  }
+
+  /// returns the `k` nearest points of `q` (indices), nearest first.
+  std::vector<std::size_t> nearest(const Vector<m>& q, std::size_t k) const {
+    std::vector<std::size_t> out;
+    for (const auto& f : nearest_with_squared_distances(q, k)) out.push_back(f.second);
+    return out;
+  }
+
+  /// returns the `k` nearest points of point `i` other than `i` itself,
+  /// nearest first (exact duplicates of point `i` are included, at distance 0).
+  std::vector<std::size_t> nearest_others(std::size_t i, std::size_t k) const {
+    std::vector<std::size_t> out = nearest(pts_[i], k + 1);
+    auto self = std::find(out.begin(), out.end(), i);
+    if (self != out.end())
+      out.erase(self);
+    else if (out.size() > k)
+      out.pop_back();  // more than k duplicates of i tie at distance 0
+    return out;
+  }
+
+  /// returns the points within Euclidean distance `r` of `q` (closed ball), any order.
+  std::vector<std::size_t> within(const Vector<m>& q, double r) const {
+    std::vector<std::size_t> found, out;
+    tree_.search(std::back_inserter(found),
+                 CGAL::Fuzzy_sphere<Traits>(Point(q.data(), q.data() + m), r, 0., tree_.traits()));
+    for (std::size_t j : found)
+      if ((pts_[j] - q).norm() <= r) out.push_back(j);
+    return out;
+  }
+
+ private:
+  static std::vector<Point> make_points(const Point_vector<m>& pts) {
+    std::vector<Point> out;
+    out.reserve(pts.size());
+    for (const auto& p : pts) out.emplace_back(p.data(), p.data() + m);
+    return out;
+  }
+  const Point_vector<m>& pts_;
+  std::vector<Point> cpts_;
+  Point_map map_;
+  Tree tree_;
+};
+
 /// The `k` nearest neighbours of every point of a set (itself excluded), by
-/// a CGAL kd-tree: `index[i*k + j]` and `distance[i*k + j]` for the j-th
+/// `Point_kd_tree`: `index[i*k + j]` and `distance[i*k + j]` for the j-th
 /// nearest neighbour of point i, in increasing distance.
 template <int m>
 struct K_nearest_neighbors {
@@ -41,31 +125,16 @@ struct K_nearest_neighbors {
 
   /// computes the neighbours; `k` is clamped to the number of points minus one.
   void compute(const Point_vector<m>& points, std::size_t kk) {
-    typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
-    typedef typename K::Point_d Point_d;
-    typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Base;
-    typedef typename CGAL::Pointer_property_map<Point_d>::const_type Pmap;
-    typedef CGAL::Search_traits_adapter<std::size_t, Pmap, Base> Traits;
-    typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-    typedef typename Search::Tree Tree;
-    typedef typename Search::Distance Distance;
     const std::size_t n = points.size();
     k = std::min(kk, n > 0 ? n - 1 : 0);
     index.assign(n * k, 0);
     distance.assign(n * k, 0.);
     if (k == 0) return;
-    std::vector<Point_d> pts;
-    pts.reserve(n);
-    for (const auto& p : points) pts.emplace_back(p.data(), p.data() + m);
-    Pmap pmap(pts.data());
-    Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
-              typename Tree::Splitter(), Traits(pmap));
-    Distance dist(pmap);
+    const Point_kd_tree<m> tree(points);
     for (std::size_t i = 0; i < n; ++i) {
-      Search search(tree, pts[i], static_cast<unsigned int>(k + 1), 0, true, dist);
       std::vector<std::pair<double, std::size_t>> found;
-      for (auto it = search.begin(); it != search.end(); ++it)
-        if (it->first != i) found.push_back({std::sqrt(CGAL::to_double(it->second)), it->first});
+      for (const auto& f : tree.nearest_with_squared_distances(points[i], k + 1))
+        if (f.second != i) found.push_back({std::sqrt(f.first), f.second});
       std::sort(found.begin(), found.end());
       found.resize(std::min(found.size(), k));
       for (std::size_t j = 0; j < found.size(); ++j) {

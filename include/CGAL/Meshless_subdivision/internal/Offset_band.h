@@ -9,9 +9,9 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_OFFSET_BAND_H
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_OFFSET_BAND_H
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 
