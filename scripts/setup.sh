@@ -5,7 +5,7 @@
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-packages=(g++ cmake make ccache pkg-config libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
+packages=(g++ clang cmake make ccache pkg-config libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
           libboost-dev libboost-program-options-dev libopenmesh-dev libtbb-dev libpng-dev
           libgtest-dev libbenchmark-dev doxygen ${MESHLESS_EXTRA_PACKAGES:-})
 missing=()
@@ -24,5 +24,14 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build="${MESHLESS_BUILD_DIR:-$repo/build}"
-cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# clang++ compiles the package's units about four times faster than g++ 12,
+# in half the memory (doc/Meshless_subdivision/Design.md, "The build"); any
+# C++17 compiler works: CXX=g++ scripts/test.sh.  (A build tree keeps the
+# compiler it was configured with.)
+compiler=()
+if [ ! -f "$build/CMakeCache.txt" ]; then
+  cxx="${CXX:-$(command -v clang++ || true)}"
+  [ -n "$cxx" ] && compiler=(-DCMAKE_CXX_COMPILER="$cxx")
+fi
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release "${compiler[@]}" >/dev/null
 cmake --build "$build" -j"$(nproc)" ${MESHLESS_BUILD_TARGETS:+--target $MESHLESS_BUILD_TARGETS}
