@@ -24,7 +24,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build="${MESHLESS_BUILD_DIR:-$repo/build}"
-# clang++ compiles the package's units about four times faster than g++ 12,
+# clang++ compiles the package's units three to four times faster than g++ 12,
 # in half the memory (doc/Meshless_subdivision/Design.md, "The build"); any
 # C++17 compiler works: CXX=g++ scripts/test.sh.  (A build tree keeps the
 # compiler it was configured with.)
