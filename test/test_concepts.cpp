@@ -283,21 +283,20 @@ TEST(Concepts, MinimalOracleAndTraitsRunByTheEngine) {
   auto P = [&](int i) { return Vector<3>(pts[i].xyz[0], pts[i].xyz[1], pts[i].xyz[2]); };
   const Vector<3> expected = (P(9) + P(0) + P(1) + P(2)) / 4.;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(refined[n].xyz[c], expected[c], 1e-15);
-  // distance weights and one averaging step: the refined 20-gon alternates
-  // the old points (radius 1) and the new ones (inside), every mask is
-  // symmetric, so the old points all come out at one radius and the new ones
-  // at another, both inside the unit circle, in the plane
+  // distance weights and one averaging step: the polygon oracle's neighbours
+  // are the previous and next indices, so after the refinement (the old
+  // points first) old point i, 0 < i < n-1, has the old points i-1 and i+1,
+  // equally far: it moves to their midpoint, at its own angle and radius
+  // cos(2 pi / n)
   parameters.averaging_steps = 1;
   std::vector<minimal::Traits::Point> averaged;
   subdivide_point_set(pts, oracle, std::back_inserter(averaged), Natural_neighbour_masks<minimal::Distance_weights>(),
                       CGAL::parameters::geom_traits(minimal::Traits()), parameters);
   ASSERT_EQ(averaged.size(), 2u * n);
-  auto radius = [&](std::size_t i) { return std::hypot(averaged[i].xyz[0], averaged[i].xyz[1]); };
-  for (std::size_t i = 0; i < averaged.size(); ++i) {
-    const std::size_t first = i < std::size_t(n) ? 0 : std::size_t(n);
-    EXPECT_NEAR(radius(i), radius(first), 1e-12) << i;
-    EXPECT_LT(radius(i), 1.) << i;
-    EXPECT_EQ(averaged[i].xyz[2], 0.) << i;
+  for (int i = 1; i + 1 < n; ++i) {
+    const auto& p = averaged[std::size_t(i)];
+    EXPECT_NEAR(std::hypot(p.xyz[0], p.xyz[1]), std::cos(2 * M_PI / n), 1e-12) << i;
+    EXPECT_NEAR(std::atan2(p.xyz[1], p.xyz[0]), std::remainder(2 * M_PI * i / n, 2 * M_PI), 1e-12) << i;
+    EXPECT_EQ(p.xyz[2], 0.) << i;
   }
-  EXPECT_GT(std::abs(radius(0) - radius(n)), 1e-3);
 }
