@@ -1,13 +1,14 @@
 # Meshless subdivision: a CGAL-style package for the intrinsic subdivision of
 # point clouds (Moenning, Memoli, Sapiro, Dyn, Dodgson, Graphical Models 2007).
 #
-# Three parts, each a target and a folder:
+# Four parts, each a target and a folder:
 #   Meshless_subdivision::Meshless_subdivision   include/     the core package (header only):
 #                                                             CGAL, Eigen, Boost; TBB optional
 #   Meshless_subdivision::Comparison             comparison/  Loop subdivision, the paper's metrics,
 #                                                             surface distance, pictures, the experiments:
 #                                                             OpenMesh and libpng as well
 #   the command-line tools                       tools/       Boost.Program_options
+#   the Python module meshless_subdivision       python/      pybind11, Python 3 and NumPy
 cmake_minimum_required(VERSION 3.16)
 file(STRINGS include/CGAL/Meshless_subdivision/version.h _version REGEX "define CGAL_MESHLESS_SUBDIVISION_VERSION \"")
 string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _version "${_version}")
@@ -25,6 +26,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(MESHLESS_BUILD_TOOLS "Build the command-line tools" ON)
 option(MESHLESS_BUILD_COMPARISON "Build the comparison with Loop subdivision (needs OpenMesh and libpng)" ON)
 option(MESHLESS_BUILD_EXAMPLES "Build the examples" ON)
+option(MESHLESS_BUILD_PYTHON "Build the Python module (needs Python 3 with NumPy, and pybind11)" ON)
 option(MESHLESS_BUILD_TESTS "Build the tests" ON)
 option(MESHLESS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(MESHLESS_BUILD_DOC "Build the reference documentation with Doxygen" ON)
@@ -106,6 +108,49 @@ endif()
 if(MESHLESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+# ---------------------------------------------------------------------------
+# The Python module: needs Python 3 with its headers and NumPy, and pybind11.
+# An interpreter with NumPy is preferred: the first python3 on the PATH
+# (e.g. pyenv's) may lack it where Debian's /usr/bin/python3 has it.
+if(MESHLESS_BUILD_PYTHON)
+  set(_missing "")
+  if(NOT Python3_EXECUTABLE)
+    find_program(_meshless_path_python3 NAMES python3)
+    foreach(_candidate ${_meshless_path_python3} /usr/bin/python3)
+      if(EXISTS "${_candidate}")
+        execute_process(COMMAND "${_candidate}" -c "import numpy" RESULT_VARIABLE _no_numpy
+                        OUTPUT_QUIET ERROR_QUIET)
+        if(_no_numpy EQUAL 0)
+          set(Python3_EXECUTABLE "${_candidate}" CACHE FILEPATH "The Python interpreter of the Python module")
+          break()
+        endif()
+      endif()
+    endforeach()
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(NOT Python3_FOUND)
+    list(APPEND _missing "Python 3 with its headers (Debian: python3-dev)")
+  else()
+    execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy" RESULT_VARIABLE _no_numpy
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(NOT _no_numpy EQUAL 0)
+      list(APPEND _missing "NumPy for ${Python3_EXECUTABLE} (Debian: python3-numpy)")
+    endif()
+    find_package(pybind11 2.6 CONFIG QUIET)
+    if(NOT pybind11_FOUND)
+      list(APPEND _missing "pybind11 (Debian: pybind11-dev)")
+    endif()
+  endif()
+  if(_missing)
+    list(JOIN _missing " and " _missing)
+    message(NOTICE "Meshless subdivision: the Python module (python/, its tests and example) is skipped: "
+                   "${_missing} not found.  The rest is built.")
+  else()
+    message(STATUS "Python module: ${Python3_EXECUTABLE} (Python ${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(MESHLESS_BUILD_BENCHMARKS)

@@ -7,7 +7,8 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(g++ cmake make ccache pkg-config libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
           libboost-dev libboost-program-options-dev libopenmesh-dev libtbb-dev libpng-dev
-          libgtest-dev libbenchmark-dev doxygen ${MESHLESS_EXTRA_PACKAGES:-})
+          libgtest-dev libbenchmark-dev doxygen python3-dev python3-numpy pybind11-dev
+          ${MESHLESS_EXTRA_PACKAGES:-})
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
