@@ -37,7 +37,7 @@ target_include_directories(meshless_subdivision_python PRIVATE ${CMAKE_CURRENT_S
 target_link_libraries(meshless_subdivision_python PRIVATE Meshless_subdivision)
 
 # (Debian's python3 looks in /usr/lib/python3/dist-packages and /usr/local/lib/python3/dist-packages)
-set(MESHLESS_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+set(MESHLESS_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where cmake --install puts the Python module, relative to the prefix")
 install(TARGETS meshless_subdivision_python LIBRARY DESTINATION ${MESHLESS_PYTHON_INSTALL_DIR})
 

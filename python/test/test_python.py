@@ -9,6 +9,7 @@
 
 import math
 import os
+import re
 import subprocess
 import tempfile
 import threading
@@ -212,13 +213,16 @@ class Releases_the_gil(unittest.TestCase):
     """subdivide() releases the GIL while it computes: a Python thread keeps
     counting while it runs on two threads in another thread."""
 
-    def test_python_thread_runs_during_subdivide(self):
-        points = sphere_points(400)
+    @staticmethod
+    def ticks_during(call):
+        """runs `call` in a thread while this one counts (pure Python work,
+        which needs the GIL); returns the seconds `call` took, the counts in
+        the middle half of them, and its result."""
         span = {}
 
         def work():
             span["start"] = time.perf_counter()
-            span["result"] = ms.subdivide(points, 1, threads=2)
+            span["result"] = call()
             span["end"] = time.perf_counter()
 
         worker = threading.Thread(target=work)
@@ -226,19 +230,31 @@ class Releases_the_gil(unittest.TestCase):
         worker.start()
         while worker.is_alive():
             ticks.append(time.perf_counter())
-            for _ in range(1000):  # pure Python work, which needs the GIL
+            for _ in range(1000):
                 pass
         worker.join()
         start, end = span["start"], span["end"]
         seconds = end - start
-        self.assertGreater(seconds, 0.2, "the subdivision is too short to tell")
-        # ticks in the middle half of the subdivision: without the GIL
-        # released there would be none (the counting thread would wait for it)
         middle = [t for t in ticks if start + 0.25 * seconds < t < end - 0.25 * seconds]
-        print(f"\n  subdivide took {seconds:.2f} s; the counting thread ticked {len(middle)} times in its "
-              f"middle half", end=" ")
-        self.assertGreater(len(middle), 50)
-        self.assertEqual(span["result"].shape[1], 3)
+        return seconds, len(middle), span["result"]
+
+    def test_python_thread_runs_during_subdivide(self):
+        points = sphere_points(400)
+        seconds, ticks, result = self.ticks_during(lambda: ms.subdivide(points, 1, threads=2))
+        print(f"\n  subdivide took {seconds:.2f} s; the counting thread ticked {ticks} times in its middle half",
+              end=" ")
+        self.assertGreater(seconds, 0.2, "the subdivision is too short to tell")
+        self.assertGreater(ticks, 50)
+        self.assertEqual(result.shape[1], 3)
+
+    def test_the_counting_tells(self):
+        # the control: a C call that holds the GIL (the regular expression
+        # engine backtracking) leaves the counting thread no tick
+        seconds, ticks, _ = self.ticks_during(lambda: re.match(r"(a+)+b", "a" * 23))
+        print(f"\n  a regular expression holding the GIL took {seconds:.2f} s; {ticks} ticks in its middle half",
+              end=" ")
+        self.assertGreater(seconds, 0.2, "the control is too short to tell")
+        self.assertEqual(ticks, 0)
 
     def test_concurrent_calls_agree(self):
         points = sphere_points(500)
