@@ -334,7 +334,8 @@ std::string band_doc() {
     "  memory_budget_gib: the memory for the band grid and distance maps, in GiB, > 0 (default " +
          format_number(defaults.memory_budget_gib) + ")\n"
     "threads: at most this many threads, 1 runs sequentially (default 0: all); the result does not depend\n"
-    "  on it.  The GIL is released while the library computes.\n";
+    "  on it (TBB's limit is the process's: concurrent calls share the smallest).  The GIL is released\n"
+    "  while the library computes.\n";
 }
 
 }  // namespace
