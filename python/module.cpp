@@ -92,6 +92,15 @@ py::object dispatch_dimension(int dimension, F f) {
   }
 }
 
+/// refuses `index` (the argument `name`) unless it is that of one of `n` points.
+void check_index(const char* name, long long index, long long n) {
+  if (index >= 0 && index < n) return;
+  throw std::invalid_argument(std::string(name) + " " + std::to_string(index) + " is out of range: " +
+                              (n == 0 ? std::string("there are no points")
+                                      : "the " + std::to_string(n) + " points are numbered 0 to " +
+                                            std::to_string(n - 1)));
+}
+
 /// issues each of `warnings` as a Python UserWarning (with the GIL held).
 void warn(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings)
@@ -265,10 +274,7 @@ py::object simplify(const Array& input, long long size, double spacing, long lon
   if (size < 0)
     throw std::invalid_argument("size must be a whole number >= 0 (0: stop by spacing alone); got " +
                                 std::to_string(size));
-  if (first < 0 || first >= static_cast<long long>(input.shape(0)))
-    throw std::invalid_argument("first " + std::to_string(first) + " is out of range: the " +
-                                std::to_string(input.shape(0)) + " points are numbered 0 to " +
-                                std::to_string(input.shape(0) - 1));
+  check_index("first", first, static_cast<long long>(input.shape(0)));
   const Thread_limit limit(threads);
   return dispatch_dimension(m, [&](auto dimension) -> py::object {
     constexpr int M = decltype(dimension)::value;
@@ -299,10 +305,7 @@ py::object simplify(const Array& input, long long size, double spacing, long lon
 py::object geodesic_distances(const Array& input, long long source, const Band_arguments& band, int threads) {
   const int m = dimension_of(input);
   const Band_settings b = band.settings(m);
-  const long long n = static_cast<long long>(input.shape(0));
-  if (source < 0 || source >= n)
-    throw std::invalid_argument("source " + std::to_string(source) + " is out of range: the " + std::to_string(n) +
-                                " points are numbered 0 to " + std::to_string(n - 1));
+  check_index("source", source, static_cast<long long>(input.shape(0)));
   const Thread_limit limit(threads);
   return dispatch_dimension(m, [&](auto dimension) -> py::object {
     constexpr int M = decltype(dimension)::value;
