@@ -24,6 +24,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace MS = CGAL::Meshless_subdivision;
@@ -264,6 +265,17 @@ TEST_F(IO_test, NanAndInfiniteCoordinatesAreRefused) {
   EXPECT_REFUSED(MS::read_points<3>(path("e.ply")), "point 7", "infinite");
   write_text("f.off", "OFF\n4 0 0\n1 0 0\n0 1 0\n0 0 NaN\n0 0 -1\n");
   EXPECT_REFUSED(MS::read_points<3>(path("f.off")), "line 5", "NaN");
+  // in an ASCII PLY: by line, after the header and the entries of the elements before the vertices
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+                             "property double z\nend_header\n";
+  write_text("g.ply", header + "1 0 0\n0 1 0\n0 0 nan\n0 0 -1\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("g.ply")), "line 10", "NaN", "point 2");
+  write_text("h.ply", header + "1 0 0\n0 1 0\n0 0 1\n-inf 0 -1\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("h.ply")), "line 11", "infinite", "point 3");
+  write_text("i.ply", "ply\nformat ascii 1.0\nelement other 2\nproperty int a\nelement vertex 4\n"
+                      "property double x\nproperty double y\nproperty double z\nend_header\n5\n6\n"
+                      "1 0 0\n0 1 0\n0 0 1\n0 NaN -1\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("i.ply")), "line 15", "NaN", "point 3");
 }
 
 TEST_F(IO_test, TruncatedAndMalformedPlyIsRefused) {
@@ -283,7 +295,7 @@ TEST_F(IO_test, TruncatedAndMalformedPlyIsRefused) {
   // ASCII with fewer vertex lines than announced
   write_text("d.ply", "ply\nformat ascii 1.0\nelement vertex 10\nproperty double x\nproperty double y\n"
                       "property double z\nend_header\n1 0 0\n0 1 0\n0 0 1\n0 0 -1\n-1 0 0\n");
-  EXPECT_REFUSED(MS::read_points<3>(path("d.ply")), "10 vertices", "only 5");
+  EXPECT_REFUSED(MS::read_points<3>(path("d.ply")), "10 vertices", "at most 5");
   write_text("e.ply", "solid x\nfacet normal 0 0 1\n");
   EXPECT_REFUSED(MS::read_points<3>(path("e.ply")), "not a PLY file");
   write_text("f.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty int x\nproperty int y\nproperty int z\n"
@@ -456,6 +468,177 @@ TEST_F(IO_test, WriteValuesWritesOneNumberALine) {
   EXPECT_EQ(lines[4], "inf");
   EXPECT_EQ(lines[5], "nan");
   EXPECT_EQ(files(dir_), std::vector<std::string>{"v.txt"});
+}
+
+
+// ---------------------------------------------------------------------------
+// Files that are not regular, long names, streams
+
+TEST_F(IO_test, ANamedPipeIsOpenedOnceAndReadAsAStream) {
+  const auto p = awkward_points<3>(300);
+  MS::write_points<3>(path("src.ply"), p);
+  MS::write_points<3>(path("src.xyz"), p);
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << p.size() << " 0 0\n";
+  for (const auto& v : p) off << v[0] << " " << v[1] << " " << v[2] << "\n";
+  write_text("src.off", off.str());
+  for (const std::string ext : {".ply", ".xyz", ".off"}) {
+    const std::string fifo = path("pipe" + ext);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    std::ifstream in(path("src" + ext), std::ios::binary);
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    // the writer opens the pipe once: a reader that opened it twice would wait for a second writer
+    std::thread writer([&] {
+      std::ofstream os(fifo, std::ios::binary);
+      os << bytes;
+    });
+    const MS::Point_vector<3> q = MS::read_points<3>(fifo);
+    writer.join();
+    expect_bitwise_equal<3>(p, q);
+  }
+}
+
+TEST_F(IO_test, AnOutputThatIsNotARegularFileIsRefusedAndLeftAsItIs) {
+  const auto p = awkward_points<3>(20);
+  ASSERT_EQ(::mkfifo(path("fifo.ply").c_str(), 0600), 0);
+  EXPECT_REFUSED(MS::check_output_path<3>(path("fifo.ply")), "named pipe", "regular file");
+  EXPECT_REFUSED(MS::write_points<3>(path("fifo.ply"), p), "named pipe");
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(path("fifo.ply"))));
+  MS::write_points<3>(path("target.ply"), p);
+  fs::create_symlink(path("target.ply"), path("link.ply"));
+  const auto before = fs::file_size(path("target.ply"));
+  EXPECT_REFUSED(MS::write_points<3>(path("link.ply"), awkward_points<3>(200)), "symbolic link");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(path("link.ply"))));
+  EXPECT_EQ(fs::file_size(path("target.ply")), before);
+  EXPECT_REFUSED(MS::write_values("/dev/null", {1.}), "device");
+  EXPECT_EQ(files(dir_), (std::vector<std::string>{"fifo.ply", "link.ply", "target.ply"}));
+}
+
+TEST_F(IO_test, ANameTooLongForItsTemporaryFileIsRefusedBeforeWriting) {
+  const long name_max = ::pathconf(dir_.c_str(), _PC_NAME_MAX);
+  ASSERT_GT(name_max, 20);
+  const std::size_t suffix = std::strlen(".tmp-XXXXXX");
+  const std::string too_long = std::string(static_cast<std::size_t>(name_max) - suffix - 3, 'a') + ".xyz";
+  const std::string longest = std::string(static_cast<std::size_t>(name_max) - suffix - 4, 'a') + ".xyz";
+  EXPECT_REFUSED(MS::check_output_path<3>(path(too_long)), "temporary", std::to_string(name_max).c_str());
+  EXPECT_TRUE(files(dir_).empty());
+  const auto p = awkward_points<3>(20);
+  MS::check_output_path<3>(path(longest));
+  MS::write_points<3>(path(longest), p);
+  expect_bitwise_equal<3>(p, MS::read_points<3>(path(longest)));
+}
+
+TEST_F(IO_test, SeveralFilesAreWrittenAllOrNone) {
+  const std::vector<double> a = {1., 2.}, b = {3.};
+  MS::write_values(path("old.txt"), {7.});
+  auto boom = [](std::ostream&) { throw std::runtime_error("boom"); };
+  EXPECT_THROW(MS::internal::write_all_atomically(
+                   {MS::internal::values_file(path("a.txt"), a), MS::internal::Output_file{path("b.txt"), boom}}),
+               std::runtime_error);
+  EXPECT_EQ(files(dir_), std::vector<std::string>{"old.txt"});
+  EXPECT_THROW(MS::internal::write_all_atomically(
+                   {MS::internal::values_file(path("old.txt"), a), MS::internal::Output_file{path("b.txt"), boom}}),
+               std::runtime_error);
+  EXPECT_EQ(files(dir_), std::vector<std::string>{"old.txt"});
+  EXPECT_EQ(fs::file_size(path("old.txt")), 2u);  // "7\n", unchanged
+  // a signal handler's removal takes both temporary files, and nothing is written
+  std::vector<std::string> during;
+  auto interrupted = [&](std::ostream&) {
+    MS::remove_unfinished_output();
+    during = files(dir_);
+  };
+  EXPECT_THROW(MS::internal::write_all_atomically(
+                   {MS::internal::values_file(path("a.txt"), a), MS::internal::Output_file{path("b.txt"), interrupted}}),
+               std::runtime_error);
+  EXPECT_EQ(during, std::vector<std::string>{"old.txt"});
+  EXPECT_EQ(files(dir_), std::vector<std::string>{"old.txt"});
+  MS::internal::write_all_atomically({MS::internal::values_file(path("a.txt"), a),
+                                      MS::internal::values_file(path("b.txt"), b)});
+  EXPECT_EQ(files(dir_), (std::vector<std::string>{"a.txt", "b.txt", "old.txt"}));
+}
+
+TEST_F(IO_test, PlyPropertiesOfUnknownTypeAreRefusedByName) {
+  write_text("a.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float128 w\n"
+                      "property double x\nproperty double y\nproperty double z\nend_header\n" +
+                      std::string(4 * 40, '\0'));
+  EXPECT_REFUSED(MS::read_points<3>(path("a.ply")), "line 4", "'w'", "'float128'");
+  write_text("b.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+                      "property double z\nelement face 1\nproperty list uchar int24 vertex_indices\nend_header\n"
+                      "1 0 0\n0 1 0\n0 0 1\n0 0 0\n3 0 1 2\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("b.ply")), "line 8", "'int24'");
+}
+
+TEST_F(IO_test, PlyCountsThatTheFileCannotHoldAreRefusedBeforeReading) {
+  const std::string xyz = "property double x\nproperty double y\nproperty double z\n";
+  std::string four(4 * 24, '\0');
+  // an element without properties of 10^12 entries before the vertices
+  write_text("a.ply", "ply\nformat binary_little_endian 1.0\nelement nothing 1000000000000\nelement vertex 4\n" +
+                          xyz + "end_header\n" + four);
+  EXPECT_REFUSED(MS::read_points<3>(path("a.ply")), "line 3", "1000000000000", "'nothing'", "without properties");
+  // faces beyond the size of the file
+  write_text("b.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + xyz +
+                          "element face 4000000000\nproperty list uint int vertex_indices\nend_header\n" + four);
+  EXPECT_REFUSED(MS::read_points<3>(path("b.ply")), "line 7", "4000000000", "'face'", "at most 0");
+  // vertices beyond the size of the file
+  write_text("c.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\n" + xyz + "end_header\n0 0 0\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("c.ply")), "1000000000 vertices", "truncated");
+  // an element without properties that fits is read past
+  write_text("d.ply", "ply\nformat binary_little_endian 1.0\nelement nothing 3\nelement vertex 4\n" + xyz +
+                          "end_header\n" + four);
+  EXPECT_EQ(MS::read_points<3>(path("d.ply")).size(), 4u);
+}
+
+TEST_F(IO_test, AnOffCommentAfterBlanksIsAccepted) {
+  write_text("a.off", "OFF\n   # an indented comment\n4 0 0\n\t# another\n1 0 0\n0 1 0 # a trailing one\n0 0 1\n"
+                      "0 0 0\n");
+  const auto p = MS::read_points<3>(path("a.off"));
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[1], MS::Vector<3>(0, 1, 0));
+  EXPECT_EQ(p[3], MS::Vector<3>(0, 0, 0));
+}
+
+TEST_F(IO_test, DecimalCommasAreRefusedAndCommaColumnsAccepted) {
+  write_text("a.xyz", "# a comment\n0,5 1,25 3,0\n1,5 2,25 0,0\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("a.xyz"), 1), "line 2", "'0,5'", "decimal comma", "decimal point");
+  write_text("b.csv", "1,2,3\n0.5, 1.5, 2\n4;5;6\n7 8 9\n");
+  const auto p = MS::read_points<3>(path("b.csv"), 1);
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], MS::Vector<3>(1, 2, 3));
+  EXPECT_EQ(p[1], MS::Vector<3>(0.5, 1.5, 2));
+}
+
+TEST_F(IO_test, NumbersAreReadAndWrittenTheSameInAnyGlobalLocale) {
+  const auto p = awkward_points<3>(1200);
+  MS::write_points<3>(path("a.ply"), p, true);
+  MS::write_points<3>(path("a.xyz"), p);
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << p.size() << " 0 0\n";
+  for (const auto& v : p) off << v[0] << " " << v[1] << " " << v[2] << "\n";
+  write_text("a.off", off.str());
+  // a locale whose decimal separator is a comma (made here, as the machine may have no such locale)
+  struct Comma : std::numpunct<char> {
+    char do_decimal_point() const override { return ','; }
+    char do_thousands_sep() const override { return '.'; }
+    std::string do_grouping() const override { return "\3"; }
+  };
+  const std::locale old = std::locale::global(std::locale(std::locale::classic(), new Comma));
+  MS::Point_vector<3> a, b, c;
+  try {
+    a = MS::read_points<3>(path("a.ply"));
+    b = MS::read_points<3>(path("a.xyz"));
+    c = MS::read_points<3>(path("a.off"));
+    MS::write_points<3>(path("b.ply"), p, true);
+  } catch (...) {
+    std::locale::global(old);
+    throw;
+  }
+  std::locale::global(old);
+  expect_bitwise_equal<3>(p, a);
+  expect_bitwise_equal<3>(p, b);
+  expect_bitwise_equal<3>(p, c);
+  expect_bitwise_equal<3>(p, MS::read_points<3>(path("b.ply")));
 }
 
 }  // namespace

@@ -12,7 +12,12 @@
 //                   PLY reader; the vertex properties x, y, z (m = 3) or
 //                   x0 .. x{m-1} (m != 3), float or double; other properties
 //                   and elements are ignored.
-//            .off   m = 3 only, through `CGAL::IO::read_OFF` (OFF and NOFF).
+//            .off   m = 3 only, OFF and NOFF, with the rules of
+//                   `CGAL::IO::read_OFF` (a comment may follow blanks).
+//                   A named pipe is read once, as a stream; PLY properties
+//                   of a type PLY does not define, and header counts larger
+//                   than the file can hold, are refused before the data is
+//                   read; numbers are read in the classic locale.
 //            .xyz .pwn .txt .csv .pts .asc .dat and no extension: columns.
 //                   Each line that is not blank and does not start with '#'
 //                   holds a point: its first m numbers, separated by
@@ -54,6 +59,36 @@
 
 namespace CGAL {
 namespace Meshless_subdivision {
+namespace internal {
+
+/// the file `path` of `points` for `write_all_atomically()`: PLY (binary, or
+/// ASCII if `ascii`) for the extension .ply, else columns.  (`points` is
+/// referred to, not copied.)
+template <int m>
+Output_file points_file(const std::string& path, const Point_vector<m>& points, bool ascii) {
+  if (lower_extension(path) == ".ply")
+    return Output_file{path, [&points, ascii](std::ostream& os) { write_ply<m>(os, points, ascii); }};
+  return Output_file{path, [&points](std::ostream& os) { write_columns<m>(os, points); }};
+}
+
+/// the file `path` of `values`, one a line, for `write_all_atomically()`.
+/// (`values` is referred to, not copied.)
+inline Output_file values_file(const std::string& path, const std::vector<double>& values) {
+  return Output_file{path, [&values](std::ostream& os) {
+    std::string chunk;
+    for (double x : values) {
+      append_double(chunk, x);
+      chunk += '\n';
+      if (chunk.size() > (1u << 16)) {
+        os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+        chunk.clear();
+      }
+    }
+    os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+  }};
+}
+
+}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionIO
 /// reads the points of R^m in the file `path`, choosing the format by the
@@ -115,8 +150,10 @@ Point_vector<m> read_points(const std::string& path, std::size_t min_points = st
 /// \ingroup PkgMeshlessSubdivisionIO
 /// checks, without writing anything, that `write_points<m>(path, ...)` can
 /// create `path`: throws `std::invalid_argument` if the extension is not
-/// supported or `path` is a directory, `std::runtime_error` if its directory
-/// does not exist or is not writable.
+/// supported, `path` is a directory, exists and is not a regular file (a
+/// symbolic link, a named pipe, a device), or has a name too long for the
+/// temporary file written beside it (the name followed by `.tmp-XXXXXX`);
+/// `std::runtime_error` if its directory does not exist or is not writable.
 template <int m>
 void check_output_path(const std::string& path) {
   std::error_code ec;
@@ -141,11 +178,7 @@ void check_output_path(const std::string& path) {
 template <int m>
 void write_points(const std::string& path, const Point_vector<m>& points, bool ascii = false) {
   check_output_path<m>(path);
-  const std::string ext = internal::lower_extension(path);
-  if (ext == ".ply")
-    internal::write_atomically(path, [&](std::ostream& os) { internal::write_ply<m>(os, points, ascii); });
-  else
-    internal::write_atomically(path, [&](std::ostream& os) { internal::write_columns<m>(os, points); });
+  internal::write_atomically(path, internal::points_file<m>(path, points, ascii).body);
 }
 
 /// \ingroup PkgMeshlessSubdivisionIO
@@ -153,27 +186,17 @@ void write_points(const std::string& path, const Point_vector<m>& points, bool a
 /// (`nan` and `inf` as such), by the same temporary-file-and-rename scheme as
 /// `write_points()`; any extension.  Throws `std::runtime_error` if writing fails.
 inline void write_values(const std::string& path, const std::vector<double>& values) {
-  internal::write_atomically(path, [&](std::ostream& os) {
-    std::string chunk;
-    for (double x : values) {
-      internal::append_double(chunk, x);
-      chunk += '\n';
-      if (chunk.size() > (1u << 16)) {
-        os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-        chunk.clear();
-      }
-    }
-    os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-  });
+  internal::write_atomically(path, internal::values_file(path, values).body);
 }
 
 /// \ingroup PkgMeshlessSubdivisionIO
-/// removes the temporary file of a `write_points()` or `write_values()` under
+/// removes the temporary files of a `write_points()` or `write_values()` under
 /// way, if any.  Async-signal-safe: meant for a signal handler, so that an
 /// interrupted program leaves no temporary file behind.
 inline void remove_unfinished_output() noexcept {
-  internal::Pending_temporary& slot = internal::pending_temporary();
-  if (slot.state.load() == 2) ::unlink(slot.name);
+  internal::Pending_temporary& p = internal::pending_temporary();
+  for (std::size_t s = 0; s < internal::Pending_temporary::slots; ++s)
+    if (p.state[s].load() == 2) ::unlink(p.name[s]);
 }
 
 }  // namespace Meshless_subdivision

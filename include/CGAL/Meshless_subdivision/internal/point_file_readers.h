@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The readers behind `read_points()` (IO.h): columns, PLY (through CGAL's
-// reader) and OFF (through CGAL's reader), each refusing bad input with a
-// message that names the file, the line and the token.
+// reader) and OFF (with the rules of CGAL's reader), each refusing bad input
+// with a message that names the file, the line and the token.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_POINT_FILE_READERS_H
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_POINT_FILE_READERS_H
@@ -11,7 +11,6 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/file_names.h>
 
-#include <CGAL/IO/read_off_points.h>
 #include <CGAL/IO/read_ply_points.h>
 #include <CGAL/Simple_cartesian.h>
 #include <boost/property_map/property_map.hpp>
@@ -38,6 +37,7 @@
 #include <iostream>
 #include <iterator>
 #include <limits>
+#include <locale>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -114,6 +114,23 @@ inline bool is_blank_or_comment(const std::string& line) {
   return true;
 }
 
+/// returns the first word (between blanks) of `line` that holds a comma
+/// between two digits, when the line also has blanks between its words and
+/// no decimal point: "0,5 1,25 3,0" is three numbers with decimal commas, not
+/// six columns (while "1,2,3" and "0.5, 1.5, 2" are columns separated by commas).
+inline std::optional<std::string> decimal_comma(const std::string& line) {
+  if (line.find('.') != std::string::npos) return std::nullopt;
+  std::istringstream words(line);
+  std::vector<std::string> w;
+  for (std::string x; words >> x;) w.push_back(x);
+  if (w.size() < 2) return std::nullopt;
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  for (const std::string& x : w)
+    for (std::size_t i = 1; i + 1 < x.size(); ++i)
+      if (x[i] == ',' && digit(x[i - 1]) && digit(x[i + 1])) return x;
+  return std::nullopt;
+}
+
 /// returns true if `token` is a whole non-negative number (a point count).
 inline bool is_count(const std::string& token) {
   return !token.empty() && std::all_of(token.begin(), token.end(),
@@ -137,27 +154,71 @@ inline void refuse_coordinate(Number_status s, const std::string& path, std::siz
   throw std::invalid_argument(os.str());
 }
 
-/// Opens `path` for reading, or throws `std::invalid_argument` saying why it cannot.
-inline void open_input(const std::string& path, std::ifstream& in) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (!fs::exists(st))
-    throw std::invalid_argument("cannot open " + file_name(path) + ": there is no such file; check the path");
-  if (fs::is_directory(st))
-    throw std::invalid_argument("cannot open " + file_name(path) + ": it is a directory, not a point file");
-  errno = 0;
-  in.open(path, std::ios::binary);
-  if (!in) {
-    const int e = errno;
-    throw std::invalid_argument("cannot open " + file_name(path) + ": " +
-                                (e ? std::strerror(e) : "the file cannot be read") +
-                                "; check its permissions");
+/// An input file, opened once.  A regular file is read in place and rewound
+/// between passes; anything else that can be read (a named pipe, a
+/// /dev/fd/N of a pipe) is read as a stream: directly by a reader that makes
+/// one pass, or once into memory for a reader that makes two.  Numbers are
+/// read in the classic locale, whatever the global one.
+class Input_file {
+ public:
+  /// opens `path`, or throws `std::invalid_argument` saying why it cannot;
+  /// `passes` is the number of passes the reader makes over the file (1 or 2).
+  Input_file(const std::string& path, int passes) : path_(path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st))
+      throw std::invalid_argument("cannot open " + file_name(path) + ": there is no such file; check the path");
+    if (fs::is_directory(st))
+      throw std::invalid_argument("cannot open " + file_name(path) + ": it is a directory, not a point file");
+    if (fs::is_character_file(st) || fs::is_block_file(st))
+      throw std::invalid_argument("cannot read " + file_name(path) +
+                                  ": it is a device, not a point file; give a regular file or a named pipe");
+    regular_ = fs::is_regular_file(st);
+    errno = 0;
+    file_.imbue(std::locale::classic());
+    file_.open(path, std::ios::binary);
+    if (!file_) {
+      const int e = errno;
+      throw std::invalid_argument("cannot open " + file_name(path) + ": " +
+                                  (e ? std::strerror(e) : "the file cannot be read") + "; check its permissions");
+    }
+    memory_.imbue(std::locale::classic());
+    if (regular_) {
+      size_ = fs::file_size(path, ec);
+      if (ec) size_ = std::numeric_limits<std::uintmax_t>::max();
+    } else if (passes > 1) {
+      std::string text{std::istreambuf_iterator<char>(file_), std::istreambuf_iterator<char>()};
+      if (file_.bad()) throw std::runtime_error("reading " + file_name(path) + " failed: " + std::strerror(errno));
+      size_ = text.size();
+      memory_.str(std::move(text));
+      in_memory_ = true;
+      file_.close();
+    }
+    if (stream().peek() == std::char_traits<char>::eof())
+      throw std::invalid_argument(file_name(path) + " is empty: it contains no points");
+    stream().clear();
   }
-  if (in.peek() == std::char_traits<char>::eof())
-    throw std::invalid_argument(file_name(path) + " is empty: it contains no points");
-  in.clear();
-}
+  Input_file(const Input_file&) = delete;
+  Input_file& operator=(const Input_file&) = delete;
+
+  std::istream& stream() { return in_memory_ ? static_cast<std::istream&>(memory_) : file_; }
+  /// goes back to the start of the file for another pass (only for `passes` > 1).
+  void rewind() {
+    stream().clear();
+    stream().seekg(0);
+  }
+  /// the size of the file in bytes (the largest value when it is not known yet: a stream read in one pass)
+  std::uintmax_t size() const { return size_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ifstream file_;
+  std::istringstream memory_;
+  bool regular_ = false, in_memory_ = false;
+  std::uintmax_t size_ = std::numeric_limits<std::uintmax_t>::max();
+};
 
 /// Sends what CGAL's readers print on std::cerr to a string for as long as it lives.
 class Cerr_capture {
@@ -183,8 +244,8 @@ class Cerr_capture {
 /// reads a column file (see the top of this file).
 template <int m>
 Point_vector<m> read_columns(const std::string& path) {
-  std::ifstream in;
-  open_input(path, in);
+  Input_file input(path, 1);
+  std::istream& in = input.stream();
   Point_vector<m> points;
   std::string line;
   std::vector<std::string> tokens;
@@ -199,6 +260,13 @@ Point_vector<m> read_columns(const std::string& path) {
       continue;
     }
     first_data_line = false;
+    if (const std::optional<std::string> word = decimal_comma(line)) {
+      std::ostringstream os;
+      os << "line " << line_number << " of " << file_name(path) << ": '" << printable(*word)
+         << "' looks like a number written with a decimal comma, which would be read as two numbers; write "
+            "numbers with a decimal point (0.5), and separate the columns by spaces, or by commas alone";
+      throw std::invalid_argument(os.str());
+    }
     Vector<m> p;
     const std::size_t k = std::min<std::size_t>(tokens.size(), static_cast<std::size_t>(m));
     for (std::size_t i = 0; i < k; ++i) {
@@ -221,18 +289,45 @@ Point_vector<m> read_columns(const std::string& path) {
   return points;
 }
 
+/// returns the size in bytes of the PLY scalar type `type` (char ... double,
+/// int8 ... float64), or 0 if PLY defines no such type.
+inline std::size_t ply_type_size(const std::string& type) {
+  static const std::pair<const char*, std::size_t> types[] = {
+      {"char", 1},  {"uchar", 1},  {"int8", 1},  {"uint8", 1},  {"short", 2},   {"ushort", 2},
+      {"int16", 2}, {"uint16", 2}, {"int", 4},   {"uint", 4},   {"int32", 4},   {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  for (const auto& [name, size] : types)
+    if (type == name) return size;
+  return 0;
+}
+
+/// An element of a PLY header: its name, its count, and, for each property,
+/// the smallest number of bytes it takes in the data (its size in a binary
+/// file, the size of its count for a list; 2 in an ASCII file: a digit and a
+/// separator).
+struct Ply_element {
+  std::string name;
+  unsigned long long count = 0;
+  std::size_t line = 0;
+  std::size_t smallest_entry = 0;
+  std::size_t properties = 0;
+};
+
 /// What `read_points` needs of a PLY header.
 struct Ply_header {
   std::string format;
   bool has_vertex = false;
   unsigned long long vertex_count = 0;
   std::vector<std::pair<std::string, std::string>> vertex_properties;  // (type, name); lists as "list"
+  std::vector<Ply_element> elements;
+  std::uintmax_t header_bytes = 0;
+  std::size_t header_lines = 0;
 };
 
-/// reads and checks the header of the PLY file `path`.
-inline Ply_header read_ply_header(const std::string& path) {
-  std::ifstream in;
-  open_input(path, in);
+/// reads and checks the header of the PLY file `input`, leaving the stream after it.
+inline Ply_header read_ply_header(Input_file& input) {
+  const std::string& path = input.path();
+  std::istream& in = input.stream();
   Ply_header h;
   std::string line;
   std::vector<std::string> t;
@@ -241,6 +336,14 @@ inline Ply_header read_ply_header(const std::string& path) {
   auto bad = [&](const std::string& what) {
     throw std::invalid_argument("line " + std::to_string(line_number) + " of the PLY header of " + file_name(path) +
                                 ": " + what + "; the file is not a valid PLY file");
+  };
+  auto known_type = [&](const std::string& type, const std::string& property) {
+    const std::size_t size = ply_type_size(type);
+    if (size == 0)
+      bad("the property '" + printable(property) + "' has the type '" + printable(type) +
+          "', which PLY does not define (the types are char, uchar, short, ushort, int, uint, float, double, or "
+          "int8 ... float64); write the file with one of them");
+    return size;
   };
   while (std::getline(in, line)) {
     ++line_number;
@@ -260,6 +363,7 @@ inline Ply_header read_ply_header(const std::string& path) {
     if (t.empty()) continue;
     if (t[0] == "end_header") {
       ended = true;
+      h.header_lines = line_number;
       break;
     }
     if (t[0] == "comment" || t[0] == "obj_info") continue;
@@ -269,17 +373,34 @@ inline Ply_header read_ply_header(const std::string& path) {
       h.format = t[1];
     } else if (t[0] == "element") {
       if (t.size() < 3) bad("an element line needs a name and a count");
+      if (!is_count(t[2])) bad("the count '" + printable(t[2]) + "' of the element '" + printable(t[1]) +
+                               "' is not a whole number");
+      errno = 0;
+      Ply_element e;
+      e.name = t[1];
+      e.line = line_number;
+      e.count = std::strtoull(t[2].c_str(), nullptr, 10);
+      if (errno == ERANGE) bad("the count of the element '" + printable(t[1]) + "' is too large");
       in_vertex = (t[1] == "vertex" || t[1] == "vertices");
       if (in_vertex) {
         if (h.has_vertex) bad("a second vertex element");
-        if (!is_count(t[2])) bad("the vertex count '" + printable(t[2]) + "' is not a whole number");
-        errno = 0;
-        h.vertex_count = std::strtoull(t[2].c_str(), nullptr, 10);
-        if (errno == ERANGE) bad("the vertex count is too large");
+        h.vertex_count = e.count;
         h.has_vertex = true;
       }
+      h.elements.push_back(e);
     } else if (t[0] == "property") {
       if (t.size() < 3 || (t[1] == "list" && t.size() < 5)) bad("an incomplete property line");
+      if (h.elements.empty()) bad("a property before any element");
+      std::size_t size = 0;
+      if (t[1] == "list") {
+        size = known_type(t[2], t[4]);
+        known_type(t[3], t[4]);
+      } else {
+        size = known_type(t[1], t[2]);
+      }
+      Ply_element& e = h.elements.back();
+      e.smallest_entry += size;
+      ++e.properties;
       if (in_vertex) h.vertex_properties.emplace_back(t[1] == "list" ? "list" : t[1], t.back());
     } else {
       bad("unexpected '" + printable(t[0]) + "'");
@@ -292,7 +413,42 @@ inline Ply_header read_ply_header(const std::string& path) {
   if (h.format.empty()) throw std::invalid_argument("the PLY header of " + file_name(path) + " has no format line");
   if (!h.has_vertex)
     throw std::invalid_argument("the PLY file " + file_name(path) + " has no vertex element: it contains no points");
+  const std::streamoff end = in.tellg();
+  h.header_bytes = end > 0 ? static_cast<std::uintmax_t>(end) : 0;
+  if (h.format == "ascii")
+    for (Ply_element& e : h.elements) e.smallest_entry = 2 * e.properties;
   return h;
+}
+
+/// refuses a PLY header whose elements cannot fit in the `size` bytes of the
+/// file (`size` unknown: the largest value), before any data is read.
+inline void check_ply_counts(const std::string& path, const Ply_header& h, std::uintmax_t size) {
+  if (size == std::numeric_limits<std::uintmax_t>::max()) return;
+  const std::uintmax_t data = size > h.header_bytes ? size - h.header_bytes : 0;
+  std::uintmax_t left = data;
+  for (const Ply_element& e : h.elements) {
+    const bool vertex = e.name == "vertex" || e.name == "vertices";
+    const std::string what = vertex ? std::string(" vertices") : " entries of the element '" + printable(e.name) + "'";
+    std::ostringstream os;
+    if (e.smallest_entry == 0) {
+      // an element without properties takes no bytes, but reading it takes a step per entry
+      if (e.count > data) {
+        os << "line " << e.line << " of the PLY header of " << file_name(path) << " announces " << e.count << what
+           << " without properties, more than the " << data
+           << " bytes of data of the file; remove that element, or give it its true count";
+        throw std::invalid_argument(os.str());
+      }
+      continue;
+    }
+    if (e.count > left / e.smallest_entry) {
+      os << file_name(path) << " is a truncated PLY file, or its header is wrong: line " << e.line
+         << " of its header announces " << e.count << what << " of at least " << e.smallest_entry
+         << " bytes each, but the " << data << " bytes of data after the header hold at most "
+         << left / e.smallest_entry << "; write the file again completely";
+      throw std::invalid_argument(os.str());
+    }
+    left -= e.count * e.smallest_entry;
+  }
 }
 
 /// checks that the vertices of a PLY header have the coordinates of points of R^m.
@@ -343,10 +499,12 @@ bool read_ply_coordinates(std::istream& is, Point_vector<m>& points, const std::
 /// reads a PLY file (see the top of this file).
 template <int m>
 Point_vector<m> read_ply(const std::string& path) {
-  const Ply_header h = read_ply_header(path);
+  Input_file input(path, 2);
+  const Ply_header h = read_ply_header(input);
+  check_ply_counts(path, h, input.size());
   check_ply_coordinates<m>(path, h);
-  std::ifstream in;
-  open_input(path, in);
+  input.rewind();
+  std::istream& in = input.stream();
   Point_vector<m> points;
   bool ok;
   Cerr_capture cgal_messages;
@@ -361,6 +519,29 @@ Point_vector<m> read_ply(const std::string& path) {
     for (int i = 0; i < m; ++i) names.push_back("x" + std::to_string(i));
     ok = read_ply_coordinates<m>(in, points, names, std::make_index_sequence<static_cast<std::size_t>(m)>());
   }
+  unsigned long long before = 0;  // the entries of the elements before the vertices
+  for (const Ply_element& e : h.elements) {
+    if (e.name == "vertex" || e.name == "vertices") break;
+    before += e.count;
+  }
+  if ((!ok || points.size() != h.vertex_count) && h.format == "ascii" && points.size() < h.vertex_count) {
+    // the line of the vertex that could not be read (an entry a line), and its bad token, if any
+    const std::size_t bad_line = h.header_lines + before + points.size() + 1;
+    input.rewind();
+    std::string line;
+    for (std::size_t l = 0; l < bad_line && std::getline(in, line); ++l) {
+    }
+    if (in) {
+      std::vector<std::string> tokens;
+      split_columns(line, tokens);
+      for (std::size_t k = 0; k < tokens.size(); ++k) {
+        double x;
+        const Number_status st = parse_double(tokens[k], x);
+        if (st != Number_status::ok)
+          refuse_coordinate(st, path, bad_line, points.size(), static_cast<int>(k), tokens[k], m);
+      }
+    }
+  }
   if (!ok || points.size() != h.vertex_count) {
     std::ostringstream os;
     os << file_name(path) << " is a truncated or malformed PLY file: its header announces " << h.vertex_count
@@ -372,14 +553,32 @@ Point_vector<m> read_ply(const std::string& path) {
     os << cgal_messages.text() << "; write the file again completely";
     throw std::invalid_argument(os.str());
   }
+  // a NaN or infinite coordinate of an ASCII file: its line (one an entry)
+  if (h.format == "ascii") {
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (int c = 0; c < m; ++c)
+        if (!std::isfinite(points[i][c])) {
+          std::ostringstream os;
+          os << "line " << h.header_lines + before + i + 1 << " of " << file_name(path) << ": coordinate " << c
+             << " of point " << i << " is " << (std::isnan(points[i][c]) ? "NaN" : "infinite")
+             << "; every coordinate must be a finite number: fix or remove that point";
+          throw std::invalid_argument(os.str());
+        }
+  }
   return points;
 }
 
-/// reads an OFF file (m = 3) by CGAL's reader, after checking the file line by
-/// line with the rules of that reader, so that a bad file is named precisely.
+/// reads the vertices of an OFF file (m = 3) line by line, in one pass, with
+/// the rules of CGAL's reader of OFF points (`CGAL::IO::read_OFF`: the
+/// signature OFF or NOFF on a line of its own, the counts on the next, a
+/// vertex a line, its first 3 numbers, or 6 for NOFF), except that a comment
+/// starts with '#' after any blanks, as for CGAL's reader of OFF meshes, and
+/// that the numbers are read independently of the locale; a bad file is
+/// named precisely.
 inline Point_vector<3> read_off(const std::string& path) {
-  std::ifstream in;
-  open_input(path, in);
+  Input_file input(path, 1);
+  Point_vector<3> points;
+  std::istream& in = input.stream();
   std::string line, signature;
   std::vector<std::string> t;
   std::size_t line_number = 0, significant = 0;
@@ -387,8 +586,9 @@ inline Point_vector<3> read_off(const std::string& path) {
   while (seen < count || significant < 2) {
     if (!std::getline(in, line)) break;
     ++line_number;
-    if (line.empty() || line[0] == '#') continue;  // CGAL's rule
+    if (is_blank_or_comment(line)) continue;  // a comment: '#' after any blanks
     ++significant;
+    if (significant > 2 && line.find('#') != std::string::npos) line.erase(line.find('#'));  // a trailing comment
     split_columns(line, t);
     if (significant == 1) {
       signature = t.empty() ? std::string() : t[0];
@@ -409,42 +609,29 @@ inline Point_vector<3> read_off(const std::string& path) {
     } else {
       if (t.empty()) continue;  // CGAL skips such lines
       const std::size_t need = signature == "NOFF" ? 6 : 3;
+      Vector<3> p;
       for (std::size_t i = 0; i < std::min(need, t.size()); ++i) {
         double x;
         const Number_status s = parse_double(t[i], x);
         if (s != Number_status::ok)
           refuse_coordinate(s, path, line_number, static_cast<std::size_t>(seen), static_cast<int>(i), t[i], 3);
+        if (i < 3) p[static_cast<int>(i)] = x;
       }
       if (t.size() < need)
         throw std::invalid_argument("line " + std::to_string(line_number) + " of " + file_name(path) + " has " +
                                     std::to_string(t.size()) + " numbers; a vertex of a" +
                                     (need == 6 ? " NOFF file needs 6 (position and normal)" : "n OFF file needs 3"));
+      points.push_back(p);
       ++seen;
     }
   }
+  if (in.bad()) throw std::runtime_error("reading " + file_name(path) + " failed: " + std::strerror(errno));
   if (significant < 2)
     throw std::invalid_argument(file_name(path) + " is a truncated OFF file: its header is incomplete");
   if (seen < count)
     throw std::invalid_argument(file_name(path) + " is a truncated OFF file: its header announces " +
                                 std::to_string(count) + " vertices, but it holds only " + std::to_string(seen) +
                                 "; write the file again completely");
-  in.close();
-  open_input(path, in);
-  typedef CGAL::Simple_cartesian<double>::Point_3 Point_3;
-  std::vector<Point_3> p3;
-  bool ok;
-  std::string messages;
-  {
-    Cerr_capture cgal_messages;
-    ok = CGAL::IO::read_OFF(in, std::back_inserter(p3));
-    messages = cgal_messages.text();
-  }
-  if (!ok || p3.size() != count)
-    throw std::invalid_argument("CGAL's OFF reader could not read " + file_name(path) + messages +
-                                "; convert the file to .ply or .xyz");
-  Point_vector<3> points;
-  points.reserve(p3.size());
-  for (const Point_3& p : p3) points.push_back(Vector<3>(p.x(), p.y(), p.z()));
   return points;
 }
 
