@@ -583,6 +583,27 @@ TEST_F(IO_test, PlyCountsThatTheFileCannotHoldAreRefusedBeforeReading) {
   // vertices beyond the size of the file
   write_text("c.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000\n" + xyz + "end_header\n0 0 0\n");
   EXPECT_REFUSED(MS::read_points<3>(path("c.ply")), "1000000000 vertices", "truncated");
+  // a list count in the data beyond the rest of the file (CGAL's reader would size its buffer by it)
+  std::string list_file = "ply\nformat binary_little_endian 1.0\nelement vertex 4\n" + xyz +
+                          "element face 1\nproperty list uint int vertex_indices\nend_header\n" + four;
+  list_file += std::string("\xFF\xFF\xFF\x7F", 4) + std::string(8, '\0');
+  write_text("e.ply", list_file);
+  EXPECT_EQ(MS::read_points<3>(path("e.ply")).size(), 4u);  // (the faces after the vertices are not read)
+  write_text("f.ply", "ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uint int vertex_indices\n"
+                      "element vertex 4\n" + xyz + "end_header\n" + std::string("\xFF\xFF\xFF\x7F", 4) + four);
+  EXPECT_REFUSED(MS::read_points<3>(path("f.ply")), "entry 0", "'face'", "2147483647 items");
+  write_text("g.ply", "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                      "element vertex 4\n" + xyz + "end_header\n4000000000 1 2 3\n1 0 0\n0 1 0\n0 0 1\n0 0 0\n");
+  EXPECT_REFUSED(MS::read_points<3>(path("g.ply")), "'face'", "4000000000 items");
+  // faces before the vertices, in binary and ASCII, are read past
+  write_text("h.ply", "ply\nformat binary_big_endian 1.0\nelement face 2\nproperty list uchar int vertex_indices\n"
+                      "element vertex 4\n" + xyz + "end_header\n" + std::string("\x01\0\0\0\x02\x00", 6) + four);
+  EXPECT_EQ(MS::read_points<3>(path("h.ply")).size(), 4u);
+  write_text("i.ply", "ply\nformat ascii 1.0\nelement face 2\nproperty list uchar int vertex_indices\n"
+                      "element vertex 4\n" + xyz + "end_header\n3 0 1 2\n0\n1 0 0\n0 1 0\n0 0 1\n0 0 -2.5\n");
+  const auto q = MS::read_points<3>(path("i.ply"));
+  ASSERT_EQ(q.size(), 4u);
+  EXPECT_EQ(q[3], MS::Vector<3>(0, 0, -2.5));
   // an element without properties that fits is read past
   write_text("d.ply", "ply\nformat binary_little_endian 1.0\nelement nothing 3\nelement vertex 4\n" + xyz +
                           "end_header\n" + four);

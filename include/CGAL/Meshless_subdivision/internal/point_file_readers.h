@@ -305,12 +305,19 @@ inline std::size_t ply_type_size(const std::string& type) {
 /// the smallest number of bytes it takes in the data (its size in a binary
 /// file, the size of its count for a list; 2 in an ASCII file: a digit and a
 /// separator).
+struct Ply_property {
+  std::string line;            // as in the header
+  bool list = false;
+  std::size_t size = 0;        // of the value, or of a list's items
+  std::size_t count_size = 0;  // of a list's count
+};
 struct Ply_element {
   std::string name;
   unsigned long long count = 0;
   std::size_t line = 0;
   std::size_t smallest_entry = 0;
   std::size_t properties = 0;
+  std::vector<Ply_property> property_list;
 };
 
 /// What `read_points` needs of a PLY header.
@@ -392,13 +399,19 @@ inline Ply_header read_ply_header(Input_file& input) {
       if (t.size() < 3 || (t[1] == "list" && t.size() < 5)) bad("an incomplete property line");
       if (h.elements.empty()) bad("a property before any element");
       std::size_t size = 0;
+      Ply_property property;
+      property.line = line;
       if (t[1] == "list") {
         size = known_type(t[2], t[4]);
-        known_type(t[3], t[4]);
+        property.list = true;
+        property.count_size = size;
+        property.size = known_type(t[3], t[4]);
       } else {
         size = known_type(t[1], t[2]);
+        property.size = size;
       }
       Ply_element& e = h.elements.back();
+      e.property_list.push_back(property);
       e.smallest_entry += size;
       ++e.properties;
       if (in_vertex) h.vertex_properties.emplace_back(t[1] == "list" ? "list" : t[1], t.back());
@@ -496,6 +509,114 @@ bool read_ply_coordinates(std::istream& is, Point_vector<m>& points, const std::
       std::make_pair(Coordinate_map<m>{static_cast<int>(I)}, CGAL::IO::PLY_property<double>(names[I].c_str()))...);
 }
 
+/// returns a PLY file of the vertex element of `input` alone (its header
+/// line, its properties and its data), read from the stream after the header
+/// `h`: the elements before it are skipped, those after it are not read.
+/// Every list count met is checked against the bytes left in the file before
+/// it is used (CGAL's reader sizes a list's buffer by the count it reads: a
+/// count of 2^31 took a minute and 7 GB), and a file that ends early is
+/// refused as truncated.
+inline std::string ply_vertex_element(Input_file& input, const Ply_header& h) {
+  const std::string& path = input.path();
+  std::istream& in = input.stream();
+  const bool ascii = h.format == "ascii";
+  const bool big_endian = h.format == "binary_big_endian";
+  const std::uintmax_t size = input.size();
+  std::uintmax_t position = h.header_bytes;  // bytes read so far (binary)
+  auto truncated = [&](const Ply_element& e, unsigned long long entry) {
+    std::ostringstream os;
+    os << file_name(path) << " is a truncated PLY file: its data ends in entry " << entry << " of the "
+       << e.count << " of the element '" << printable(e.name) << "' (line " << e.line
+       << " of its header); write the file again completely";
+    throw std::invalid_argument(os.str());
+  };
+  auto huge_list = [&](const Ply_element& e, unsigned long long entry, unsigned long long count) {
+    std::ostringstream os;
+    os << file_name(path) << ": entry " << entry << " of the element '" << printable(e.name)
+       << "' holds a list of " << count << " items, more than the rest of the file can hold; the file is "
+       << "damaged: write it again completely";
+    throw std::invalid_argument(os.str());
+  };
+  // binary: reads `n` bytes, appending them to `out` when given
+  std::vector<char> buffer;
+  auto read_bytes = [&](std::size_t n, std::string* out) {
+    buffer.resize(n);
+    in.read(buffer.data(), static_cast<std::streamsize>(n));
+    if (static_cast<std::size_t>(in.gcount()) != n) return false;
+    position += n;
+    if (out) out->append(buffer.data(), n);
+    return true;
+  };
+  auto read_count = [&](std::size_t n, std::string* out, unsigned long long& count) {
+    if (!read_bytes(n, out)) return false;
+    unsigned long long c = 0;
+    for (std::size_t b = 0; b < n; ++b)
+      c |= static_cast<unsigned long long>(static_cast<unsigned char>(buffer[big_endian ? n - 1 - b : b]))
+           << (8 * b);
+    const bool negative = (c >> (8 * n - 1)) & 1;  // a signed count below 0 is no count
+    count = negative && n < 8 ? std::numeric_limits<unsigned long long>::max() : c;
+    return true;
+  };
+  // one entry of `e`, appended to `out` when given
+  std::string word;
+  auto entry = [&](const Ply_element& e, unsigned long long k, std::string* out) {
+    for (const Ply_property& p : e.property_list) {
+      if (ascii) {
+        unsigned long long items = 0;
+        if (!(in >> word)) truncated(e, k);
+        if (out) *out += word + ' ';
+        if (p.list) {
+          if (!is_count(word)) return;  // (CGAL's reader refuses it)
+          errno = 0;
+          items = std::strtoull(word.c_str(), nullptr, 10);
+          if (errno == ERANGE || items > size / 2) huge_list(e, k, items);
+          for (unsigned long long i = 0; i < items; ++i) {
+            if (!(in >> word)) truncated(e, k);
+            if (out) *out += word + ' ';
+          }
+        }
+      } else if (p.list) {
+        unsigned long long items = 0;
+        if (!read_count(p.count_size, out, items)) truncated(e, k);
+        if (items > (size - std::min(size, position)) / p.size) huge_list(e, k, items);
+        if (!read_bytes(static_cast<std::size_t>(items * p.size), out)) truncated(e, k);
+      } else if (!read_bytes(p.size, out)) {
+        truncated(e, k);
+      }
+    }
+    if (ascii && out) out->back() = '\n';
+  };
+  std::string data;
+  const Ply_element* vertex = nullptr;
+  for (const Ply_element& e : h.elements) {
+    const bool is_vertex = e.name == "vertex" || e.name == "vertices";
+    const bool fixed = std::none_of(e.property_list.begin(), e.property_list.end(),
+                                    [](const Ply_property& p) { return p.list; });
+    if (!ascii && fixed) {  // in one piece
+      const std::size_t bytes = static_cast<std::size_t>(e.count * e.smallest_entry);
+      if (is_vertex) {
+        data.resize(bytes);
+        in.read(&data[0], static_cast<std::streamsize>(bytes));
+        if (static_cast<std::size_t>(in.gcount()) != bytes) truncated(e, in.gcount() / e.smallest_entry);
+      } else {
+        in.ignore(static_cast<std::streamsize>(bytes));
+        if (static_cast<std::size_t>(in.gcount()) != bytes) truncated(e, in.gcount() / e.smallest_entry);
+      }
+      position += bytes;
+    } else {
+      for (unsigned long long k = 0; k < e.count; ++k) entry(e, k, is_vertex ? &data : nullptr);
+    }
+    if (is_vertex) {
+      vertex = &e;
+      break;
+    }
+  }
+  std::string file = "ply\nformat " + h.format + " 1.0\nelement vertex " + std::to_string(vertex->count) + "\n";
+  for (const Ply_property& p : vertex->property_list) file += p.line + "\n";
+  file += "end_header\n";
+  return file + data;
+}
+
 /// reads a PLY file (see the top of this file).
 template <int m>
 Point_vector<m> read_ply(const std::string& path) {
@@ -503,8 +624,9 @@ Point_vector<m> read_ply(const std::string& path) {
   const Ply_header h = read_ply_header(input);
   check_ply_counts(path, h, input.size());
   check_ply_coordinates<m>(path, h);
-  input.rewind();
-  std::istream& in = input.stream();
+  // CGAL's reader reads the vertex element alone
+  std::istringstream in(ply_vertex_element(input, h), std::ios::binary);
+  in.imbue(std::locale::classic());
   Point_vector<m> points;
   bool ok;
   Cerr_capture cgal_messages;
@@ -528,10 +650,11 @@ Point_vector<m> read_ply(const std::string& path) {
     // the line of the vertex that could not be read (an entry a line), and its bad token, if any
     const std::size_t bad_line = h.header_lines + before + points.size() + 1;
     input.rewind();
+    std::istream& file = input.stream();
     std::string line;
-    for (std::size_t l = 0; l < bad_line && std::getline(in, line); ++l) {
+    for (std::size_t l = 0; l < bad_line && std::getline(file, line); ++l) {
     }
-    if (in) {
+    if (file) {
       std::vector<std::string> tokens;
       split_columns(line, tokens);
       for (std::size_t k = 0; k < tokens.size(); ++k) {
