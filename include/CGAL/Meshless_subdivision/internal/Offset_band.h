@@ -106,9 +106,42 @@ class Offset_band {
     if (n < std::size_t(d + 2))
       throw std::invalid_argument("the fast-marching oracle needs at least " + std::to_string(d + 2) +
                                   " points, got " + std::to_string(n));
+    {
+      // The tangent space of a point is fitted to its pca_neighbors nearest
+      // neighbours, which must be a small part of the cloud: with fewer points
+      // they span it, and the refined points collapse toward its centre (the
+      // 4 vertices of a regular tetrahedron came out as the origin; 5 to 12
+      // points of the unit sphere as points 0.9 to 1 inside it).
+      const std::size_t neighbourhood = std::size_t(std::max(parameters_.pca_neighbors, 3)) + 1;
+      if (n < 2 * neighbourhood)
+        throw std::invalid_argument(
+            "too few points for a neighbourhood: the tangent space of a point is fitted to its " +
+            std::to_string(neighbourhood - 1) +
+            " nearest neighbours (pca_neighbors), which must be a small part of the cloud, so the oracle needs "
+            "at least " +
+            std::to_string(2 * neighbourhood) + " points, got " + std::to_string(n) + "; give more points");
+    }
     for (std::size_t i = 0; i < n; ++i)
       if (!points[i].allFinite())
         throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
+    {
+      // coordinates whose squared differences overflow a double
+      double largest = 0.;
+      std::size_t at = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (points[i].cwiseAbs().maxCoeff() > largest) {
+          largest = points[i].cwiseAbs().maxCoeff();
+          at = i;
+        }
+      if (largest > 1e150) {
+        std::ostringstream os;
+        os.precision(3);
+        os << "point " << at << " has a coordinate of magnitude " << largest
+           << ": the squared distances between such points overflow a double (beyond 1.8e308); scale the points "
+              "down, within about 1e150 of the origin (the result scales with them)";
+        throw std::invalid_argument(os.str());
+      }
+    }
     points_ = points;
 
     // nearest neighbours: duplicates, the density, the local PCA
@@ -120,27 +153,80 @@ class Offset_band {
       if (knn.distance[i * k] == 0.) {
         std::size_t j = knn.index[i * k];
         std::ostringstream os;
-        os << "points " << std::min(i, j) << " and " << std::max(i, j)
-           << " are the same point; remove duplicate points from the input";
+        os << "points " << std::min(i, j) << " and " << std::max(i, j);
+        if (points[i] == points[j])
+          os << " are the same point; remove duplicate points from the input";
+        else
+          os << " are distinct, but so close that their squared distance underflows to 0 in a double "
+                "(coordinates that differ by less than about 1e-154); scale the points up";
         throw std::invalid_argument(os.str());
       }
       mean_nn += knn.distance[i * k];
     }
     mean_nn /= double(n);
     mean_nn_ = mean_nn;
+    if (!(mean_nn > 1e-150)) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "the points are too close together for a double: the mean distance from a point to its nearest "
+            "neighbour is "
+         << mean_nn << ", and the squares of the grid's distances underflow; scale the points up";
+      throw std::invalid_argument(os.str());
+    }
     dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : parameters_.grid_spacing_factor * mean_nn;
     if (!(dx_ > 0.) || !std::isfinite(dx_)) throw std::invalid_argument("the grid spacing must be positive");
+    if (dx_ > mean_nn) {
+      // A grid coarser than the points loses their Voronoi cells (on 400
+      // points of the sphere, 147 cells have no grid vertex at 2 times the
+      // mean spacing, 373 at 4 times), and the queries of the implicit
+      // surface around a block visit (dx / spacing)^m cells of the points'
+      // hash grid: dx = 100 on the unit sphere runs for hours.
+      std::ostringstream os;
+      os.precision(4);
+      if (parameters_.grid_spacing > 0.)
+        os << "grid_spacing " << dx_;
+      else
+        os << "the grid spacing " << dx_ << " (grid_spacing_factor " << parameters_.grid_spacing_factor
+           << " times the mean nearest-neighbour distance)";
+      os << " is larger than the mean distance " << mean_nn
+         << " from a point to its nearest neighbour: the grid cannot resolve the points (their Voronoi cells "
+            "fall between its vertices); give a grid spacing of at most that distance (grid_spacing_factor at "
+            "most 1; the default factor is "
+         << Fast_marching_oracle_parameters().grid_spacing_factor << ")";
+      throw std::invalid_argument(os.str());
+    }
     if (!parameters_.point_radii.empty()) {
       if (parameters_.point_radii.size() != n)
         throw std::invalid_argument("point_radii has " + std::to_string(parameters_.point_radii.size()) +
                                     " radii for " + std::to_string(n) + " points");
       radii_ = parameters_.point_radii;
     } else {
+      double r_default = 0.;
+      for (std::size_t i = 0; i < n; ++i)
+        r_default = std::max(r_default, knn.distance[i * k + std::min<std::size_t>(2, k - 1)]);
+      r_default += 2. * dx_;
       double r = parameters_.band_radius;
-      if (!(r > 0.)) {
-        r = 0.;
-        for (std::size_t i = 0; i < n; ++i) r = std::max(r, knn.distance[i * k + std::min<std::size_t>(2, k - 1)]);
-        r += 2. * dx_;
+      if (r > 0.) {
+        // a band of balls wider than the cloud fills its hull: refused before the grid is sized
+        Vector lo = points_[0], hi = points_[0];
+        for (const Vector& p : points_) {
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+        const double diameter = (hi - lo).norm();
+        if (r > diameter) {
+          std::ostringstream os;
+          os.precision(4);
+          os << "band_radius " << r << " is larger than the diameter " << diameter
+             << " of the points (the diagonal of their bounding box): the band would fill their hull, and its "
+                "distances would be straight lines; give a band radius of a few point spacings (the default here "
+                "is "
+             << r_default << ": the largest distance from a point to its third nearest neighbour plus 2 grid "
+                             "spacings)";
+          throw std::invalid_argument(os.str());
+        }
+      } else {
+        r = r_default;
       }
       radii_.assign(n, r);
     }
@@ -214,6 +300,35 @@ class Offset_band {
          << r_ << ": the noise is larger than the band and the distances lose their meaning; increase band_radius";
       warnings_.push_back(os.str());
     }
+    // Neighbourhoods far from flat: the RMS distance of a point's k + 1
+    // neighbourhood to its fitted tangent space, over the distance to its
+    // k-th neighbour, is about 0.02 on 2144 points of the unit sphere and 0.05
+    // on 400, but reaches 0.27 on the rim of an ellipsoid of axes (1, 1, 0.1)
+    // sampled as the 2144 points (682 points above 0.15), whose radius of
+    // curvature there (0.01) is below the spacing, and 0.21 to 0.28 on 20 or
+    // fewer points of the sphere: the result there is not reliable.
+    std::size_t curved = 0, first_curved = n;
+    double most = 0.;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ratio = pca_residuals[i] / knn.distance[i * k + k - 1];
+      if (ratio > flatness_limit) {
+        ++curved;
+        first_curved = std::min(first_curved, i);
+      }
+      most = std::max(most, ratio);
+    }
+    if (curved > 0) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "at " << curved << " of the " << n << " points (the first: point " << first_curved << ") the "
+         << k << " nearest neighbours lie far from a common tangent " << (d == 1 ? "line" : "plane")
+         << " (RMS distance up to " << most << " times the distance to the farthest of them, above "
+         << flatness_limit
+         << "): the surface there is thinner, or more curved, than the spacing of the points (a thickness or a "
+            "radius of curvature near the spacing), or it is noisy; the result there is not reliable: sample "
+            "that part more densely";
+      warnings_.push_back(os.str());
+    }
     timer("surface");
   }
 
@@ -252,6 +367,10 @@ class Offset_band {
 
     timer("band");
   }
+
+  /// the flatness of a neighbourhood beyond which `estimate_surface()` warns
+  /// (see there)
+  static constexpr double flatness_limit = 0.15;
 
   /// returns the settings.
   const Fast_marching_oracle_parameters& parameters() const { return parameters_; }

@@ -447,7 +447,9 @@ class Sparse_band_grid {
       if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
         std::ostringstream os;
         os << "the grid of spacing " << dx << " has more than " << (std::int64_t(1) << key_bits) * block_side
-           << " vertices along axis " << k << "; increase grid_spacing";
+           << " vertices along axis " << k << " (the points, widened by the band radius "
+           << *std::max_element(radii.begin(), radii.end()) << ", span " << hi[k] - lo[k]
+           << "); increase grid_spacing or reduce band_radius";
         throw std::length_error(os.str());
       }
     }
