@@ -86,11 +86,11 @@ int run(const Options& o) {
   for (std::size_t i : r.indices) chosen.push_back(points[i]);
   t = Clock::now();
   try {
-    MS::write_points<m>(o.output, chosen, o.ascii);
-    if (!o.indices.empty()) {
-      std::vector<double> values(r.indices.begin(), r.indices.end());
-      MS::write_values(o.indices, values);
-    }
+    // the points and their indices, both whole or neither
+    const std::vector<double> values(r.indices.begin(), r.indices.end());
+    std::vector<MS::internal::Output_file> files{MS::internal::points_file<m>(o.output, chosen, o.ascii)};
+    if (!o.indices.empty()) files.push_back(MS::internal::values_file(o.indices, values));
+    MS::internal::write_all_atomically(files);
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory writing '" + o.output + "'");
   } catch (const std::exception& e) {

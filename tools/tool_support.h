@@ -18,6 +18,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -491,21 +492,57 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
   }
 }
 
+/// the message written on stderr by `on_signal()` for the signal `sig`
+/// (composed before any signal, as a handler may not allocate).
+struct Signal_message {
+  char text[256] = {};
+  std::size_t size = 0;
+};
+inline Signal_message signal_messages[5];
+inline constexpr int handled_signals[5] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ};
+
+/// removes the unfinished output, says so on stderr, and ends the process by
+/// `sig` (SIGXFSZ: exit 3, without the core dump of its default action).
 inline void on_signal(int sig) {
   MS::remove_unfinished_output();
+  for (std::size_t k = 0; k < 5; ++k)
+    if (handled_signals[k] == sig && signal_messages[k].size > 0) {
+      const ssize_t written = ::write(2, signal_messages[k].text, signal_messages[k].size);
+      (void)written;
+    }
+  if (sig == SIGXFSZ) ::_exit(exit_failure);
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
 
+/// installs `on_signal()` for SIGINT, SIGTERM, SIGHUP, SIGPIPE and SIGXFSZ,
+/// except those that the process was started with ignored (by nohup, or a
+/// shell's background job for SIGINT): they stay ignored (an ignored SIGPIPE
+/// or SIGXFSZ makes the write fail instead, which removes the temporary file
+/// as well).
+inline void handle_signals() {
+  const char* names[5] = {"SIGINT", "SIGTERM", "SIGHUP", "SIGPIPE", "SIGXFSZ"};
+  const char* why[5] = {"interrupted", "terminated", "hung up", "its output pipe was closed",
+                        "the file size limit (ulimit -f) was reached"};
+  for (std::size_t k = 0; k < 5; ++k) {
+    const std::string text = std::string("\n") + program + ": stopped by " + names[k] + " (" + why[k] +
+                             "); an unfinished output (a temporary file beside OUTPUT) was removed\n";
+    const std::size_t n = std::min(text.size(), sizeof signal_messages[k].text);
+    std::memcpy(signal_messages[k].text, text.data(), n);
+    signal_messages[k].size = n;
+    struct sigaction old_action;
+    if (::sigaction(handled_signals[k], nullptr, &old_action) == 0 && old_action.sa_handler == SIG_IGN) continue;
+    std::signal(handled_signals[k], on_signal);
+  }
+}
+
 /// runs `body` (which returns an exit code) as the tool `name`: removes an
-/// unfinished output on SIGINT, SIGTERM and SIGHUP, and turns exceptions into
+/// unfinished output on SIGINT, SIGTERM, SIGHUP, SIGPIPE and SIGXFSZ, and turns exceptions into
 /// a message on stderr and exit code 2 (Bad_input) or 3 (anything else).
 template <class Body>
 int run_main(const char* name, const std::string& out_of_memory_hint, Body body) {
   program = name;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGHUP, on_signal);
+  handle_signals();
   try {
     return body();
   } catch (const Bad_input& e) {
