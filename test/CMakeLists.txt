@@ -24,6 +24,29 @@ if(TARGET meshless_subdivide)
   add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:meshless_subdivide>)
 endif()
 
+# libFuzzer targets for the point-file readers (clang only): each runs in the
+# suite for a fixed number of inputs from the committed corpus
+# test/fuzz/corpus/FORMAT (never written: the inputs it finds go to the
+# build tree), with AddressSanitizer.  A crash it finds is kept in the corpus
+# as a regression input.
+option(MESHLESS_FUZZERS "build the libFuzzer targets of the readers (clang)" ON)
+if(MESHLESS_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  foreach(format ply off xyz)
+    add_executable(fuzz_${format} fuzz/fuzz_point_file.cpp)
+    target_link_libraries(fuzz_${format} PRIVATE Meshless_subdivision)
+    target_compile_definitions(fuzz_${format} PRIVATE MESHLESS_FUZZ_EXTENSION=\".${format}\")
+    target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address -O1 -g)
+    target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address)
+    set(found ${CMAKE_CURRENT_BINARY_DIR}/fuzz_found_${format})
+    file(MAKE_DIRECTORY ${found})
+    add_test(NAME fuzz_${format}
+             COMMAND fuzz_${format} -runs=20000 -seed=1 -max_len=2048 -rss_limit_mb=1024 -timeout=10
+                     -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz_${format}_
+                     ${found} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${format})
+    set_tests_properties(fuzz_${format} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
+
 # Examples run as tests, so that they cannot rot.
 foreach(name IN LISTS MESHLESS_EXAMPLES)
   add_test(NAME example_${name} COMMAND ${name})
