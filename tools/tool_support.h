@@ -228,9 +228,9 @@ struct Band_options {
         ("manifold-dimension", po::value<std::string>()->value_name("d"),
          (prefix + "dimension of the sampled manifold, 1 to m-1 (default 2, a surface; 3 for S^3 in R^4)").c_str())
         ("grid-spacing", po::value<std::string>()->value_name("DX"),
-         (prefix + "grid spacing of the band, > 0 (default: from the data, see below)").c_str())
+         (prefix + "grid spacing of the band, > 0 and at most the mean nearest-neighbour distance (default: from the data, see below)").c_str())
         ("grid-spacing-factor", po::value<std::string>()->value_name("F"),
-         (prefix + "grid spacing relative to each level's mean nearest-neighbour distance, > 0 (default " +
+         (prefix + "grid spacing relative to each level's mean nearest-neighbour distance, > 0 and at most 1 (default " +
           format_number(MS::Fast_marching_oracle_parameters().grid_spacing_factor) +
           "; 0.5 is about 2.4 times faster and coarser, see below)").c_str())
         ("band-radius", po::value<std::string>()->value_name("R"),
@@ -310,7 +310,8 @@ struct Band_options {
                     "and the number of grid vertices in the band) are reported on stderr, and the oracle's "
                     "warnings (such as noise larger than the band) always.  A band that does not connect the "
                     "points is refused with a radius that would; a grid beyond --memory-budget is refused before "
-                    "it is allocated.",
+                    "it is allocated; a grid spacing above the mean nearest-neighbour distance, a band radius above the "
+                    "diameter of the points and fewer than 18 points are refused before any work.",
                 "", "");
   }
 };
