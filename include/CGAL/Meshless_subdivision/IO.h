@@ -159,6 +159,7 @@ void check_output_path(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw std::invalid_argument("cannot write " + internal::file_name(path) + ": it is a directory; give a file name");
+  internal::refuse_unless_regular(path);  // (before the extension: /dev/null has none)
   const std::string ext = internal::lower_extension(path);
   if (ext != ".ply" && ext != ".xyz" && ext != ".txt")
     throw std::invalid_argument("cannot write " + internal::file_name(path) + ": the output extension '" + ext +

@@ -83,6 +83,17 @@ inline std::string kind_of_file(const std::filesystem::file_status& st) {
   return "not a regular file";
 }
 
+/// throws `std::invalid_argument` if `path` exists and is not a regular file.
+inline void refuse_unless_regular(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status own = fs::symlink_status(path, ec);
+  if (fs::exists(own) && !fs::is_regular_file(own))
+    throw std::invalid_argument("cannot write " + file_name(path) + ": it exists and is " + kind_of_file(own) +
+                                "; the output is written only as a new regular file or over a regular file, "
+                                "never through a link or into a pipe or device: give another path");
+}
+
 /// checks that a file can be created at `path`: throws `std::invalid_argument`
 /// if `path` is empty, a directory, exists and is not a regular file (a
 /// symbolic link, a named pipe, a device: the file is written beside it and
@@ -95,11 +106,7 @@ inline void check_writable_location(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec))
     throw std::invalid_argument("cannot write " + file_name(path) + ": it is a directory; give a file name");
-  const fs::file_status own = fs::symlink_status(path, ec);
-  if (fs::exists(own) && !fs::is_regular_file(own))
-    throw std::invalid_argument("cannot write " + file_name(path) + ": it exists and is " + kind_of_file(own) +
-                                "; the output is written only as a new regular file or over a regular file, "
-                                "never through a link or into a pipe or device: give another path");
+  refuse_unless_regular(path);
   const std::string dir = parent_directory(path);
   const fs::file_status st = fs::status(dir, ec);
   if (!fs::exists(st))
