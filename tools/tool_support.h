@@ -527,7 +527,7 @@ inline void handle_signals() {
                         "the file size limit (ulimit -f) was reached"};
   for (std::size_t k = 0; k < 5; ++k) {
     const std::string text = std::string("\n") + program + ": stopped by " + names[k] + " (" + why[k] +
-                             "); an unfinished output (a temporary file beside OUTPUT) was removed\n";
+                             "); an unfinished output, if any (a temporary file beside OUTPUT), was removed\n";
     const std::size_t n = std::min(text.size(), sizeof signal_messages[k].text);
     std::memcpy(signal_messages[k].text, text.data(), n);
     signal_messages[k].size = n;
