@@ -473,5 +473,229 @@ if [ -x "$experiment" ]; then
 CASES
 fi
 
+# ---------------------------------------------------------------------------
+# Files: outputs that are not regular files, named pipes as input, long names,
+# several outputs all or none, header counts checked against the file size
+
+tool="$bin/meshless_subdivide"
+# an output that is a FIFO, a device or a symbolic link: refused before any
+# work, left as it is (a FIFO is not opened: timeout guards against a hang)
+mkfifo "$work/out_fifo.ply"
+timeout 60 "$tool" "$work/sphere.xyz" "$work/out_fifo.ply" --oracle sphere > "$work/stdout" 2> "$work/stderr"
+rc=$?
+if [ "$rc" = 2 ] && grep -q 'named pipe' "$work/stderr" && [ -p "$work/out_fifo.ply" ] &&
+   ! grep -q '^read ' "$work/stderr" && [ -z "$(temporaries)" ]; then
+  pass "an output that is a FIFO: exit 2 before reading, '$(grep -m 1 'error:' "$work/stderr" | cut -c 1-160)'"
+else
+  fail "an output that is a FIFO" "exit $rc; $(head -c 300 "$work/stderr")"
+fi
+timeout 60 "$tool" "$work/sphere.xyz" /dev/null --oracle sphere > "$work/stdout" 2> "$work/stderr"
+rc=$?
+if [ "$rc" = 2 ] && grep -q 'device' "$work/stderr" && [ -c /dev/null ]; then
+  pass "an output that is a device (/dev/null): exit 2, '$(grep -m 1 'error:' "$work/stderr" | cut -c 1-160)'"
+else
+  fail "an output that is a device (/dev/null)" "exit $rc; $(head -c 300 "$work/stderr")"
+fi
+cp "$work/sphere.xyz" "$work/link_target.xyz"
+ln -s "$work/link_target.xyz" "$work/link.xyz"
+expect_refusal "an output that is a symbolic link" 2 "symbolic link" "$work/sphere.xyz" "$work/link.xyz" --oracle sphere
+[ -L "$work/link.xyz" ] && cmp -s "$work/link_target.xyz" "$work/sphere.xyz" &&
+  pass "the symbolic link and its target are left as they were" ||
+  fail "the symbolic link output" "the link or its target changed"
+
+# a named pipe as input: opened once and read as a stream (a reader that
+# opened it twice would wait for a second writer, or read nothing)
+for ext in ply xyz; do
+  mkfifo "$work/in_fifo.$ext"
+  if [ "$ext" = ply ]; then src="$work/sphere.ply"; else src="$work/sphere.xyz"; fi
+  cat "$src" > "$work/in_fifo.$ext" &
+  writer=$!
+  timeout 60 "$tool" "$work/in_fifo.$ext" "$work/from_fifo.ply" --oracle sphere > "$work/stdout" 2> "$work/stderr"
+  rc=$?
+  kill "$writer" 2> /dev/null
+  wait "$writer" 2> /dev/null
+  v="$(ply_vertices "$work/from_fifo.ply" 2> /dev/null)"
+  if [ "$rc" = 0 ] && [ "$v" = "$((4 * n - 6))" ]; then
+    pass "a named pipe as input (.$ext): exit 0, $v vertices (4n-6)"
+  else
+    fail "a named pipe as input (.$ext)" "exit $rc, '$v' vertices; $(head -c 300 "$work/stderr")"
+  fi
+  rm -f "$work/in_fifo.$ext" "$work/from_fifo.ply"
+done
+
+# a name that leaves no room for the temporary suffix: refused before the work
+long="$work/$(printf 'a%.0s' $(seq 1 250)).ply"   # 254 characters
+expect_refusal "a 254-character output name" 2 "temporary" "$work/sphere_fm.xyz" "$long"
+grep -q '^read \|subdividing' "$work/stderr" && fail "a 254-character output name" "refused only after reading"
+long_idx="$work/$(printf 'b%.0s' $(seq 1 250)).txt"
+tool="$bin/meshless_simplify"
+expect_refusal "a 254-character --indices name" 2 "temporary" "$work/sphere_fm.xyz" "$work/simp_ok.xyz" --size 10 --indices "$long_idx"
+tool="$bin/meshless_geodesics"
+expect_refusal "a 254-character meshless_geodesics output name" 2 "temporary" "$work/sphere_fm.xyz" "$long_idx" --source 0
+tool="$bin/meshless_subdivide"
+
+# a PLY header whose counts the file cannot hold, and unknown property types
+{ printf 'ply\nformat binary_little_endian 1.0\nelement nothing 1000000000000\nelement vertex %s\n' "$n"
+  printf 'property double x\nproperty double y\nproperty double z\nend_header\n'
+} > "$work/empty_element.ply"
+tail -c $((24 * n)) "$work/sphere.ply" >> "$work/empty_element.ply"
+expect_refusal "a PLY header with an empty element of 10^12 entries" 2 "1000000000000" "$work/empty_element.ply" "$o"
+{ printf 'ply\nformat binary_little_endian 1.0\nelement vertex %s\n' "$n"
+  printf 'property double x\nproperty double y\nproperty double z\n'
+  printf 'element face 2000000000\nproperty list uint int vertex_indices\nend_header\n'; } > "$work/huge_faces.ply"
+tail -c $((24 * n)) "$work/sphere.ply" >> "$work/huge_faces.ply"
+printf '\377\377\377\177' >> "$work/huge_faces.ply"
+expect_refusal "a PLY header with 2e9 faces in a small file" 2 "2000000000" "$work/huge_faces.ply" "$o"
+# a list count of 2^31 - 1 in the data: read past when its element follows the vertices, refused before them
+{ printf 'ply\nformat binary_little_endian 1.0\nelement vertex %s\n' "$n"
+  printf 'property double x\nproperty double y\nproperty double z\n'
+  printf 'element face 1\nproperty list uint int vertex_indices\nend_header\n'; } > "$work/huge_list.ply"
+tail -c $((24 * n)) "$work/sphere.ply" >> "$work/huge_list.ply"
+printf '\377\377\377\177\0\0\0\0' >> "$work/huge_list.ply"
+if timeout 60 "$tool" "$work/huge_list.ply" "$work/huge_list_out.ply" --oracle sphere -q > "$work/stdout" 2> "$work/stderr" &&
+   [ "$(ply_vertices "$work/huge_list_out.ply")" = "$((4 * n - 6))" ]; then
+  pass "a PLY whose face after the vertices has a list count of 2^31 - 1: the vertices read, exit 0"
+else
+  fail "a PLY with a huge list count after the vertices" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+{ printf 'ply\nformat binary_little_endian 1.0\nelement face 1\nproperty list uint int vertex_indices\n'
+  printf 'element vertex %s\nproperty double x\nproperty double y\nproperty double z\nend_header\n' "$n"
+  printf '\377\377\377\177'; } > "$work/huge_list_first.ply"
+tail -c $((24 * n)) "$work/sphere.ply" >> "$work/huge_list_first.ply"
+expect_refusal "a PLY list count of 2^31 - 1 before the vertices" 2 "2147483647 items" "$work/huge_list_first.ply" "$o"
+{ printf 'ply\nformat binary_little_endian 1.0\nelement vertex %s\n' "$n"
+  printf 'property double x\nproperty double y\nproperty double z\nproperty float128 w\nend_header\n'; } > "$work/float128.ply"
+expect_refusal "a PLY vertex property of type float128" 2 "float128" "$work/float128.ply" "$o"
+
+# an OFF file whose comment lines start with blanks, as CGAL's reader accepts
+{ printf 'OFF\n  # an indented comment\n%s 0 0\n' "$n"; cat "$work/sphere.xyz"; } > "$work/indented.off"
+if run "$work/indented.off" "$work/indented.ply" --oracle sphere -q &&
+   [ "$(ply_vertices "$work/indented.ply")" = "$((4 * n - 6))" ]; then
+  pass "an OFF comment line that starts with blanks is accepted"
+else
+  fail "an indented OFF comment" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
+# decimal commas: refused at the first such line, within seconds
+awk '{ gsub(/\./, ","); print }' "$work/sphere_fm.xyz" > "$work/commas.xyz"
+tool="$bin/meshless_geodesics"
+expect_refusal "an XYZ file with decimal commas (meshless_geodesics)" 2 "decimal comma" "$work/commas.xyz" "$work/refused.txt" --source 0
+tool="$bin/meshless_subdivide"
+
+# ---------------------------------------------------------------------------
+# Answers within seconds: option values checked against what they imply
+# (each of these ran for minutes or hours before it was checked)
+
+o="$work/refused.ply"
+for t in meshless_subdivide meshless_simplify meshless_geodesics; do
+  tool="$bin/$t"
+  case "$t" in
+    meshless_subdivide) out="$o"; extra="" ;;
+    meshless_simplify) out="$work/refused.xyz"; extra="--size 50" ;;
+    meshless_geodesics) out="$work/refused.txt"; extra="--source 0" ;;
+  esac
+  # shellcheck disable=SC2086
+  expect_refusal "$t --grid-spacing 100 (the grid coarser than the points)" 2 "--grid-spacing 100 is larger than the mean distance" \
+    "$work/sphere_fm.xyz" "$out" --grid-spacing 100 $extra
+  # shellcheck disable=SC2086
+  expect_refusal "$t --grid-spacing-factor 1e9" 2 "--grid-spacing-factor at most 1" \
+    "$work/sphere_fm.xyz" "$out" --grid-spacing-factor 1e9 $extra
+done
+tool="$bin/meshless_subdivide"
+# the largest factor allowed runs
+if run "$work/sphere_fm.xyz" "$work/factor1.ply" --grid-spacing-factor 1 -q; then
+  pass "--grid-spacing-factor 1, the largest allowed, runs: exit 0, $(ply_vertices "$work/factor1.ply") vertices"
+else
+  fail "--grid-spacing-factor 1" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
+# ---------------------------------------------------------------------------
+# Messages that name the true cause
+
+expect_refusal "--band-radius 1e9 (wider than the cloud)" 2 "larger than the diameter" "$work/sphere_fm.xyz" "$o" --band-radius 1e9
+grep -q 'increase --grid-spacing' "$work/stderr" && fail "--band-radius 1e9" "the message says 'increase --grid-spacing'"
+awk '{ printf "%.17g %.17g %.17g\n", $1 * 1e200, $2 * 1e200, $3 * 1e200 }' "$work/sphere_fm.xyz" > "$work/huge.xyz"
+expect_refusal "coordinates of 1e200" 2 "scale the points down" "$work/huge.xyz" "$o"
+grep -q 'must be positive' "$work/stderr" && fail "coordinates of 1e200" "the message speaks of the grid spacing"
+awk '{ printf "%.17fe-310 %.17fe-310 %.17fe-310\n", $1, $2, $3 }' "$work/sphere_fm.xyz" > "$work/denormal.xyz"
+if [ "$(sort -u "$work/denormal.xyz" | wc -l)" = "$nf" ]; then
+  expect_refusal "distinct denormal points" 2 "scale the points up" "$work/denormal.xyz" "$o"
+  grep -q 'same point' "$work/stderr" && fail "distinct denormal points" "called duplicates"
+else
+  fail "distinct denormal points" "the test data holds repeated points"
+fi
+run "$work/sphere.xyz" "$work/sphere_ascii.ply" --iterations 0 --ascii
+header_lines=$(awk '/^end_header/ { print NR; exit }' "$work/sphere_ascii.ply")
+awk -v l=$((header_lines + 7)) 'NR == l { print "0.5 nan 0.5"; next } { print }' "$work/sphere_ascii.ply" > "$work/nan_ascii.ply"
+expect_refusal "a NaN in an ASCII PLY names its line" 2 "line $((header_lines + 7))" "$work/nan_ascii.ply" "$o"
+
+# ---------------------------------------------------------------------------
+# Degenerate inputs: an error or a warning naming the cause, never a collapsed result
+
+printf '1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n' > "$work/tetrahedron.xyz"
+expect_refusal "a regular tetrahedron's 4 vertices" 2 "too few points for a neighbourhood" "$work/tetrahedron.xyz" "$o"
+for k in 5 6 7 8 9 10; do
+  sphere_points "$k" > "$work/few$k.xyz"
+  expect_refusal "$k points of the sphere" 2 "too few points for a neighbourhood" "$work/few$k.xyz" "$o"
+done
+# the ellipsoid of axes (1, 1, 0.1) sampled like the 2144-point sphere: its
+# rim is more curved than the spacing (meshless_geodesics: one band, the
+# same oracle and warnings as meshless_subdivide)
+sphere_points 2144 | awk '{ printf "%.17g %.17g %.17g\n", $1, $2, 0.1 * $3 }' > "$work/ellipsoid.xyz"
+tool="$bin/meshless_geodesics"
+if "$tool" "$work/ellipsoid.xyz" "$work/ellipsoid.txt" --source 0 > "$work/stdout" 2> "$work/stderr" &&
+   grep -q 'warning: at [0-9]* of the 2144 points .*more curved, than the spacing' "$work/stderr"; then
+  pass "the (1, 1, 0.1) ellipsoid: a warning, '$(grep -m 1 'warning: at' "$work/stderr" | cut -c 1-150)'"
+else
+  fail "the (1, 1, 0.1) ellipsoid" "no warning about the curvature; $(head -c 400 "$work/stderr")"
+fi
+sphere_points 2144 > "$work/sphere2144.xyz"
+if "$tool" "$work/sphere2144.xyz" "$work/sphere2144.txt" --source 0 > "$work/stdout" 2> "$work/stderr" &&
+   ! grep -q 'more curved' "$work/stderr"; then
+  pass "the 2144-point sphere: no such warning"
+else
+  fail "the 2144-point sphere" "$(head -c 400 "$work/stderr")"
+fi
+tool="$bin/meshless_subdivide"
+
+# ---------------------------------------------------------------------------
+# Signals: SIGINT, SIGTERM, SIGHUP and SIGPIPE sent during the work, and
+# SIGXFSZ from the file-size limit while writing: a message, no output, no
+# temporary file
+
+for sig in INT TERM HUP PIPE XFSZ; do
+  env --default-signal="SIG$sig" "$tool" "$work/sphere_dense.xyz" "$work/signalled.ply" --iterations 3 \
+    > "$work/stdout" 2> "$work/stderr" &
+  pid=$!
+  for _ in $(seq 1 600); do  # until the work has started (at most 60 s)
+    grep -q '^subdividing:' "$work/stderr" 2> /dev/null && break
+    sleep 0.1
+  done
+  kill -s "$sig" "$pid"
+  { wait "$pid"; } 2> /dev/null  # (without the shell's note on a job ended by a signal)
+  rc=$?
+  expected=$((128 + $(kill -l "$sig")))
+  [ "$sig" = XFSZ ] && expected=3
+  if [ "$rc" = "$expected" ] && grep -q "stopped by SIG$sig" "$work/stderr" && [ ! -e "$work/signalled.ply" ] &&
+     [ -z "$(temporaries)" ]; then
+    pass "SIG$sig during the work: exit $rc, '$(grep -m 1 'stopped by' "$work/stderr" | cut -c 1-120)', no output, no temporary file"
+  else
+    fail "SIG$sig during the work" "exit $rc (expected $expected); $(tail -c 300 "$work/stderr")"
+  fi
+done
+# SIGXFSZ raised by the kernel while the temporary file is written: both
+# outputs of meshless_simplify absent (the points and --indices are written
+# all or none), the temporary files removed
+simplify="$bin/meshless_simplify"
+( ulimit -f 8; exec "$simplify" "$work/sphere_dense.xyz" "$work/limited.xyz" --size 1000 --indices "$work/limited_idx.txt" ) \
+  > "$work/stdout" 2> "$work/stderr"
+rc=$?
+if [ "$rc" = 3 ] && grep -q 'stopped by SIGXFSZ' "$work/stderr" && [ ! -e "$work/limited.xyz" ] &&
+   [ ! -e "$work/limited_idx.txt" ] && [ -z "$(temporaries)" ]; then
+  pass "the file-size limit (ulimit -f 8) while meshless_simplify writes: exit 3, neither file written, no temporary file"
+else
+  fail "the file-size limit while writing" "exit $rc; files: $(ls "$work" | grep limited); $(tail -c 300 "$work/stderr")"
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
