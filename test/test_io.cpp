@@ -512,6 +512,7 @@ TEST_F(IO_test, AnOutputThatIsNotARegularFileIsRefusedAndLeftAsItIs) {
   EXPECT_TRUE(fs::is_symlink(fs::symlink_status(path("link.ply"))));
   EXPECT_EQ(fs::file_size(path("target.ply")), before);
   EXPECT_REFUSED(MS::write_values("/dev/null", {1.}), "device");
+  EXPECT_REFUSED(MS::check_output_path<3>("/dev/null"), "device");  // (before its missing extension)
   EXPECT_EQ(files(dir_), (std::vector<std::string>{"fifo.ply", "link.ply", "target.ply"}));
 }
 
