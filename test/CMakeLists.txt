@@ -13,6 +13,7 @@ meshless_test(test_io)
 meshless_test(test_fast_marching)
 meshless_test(test_simplification)
 meshless_test(test_concepts)       # the concept pages, as minimal models in the real hosts
+meshless_test(test_cgal_inputs)    # Point_set_3, property maps, ranges of pairs and tuples; normals out
 
 # the comparison
 if(MESHLESS_HAVE_COMPARISON)

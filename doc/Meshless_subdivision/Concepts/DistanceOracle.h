@@ -92,4 +92,16 @@ public:
   /// points spread over the whole sphere).  Called concurrently: thread-safe.
   CGAL::Meshless_subdivision::Vector<dimension>
   weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const;
+
+  /// optional: sets `n` to the unit normal, either orientation, of the
+  /// manifold (a hypersurface) at its point `x`, near the points of the last
+  /// reset; returns false when it has none there.
+  /// `CGAL::Meshless_subdivision::subdivide_point_set_with_normals()` calls
+  /// it after the subdivision; without it, an oracle whose `projector()` has
+  /// `normal(x, n)` (`CGAL::Meshless_subdivision::Alexa_adamson_projector`)
+  /// gives the projector's normal, and any other oracle the normal of an
+  /// Alexa-Adamson projector on the output points.
+  /// Thread-safe.
+  bool normal(const CGAL::Meshless_subdivision::Vector<dimension>& x,
+              CGAL::Meshless_subdivision::Vector<dimension>& n) const;
 };

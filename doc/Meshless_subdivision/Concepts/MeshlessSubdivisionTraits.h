@@ -31,4 +31,11 @@ public:
   static double coordinate(const Point& p, int i);
   /// returns the point with the coordinates `v`
   static Point construct(const CGAL::Meshless_subdivision::Vector<dimension>& v);
+  /// optional: the type of the normals that
+  /// `CGAL::Meshless_subdivision::subdivide_point_set_with_normals()` writes
+  /// (`Kernel_3_traits<K>`: `K::Vector_3`); without it (and
+  /// `construct_normal()`), the normals are `Vector<dimension>`
+  typedef unspecified_type Normal;
+  /// optional: returns the normal with the coordinates `v`
+  static Normal construct_normal(const CGAL::Meshless_subdivision::Vector<dimension>& v);
 };

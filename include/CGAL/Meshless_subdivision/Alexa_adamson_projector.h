@@ -130,6 +130,42 @@ class Alexa_adamson_projector {
     return true;
   }
 
+  /// sets `n` to the unit normal, either orientation, at `x` of the surface
+  /// of a hypersurface's projector (manifold dimension m - 1): the normal,
+  /// above the tangent coordinates of `x`, of the quadric that the
+  /// projection fits in the frame at a(x) (the frame's normal where the fit
+  /// fails); returns false when fewer than d+1 points are within the support.
+  /// Throws `std::invalid_argument` when the manifold dimension is not m - 1.
+  bool normal(const Vector& x, Vector& n) const {
+    const int d = parameters_.manifold_dimension;
+    if (d != m - 1)
+      throw std::invalid_argument("normals are defined on hypersurfaces only (manifold dimension " +
+                                  std::to_string(m - 1) + "); the projector's manifold dimension is " +
+                                  std::to_string(d));
+    Frame f;
+    if (!frame(x, f)) return false;
+    const Vector n0 = f.basis.col(0);
+    Coefficients coef;
+    if (!fit_quadric(f, coef)) {
+      n = n0;
+      return true;
+    }
+    // the surface a + t u + n0 H(u) has the normal n0 - t grad H(u)
+    const auto t = f.basis.rightCols(d);
+    const Small_vector u = t.transpose() * (x - f.a);
+    Small_vector g = Small_vector::Zero(d);
+    for (int i = 0; i < d; ++i) g[i] = coef(1 + i, 0) / h_;
+    int idx = 1 + d;
+    for (int i = 0; i < d; ++i)
+      for (int l = i; l < d; ++l, ++idx) {
+        const double a = coef(idx, 0) / (h_ * h_);
+        g[i] += a * u[l];
+        g[l] += a * u[i];
+      }
+    n = (n0 - t * g).normalized();
+    return true;
+  }
+
   /// returns the projection of `x` onto the implicit surface.
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {

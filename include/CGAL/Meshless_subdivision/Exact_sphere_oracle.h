@@ -267,6 +267,15 @@ class Exact_sphere_oracle {
     return karcher_mean(indices, weights, projector_.project(e));
   }
 
+  /// sets `n` to the outward unit normal of the sphere at `x`, x / |x|;
+  /// false at the origin.  Thread-safe.
+  bool normal(const Vector& x, Vector& n) const {
+    const double r = x.norm();
+    if (!(r > 0.)) return false;
+    n = x / r;
+    return true;
+  }
+
   /// returns the Riemannian gradient of J(g) = 1/2 sum w_k d(g, p_k)^2 at `g`.
   Vector karcher_gradient(const std::vector<std::size_t>& indices, const std::vector<double>& weights,
                           const Vector& g) const {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -62,6 +63,10 @@ struct Kernel_3_traits {
   static double coordinate(const Point& p, int i) { return CGAL::to_double(p[i]); }
   /// returns the point with the coordinates `v`.
   static Point construct(const Vector<3>& v) { return Point(v[0], v[1], v[2]); }
+  /// the kernel's 3D vector: the type of the output normals
+  typedef typename K::Vector_3 Normal;
+  /// returns the vector with the coordinates `v`.
+  static Normal construct_normal(const Vector<3>& v) { return Normal(v[0], v[1], v[2]); }
 };
 
 /// \ingroup PkgMeshlessSubdivisionTraits
@@ -120,6 +125,21 @@ template <int m>
 struct Default_point_traits<Vector<m>> {
   typedef Eigen_vector_traits<m> type;
 };
+
+namespace internal {
+// the type of the normals that `Traits` builds: its optional `Normal` and
+// `construct_normal()`, else the engine's vector
+template <class Traits, class = void>
+struct Normal_of {
+  typedef Vector<Traits::dimension> type;
+  static type construct(const Vector<Traits::dimension>& v) { return v; }
+};
+template <class Traits>
+struct Normal_of<Traits, decltype(void(Traits::construct_normal(std::declval<const Vector<Traits::dimension>&>())))> {
+  typedef typename Traits::Normal type;
+  static type construct(const Vector<Traits::dimension>& v) { return Traits::construct_normal(v); }
+};
+}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionTraits
 /// converts a range of user points to the engine's coordinates.

@@ -17,6 +17,7 @@
 #include <CGAL/Meshless_subdivision/internal/Point_field_reader.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
+#include <CGAL/Meshless_subdivision/internal/point_range.h>
 
 #include <CGAL/tags.h>
 
@@ -33,6 +34,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -356,6 +358,33 @@ Farthest_point_simplification_result farthest_point_simplification(
   if (!result.cancelled && parameters.progress) parameters.progress(1.);
   result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
+}
+
+/// \ingroup PkgMeshlessSubdivisionSimplification
+/// the same as `farthest_point_simplification(points, parameters)` on a
+/// range of user points read through CGAL's named parameters, as
+/// `subdivide_point_set()` reads them: a range of points, of records with
+/// `point_map` (`std::pair<Point_3, Vector_3>` with
+/// `CGAL::First_of_pair_property_map`, tuples, ...), a `CGAL::Point_set_3`
+/// (its own point map by default) or its `points()`.  The indices of the
+/// result are the places of the chosen records in the range's order (for a
+/// `Point_set_3`, `*(ps.begin() + i)` is the record of index `i`).
+/// \tparam ConcurrencyTag as for `farthest_point_simplification()`.
+/// \tparam PointRange a range of points, or of records read by `point_map`.
+/// \param points the points (or records holding them).
+/// \param np CGAL named parameters: `point_map` (default: the identity, or
+///   the point map of a `Point_set_3`) and `geom_traits` (a model of
+///   `MeshlessSubdivisionTraits` for the point type; default
+///   `Default_point_traits`).
+/// \param parameters the settings of the simplification.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class NamedParameters>
+typename std::enable_if<internal::is_named_parameters<NamedParameters>::value,
+                        Farthest_point_simplification_result>::type
+farthest_point_simplification(
+    const PointRange& points, const NamedParameters& np,
+    const Farthest_point_simplification_parameters& parameters = Farthest_point_simplification_parameters()) {
+  typedef internal::Point_range_access<PointRange, NamedParameters> Access;
+  return farthest_point_simplification<Access::dimension, ConcurrencyTag>(Access::points(points, np), parameters);
 }
 
 /// \ingroup PkgMeshlessSubdivisionSimplification

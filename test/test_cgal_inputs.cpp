@@ -1,0 +1,168 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Tests of the inputs users already have (CGAL::Point_set_3 with its
+// property maps, ranges of point-normal pairs and tuples, read through CGAL's
+// named parameters) and of the normals of the output.
+#include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
+#include <CGAL/Meshless_subdivision/sampling.h>
+#include <CGAL/Meshless_subdivision/subdivide.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Point_set_3.h>
+#include <CGAL/property_map.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iterator>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+using namespace CGAL::Meshless_subdivision;
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef K::Vector_3 Normal;
+typedef CGAL::Point_set_3<Point, Normal> Point_set;
+typedef std::pair<Point, Normal> Point_with_normal;
+
+// the same points, as a plain range, a point set with normals and colours,
+// and a vector of point-normal pairs
+struct Inputs {
+  std::vector<Point> plain;
+  Point_set set;
+  std::vector<Point_with_normal> pairs;
+  std::vector<std::tuple<int, Point, Normal>> tuples;
+
+  explicit Inputs(const Point_vector<3>& v, double normal_sign = 1.) {
+    set.add_normal_map();
+    Point_set::Property_map<unsigned char> red = set.add_property_map<unsigned char>("red", 0).first;
+    Point_set::Property_map<unsigned char> green = set.add_property_map<unsigned char>("green", 0).first;
+    Point_set::Property_map<unsigned char> blue = set.add_property_map<unsigned char>("blue", 0).first;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Point p(v[i][0], v[i][1], v[i][2]);
+      const Normal n = normal_sign * (p - CGAL::ORIGIN) / std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length()));
+      plain.push_back(p);
+      const Point_set::Index k = *set.insert(p, n);
+      red[k] = static_cast<unsigned char>(i % 256);
+      green[k] = 128;
+      blue[k] = static_cast<unsigned char>(255 - i % 256);
+      pairs.emplace_back(p, n);
+      tuples.emplace_back(int(i), p, n);
+    }
+  }
+};
+
+double angle_in_degrees(const Normal& a, const Normal& b) {
+  const double c = CGAL::to_double(a * b) / std::sqrt(CGAL::to_double(a.squared_length() * b.squared_length()));
+  return std::acos(std::max(-1., std::min(1., c))) * 180. / CGAL_PI;
+}
+
+}  // namespace
+
+// Every way in gives the points of the plain-range call, bit for bit.
+TEST(CgalInputs, PointSetPairsAndTuplesGiveThePlainRangePoints) {
+  const Inputs in(regular_sphere_points<3>(600, 3));
+  Exact_sphere_oracle<3> oracle;
+  const auto np = CGAL::parameters::number_of_iterations(2);
+  std::vector<Point> plain, set, set_with_map, set_points, pairs, tuples;
+  subdivide_point_set(in.plain, oracle, std::back_inserter(plain), np);
+  ASSERT_EQ(plain.size(), 4u * (4u * 600u - 6u) - 6u);
+  subdivide_point_set(in.set, oracle, std::back_inserter(set), np);
+  subdivide_point_set(in.set, oracle, std::back_inserter(set_with_map), np.point_map(in.set.point_map()));
+  subdivide_point_set(in.set.points(), oracle, std::back_inserter(set_points), np);
+  subdivide_point_set(in.pairs, oracle, std::back_inserter(pairs),
+                      np.point_map(CGAL::First_of_pair_property_map<Point_with_normal>()));
+  subdivide_point_set(in.tuples, oracle, std::back_inserter(tuples),
+                      np.point_map(CGAL::Nth_of_tuple_property_map<1, std::tuple<int, Point, Normal>>()));
+  EXPECT_EQ(set, plain);
+  EXPECT_EQ(set_with_map, plain);
+  EXPECT_EQ(set_points, plain);
+  EXPECT_EQ(pairs, plain);
+  EXPECT_EQ(tuples, plain);
+}
+
+// The default path: one iteration of the fast-marching oracle on a point set
+// and on point-normal pairs gives the plain range's points.
+TEST(CgalInputs, FastMarchingOnAPointSetGivesThePlainRangePoints) {
+  const Inputs in(regular_sphere_points<3>(400, 5));
+  std::vector<Point> plain, set, pairs;
+  {
+    Fast_marching_oracle<3> oracle;
+    subdivide_point_set(in.plain, oracle, std::back_inserter(plain), CGAL::parameters::default_values());
+  }
+  {
+    Fast_marching_oracle<3> oracle;
+    subdivide_point_set(in.set, oracle, std::back_inserter(set), CGAL::parameters::default_values());
+  }
+  {
+    Fast_marching_oracle<3> oracle;
+    subdivide_point_set(in.pairs, oracle, std::back_inserter(pairs),
+                        CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>()));
+  }
+  EXPECT_GT(plain.size(), 3u * 400u);
+  EXPECT_EQ(set, plain);
+  EXPECT_EQ(pairs, plain);
+}
+
+// The simplification reads the same ranges and chooses the same points.
+TEST(CgalInputs, SimplificationOfAPointSetChoosesThePlainRangePoints) {
+  const Point_vector<3> v = regular_sphere_points<3>(2000, 23, 4);
+  const Inputs in(v);
+  Farthest_point_simplification_parameters prm;
+  prm.size = 150;
+  const Farthest_point_simplification_result plain = farthest_point_simplification<3>(v, prm);
+  const Farthest_point_simplification_result set =
+      farthest_point_simplification(in.set, CGAL::parameters::default_values(), prm);
+  const Farthest_point_simplification_result pairs = farthest_point_simplification(
+      in.pairs, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>()), prm);
+  ASSERT_EQ(plain.indices.size(), 150u);
+  EXPECT_EQ(set.indices, plain.indices);
+  EXPECT_EQ(pairs.indices, plain.indices);
+  EXPECT_EQ(set.natural_neighbor_pairs, plain.natural_neighbor_pairs);
+}
+
+// Normals out, on the exact sphere oracle: x / |x|, outward without input
+// normals, and following the input's normals when they point inward.
+TEST(CgalInputs, SphereOracleNormalsAreExactAndOutward) {
+  const Inputs outward(regular_sphere_points<3>(600, 3));
+  Exact_sphere_oracle<3> oracle;
+  std::vector<Point> plain;
+  subdivide_point_set(outward.plain, oracle, std::back_inserter(plain));
+  std::vector<Point_with_normal> out;
+  subdivide_point_set_with_normals(outward.plain, oracle, std::back_inserter(out), CGAL::parameters::default_values());
+  ASSERT_EQ(out.size(), plain.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].first, plain[i]);
+    EXPECT_LT(angle_in_degrees(out[i].second, out[i].first - CGAL::ORIGIN), 1e-6) << "point " << i;
+  }
+  const Inputs inward(regular_sphere_points<3>(600, 3), -1.);
+  std::vector<Point_with_normal> in_out;
+  subdivide_point_set_with_normals(inward.set, oracle, std::back_inserter(in_out), CGAL::parameters::default_values());
+  ASSERT_EQ(in_out.size(), plain.size());
+  for (std::size_t i = 0; i < in_out.size(); ++i)
+    EXPECT_GT(angle_in_degrees(in_out[i].second, in_out[i].first - CGAL::ORIGIN), 180. - 1e-6) << "point " << i;
+}
+
+// Normals out, on the default path: the fast-marching oracle's Alexa-Adamson
+// frame gives every normal within 1 degree of x / |x|, oriented outward.
+TEST(CgalInputs, FastMarchingNormalsOnTheSphereAreWithinOneDegreeAndOutward) {
+  const Inputs in(regular_sphere_points<3>(400, 5));
+  Fast_marching_oracle<3> oracle;
+  std::vector<Point_with_normal> out;
+  subdivide_point_set_with_normals(in.plain, oracle, std::back_inserter(out), CGAL::parameters::default_values());
+  ASSERT_GT(out.size(), 3u * 400u);
+  double worst = 0.;
+  for (const auto& pn : out) {
+    EXPECT_NEAR(std::sqrt(CGAL::to_double(pn.second.squared_length())), 1., 1e-12);
+    worst = std::max(worst, angle_in_degrees(pn.second, pn.first - CGAL::ORIGIN));
+  }
+  EXPECT_LT(worst, 1.);
+  std::cout << "largest angle to x/|x|: " << worst << " degrees over " << out.size() << " points\n";
+}
