@@ -136,6 +136,30 @@ else
   fail "2 iterations, ASCII, quiet" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
+# the normals of a PLY output: nx ny nz after x y z, unit, within 1 degree of x/|x| (outward);
+# the input above was itself a PLY with normals, read back
+ply_normals_check() {
+  awk 'BEGIN { body = 0; props = "" }
+       !body { if ($1 == "property") props = props " " $3; if ($1 == "end_header") body = 1; next }
+       { n++; r = sqrt($1 * $1 + $2 * $2 + $3 * $3); l = sqrt($4 * $4 + $5 * $5 + $6 * $6);
+         c = ($1 * $4 + $2 * $5 + $3 * $6) / (r * l);
+         if (NF != 6 || l < 1 - 1e-9 || l > 1 + 1e-9 || c < cos(atan2(1, 1) / 45)) b++ }
+       END { if (props != " x y z nx ny nz") print "properties" props; else print b + 0 }' "$1"
+}
+bad="$(ply_normals_check "$work/out2.ply")"
+if [ "$bad" = 0 ]; then
+  pass "a PLY OUTPUT holds nx ny nz: unit, within 1 degree of x/|x|, outward (from a PLY input with normals)"
+else
+  fail "normals in the PLY output" "$bad"
+fi
+if run "$work/sphere.xyz" "$work/no_normals.ply" --ascii -q --oracle sphere --no-normals &&
+   ! grep -q -a 'property double nx' "$work/no_normals.ply" &&
+   [ "$(ply_vertices "$work/no_normals.ply")" = "$((4 * n - 6))" ]; then
+  pass "--no-normals writes x y z only"
+else
+  fail "--no-normals" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
 if run "$work/sphere.xyz" "$work/t1.xyz" --iterations 2 --threads 1 -q --oracle sphere &&
    run "$work/sphere.xyz" "$work/t2.xyz" --iterations 2 --threads 2 -q --oracle sphere &&
    run "$work/sphere.xyz" "$work/tall.xyz" --iterations 2 -q --oracle sphere &&
@@ -200,6 +224,9 @@ check_sphere_run() {
 
 if run "$work/sphere_fm.xyz" "$work/fm.ply" --ascii; then
   check_sphere_run "the default oracle (fast-marching), 1 iteration on $nf sphere points" "$work/fm.ply"
+  bad="$(ply_normals_check "$work/fm.ply")"
+  [ "$bad" = 0 ] && pass "the default oracle's normals: unit, within 1 degree of x/|x|, outward" ||
+    fail "the default oracle's normals" "$bad"
   grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band radius r = ' "$work/stderr" &&
     grep -q 'band vertices' "$work/stderr" && grep -q 'fast-marching oracle' "$work/stderr" &&
     pass "the fast-marching oracle reports dx, r, the band half-width and its vertices on stderr" ||

@@ -6,17 +6,22 @@
 // named parameters) and of the normals of the output.
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
 #include <CGAL/property_map.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
 #include <iterator>
 #include <tuple>
 #include <utility>
@@ -165,4 +170,39 @@ TEST(CgalInputs, FastMarchingNormalsOnTheSphereAreWithinOneDegreeAndOutward) {
   }
   EXPECT_LT(worst, 1.);
   std::cout << "largest angle to x/|x|: " << worst << " degrees over " << out.size() << " points\n";
+}
+
+// A PLY written with normals (binary and ASCII) is read back by CGAL's PLY
+// reader into a Point_set_3 with its normal map, and by the package's reader,
+// with the same doubles.
+TEST(CgalInputs, PlyWithNormalsIsReadBack) {
+  const Inputs in(regular_sphere_points<3>(300, 7));
+  Exact_sphere_oracle<3> oracle;
+  std::vector<Point_with_normal> out;
+  subdivide_point_set_with_normals(in.plain, oracle, std::back_inserter(out), CGAL::parameters::default_values());
+  Point_vector<3> points, normals;
+  for (const auto& pn : out) {
+    points.push_back(Vector<3>(pn.first.x(), pn.first.y(), pn.first.z()));
+    normals.push_back(Vector<3>(pn.second.x(), pn.second.y(), pn.second.z()));
+  }
+  for (bool ascii : {false, true}) {
+    const std::string path = ::testing::TempDir() + (ascii ? "normals_ascii.ply" : "normals_binary.ply");
+    write_points_with_normals<3>(path, points, normals, ascii);
+    Point_set set;
+    std::ifstream is(path, std::ios::binary);
+    ASSERT_TRUE(CGAL::IO::read_PLY(is, set)) << path;
+    ASSERT_TRUE(set.has_normal_map());
+    ASSERT_EQ(set.size(), points.size());
+    std::size_t i = 0;
+    for (Point_set::Index k : set) {
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(set.point(k)[c], points[i][c]) << "point " << i;
+        EXPECT_EQ(set.normal(k)[c], normals[i][c]) << "normal " << i;
+      }
+      ++i;
+    }
+    const Point_vector<3> back = read_points<3>(path);
+    EXPECT_TRUE(back == points);
+    std::remove(path.c_str());
+  }
 }

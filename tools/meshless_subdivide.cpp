@@ -91,6 +91,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "first reduce the input to N of its points by intrinsic farthest point simplification, N >= 3 "
        "(default: no simplification)")
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
+      ("no-normals", "write the points alone: without it, a PLY OUTPUT of a surface in R^3 holds the unit normal "
+       "of each point (nx ny nz, from the oracle's frame of the surface, oriented outward)")
       ("threads", po::value<std::string>()->value_name("T"), "use at most T threads, T >= 1; 1 runs sequentially (default: all)")
       ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
@@ -162,6 +164,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   o.project_to_sphere = vm.count("project-to-sphere") > 0;
   o.merge_duplicates = vm.count("merge-duplicates") > 0;
   o.quiet = vm.count("quiet") > 0;
+  o.normals = o.dimension == 3 && MS::internal::lower_extension(o.output) == ".ply" && !vm.count("no-normals") &&
+              (o.oracle == "sphere" || o.band.manifold_dimension == 2);
   return true;
 }
 // ---------------------------------------------------------------------------
@@ -217,19 +221,23 @@ int run(const Options& o) {
   check_memory<m>(o, o.simplify ? std::min(o.simplify, points.size()) : points.size());
 
   // Each oracle prepares the points its own way, then subdivides them.
+  MS::Point_vector<m> normals;
   if (o.oracle == "sphere") {
-    run_sphere<m>(o, report, points);
+    run_sphere<m>(o, report, points, normals);
   } else if (o.oracle == "fast-marching") {
-    run_fast_marching<m>(o, report, points);
+    run_fast_marching<m>(o, report, points, normals);
   } else if (o.oracle == "extrinsic") {
-    run_extrinsic<m>(o, report, points);
+    run_extrinsic<m>(o, report, points, normals);
   } else {
     throw Bad_input("unknown oracle '" + o.oracle + "'; choose sphere, fast-marching or extrinsic");
   }
 
   t = Clock::now();
   try {
-    MS::write_points<m>(o.output, points, o.ascii);
+    if (o.normals)
+      MS::write_points_with_normals<m>(o.output, points, normals, o.ascii);
+    else
+      MS::write_points<m>(o.output, points, o.ascii);
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory writing '" + o.output + "'; nothing was written");
   } catch (const std::exception& e) {
@@ -237,7 +245,8 @@ int run(const Options& o) {
   }
   std::error_code ec;
   const auto size = fs::file_size(o.output, ec);
-  report.say("wrote " + std::to_string(points.size()) + " points to '" + o.output + "'" +
+  report.say("wrote " + std::to_string(points.size()) + " points" + (o.normals ? " with normals" : "") + " to '" +
+             o.output + "'" +
              (ec ? std::string() : ", " + format_bytes(static_cast<double>(size))) + " (" +
              format_seconds(seconds_since(t)) + ")");
   report.say("done in " + format_seconds(seconds_since(start)));

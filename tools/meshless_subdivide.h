@@ -54,6 +54,8 @@ struct Options {
   bool project_to_sphere = false;
   bool merge_duplicates = false;
   bool quiet = false;
+  // the unit normals of the output points go to OUTPUT (m = 3, a PLY OUTPUT of a surface, not --no-normals)
+  bool normals = false;
   // the fast-marching and extrinsic oracles (0: chosen from the data of each level)
   Band_options band;
   // the intrinsic farthest point simplification run first (0: none)
@@ -109,13 +111,13 @@ std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporte
 /// the exact sphere oracle: puts the points on the unit sphere or refuses
 /// them, then subdivides them (meshless_subdivide_run.h).
 template <int m>
-void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points);
+void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals);
 /// the fast-marching oracle: the band of the input, then the subdivision.
 template <int m>
-void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points);
+void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals);
 /// the extrinsic oracle: the band of the input, then the subdivision.
 template <int m>
-void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points);
+void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals);
 
 }  // namespace subdivide_tool
 }  // namespace tool

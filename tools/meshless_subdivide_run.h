@@ -171,9 +171,26 @@ void handle_duplicates(const Options& o, Reporter& report, MS::Point_vector<m>& 
               " points");
 }
 
+/// the unit normals of the subdivided `points`, from `oracle` (its last
+/// level), oriented outward, when the options ask for them.
+template <int m, class Oracle>
+void compute_normals(const Options& o, Reporter& report, const Oracle& oracle, const MS::Point_vector<m>& points,
+                     MS::Point_vector<m>& normals) {
+  if (!o.normals) return;
+  const auto start = Clock::now();
+  try {
+    normals = MS::internal::output_normals(oracle, points, MS::Point_vector<m>(), MS::Point_vector<m>());
+  } catch (const std::exception& e) {
+    throw Failure(std::string("computing the normals of the output failed: ") + e.what() +
+                  "; pass --no-normals to write the points alone");
+  }
+  report.say("normals of the " + std::to_string(points.size()) + " points, oriented outward (" +
+             format_seconds(seconds_since(start)) + ")");
+}
+
 /// the sphere oracle: puts the points on the unit sphere, or refuses them.
 template <int m>
-void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
   const double tolerance = 1e-9;  // the oracle's default
   std::size_t projected = 0;
   if (o.project_to_sphere) {
@@ -195,12 +212,13 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points)
 
   MS::Exact_sphere_oracle<m> oracle(MS::Off_sphere_policy::refuse, tolerance);
   subdivide_with_masks<m>(o, report, points, oracle, {});
+  compute_normals<m>(o, report, oracle, points, normals);
 }
 
 /// the fast-marching and extrinsic oracles (`Oracle`): the band of the input,
 /// then the subdivision.
 template <int m, class Oracle>
-void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
   handle_duplicates<m>(o, report, points, "");
   std::unique_ptr<Oracle> oracle;
   try {
@@ -213,18 +231,19 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
              " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
              std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
   subdivide_with_masks<m>(o, report, points, *oracle, pairs);
+  compute_normals<m>(o, report, *oracle, points, normals);
 }
 
 template <int m>
-void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
   typedef MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
-  run_point_cloud<m, Oracle>(o, report, points);
+  run_point_cloud<m, Oracle>(o, report, points, normals);
 }
 
 template <int m>
-void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points) {
+void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
   typedef MS::Extrinsic_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
-  run_point_cloud<m, Oracle>(o, report, points);
+  run_point_cloud<m, Oracle>(o, report, points, normals);
 }
 
 }  // namespace subdivide_tool

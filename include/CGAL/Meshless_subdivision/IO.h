@@ -149,6 +149,28 @@ void write_points(const std::string& path, const Point_vector<m>& points, bool a
 }
 
 /// \ingroup PkgMeshlessSubdivisionIO
+/// writes `points` with their normals `normals` (as many) to `path`, as
+/// `write_points()` does: `.ply` with the properties nx, ny, nz after x, y,
+/// z for m = 3 (nx0 .. nx{m-1} after x0 .. x{m-1} otherwise), as doubles,
+/// which CGAL's `read_PLY()` reads into a `Point_set_3` with its normal map;
+/// `.xyz` / `.txt` with the m columns of the normal after those of the point
+/// (the layout of CGAL's XYZ files with normals).  Throws as `write_points()`
+/// does, and `std::invalid_argument` when `normals` is not as long as `points`.
+template <int m>
+void write_points_with_normals(const std::string& path, const Point_vector<m>& points,
+                               const Point_vector<m>& normals, bool ascii = false) {
+  if (normals.size() != points.size())
+    throw std::invalid_argument("cannot write " + internal::file_name(path) + ": " + std::to_string(points.size()) +
+                                " points but " + std::to_string(normals.size()) + " normals");
+  check_output_path<m>(path);
+  const std::string ext = internal::lower_extension(path);
+  if (ext == ".ply")
+    internal::write_atomically(path, [&](std::ostream& os) { internal::write_ply<m>(os, points, ascii, &normals); });
+  else
+    internal::write_atomically(path, [&](std::ostream& os) { internal::write_columns<m>(os, points, &normals); });
+}
+
+/// \ingroup PkgMeshlessSubdivisionIO
 /// writes `values` to `path`, one number a line with max_digits10 digits
 /// (`nan` and `inf` as such), by the same temporary-file-and-rename scheme as
 /// `write_points()`; any extension.  Throws `std::runtime_error` if writing fails.

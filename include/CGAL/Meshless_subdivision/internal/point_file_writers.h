@@ -172,26 +172,35 @@ inline void append_little_endian(std::string& out, double x) {
   for (int b = 0; b < 8; ++b) out += static_cast<char>((u >> (8 * b)) & 0xFF);
 }
 
+// the PLY file of `points`, with the normals `normals` (properties nx, ny,
+// nz for m = 3, nx0 .. nx{m-1} otherwise) when given
 template <int m>
-void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii) {
+void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, const Point_vector<m>* normals = nullptr) {
   std::ostringstream header;
   header << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian") << " 1.0\n"
          << "comment written by CGAL Meshless_subdivision\n"
          << "element vertex " << points.size() << "\n";
   for (int i = 0; i < m; ++i)
     header << "property double " << (m == 3 ? std::string(1, "xyz"[i]) : "x" + std::to_string(i)) << "\n";
+  if (normals)
+    for (int i = 0; i < m; ++i)
+      header << "property double " << (m == 3 ? "n" + std::string(1, "xyz"[i]) : "nx" + std::to_string(i)) << "\n";
   header << "end_header\n";
   os << header.str();
   std::string chunk;
-  for (std::size_t k = 0; k < points.size(); ++k) {
+  auto append = [&](const Vector<m>& v, bool first) {
     for (int i = 0; i < m; ++i) {
       if (ascii) {
-        if (i > 0) chunk += ' ';
-        append_double(chunk, points[k][i]);
+        if (i > 0 || !first) chunk += ' ';
+        append_double(chunk, v[i]);
       } else {
-        append_little_endian(chunk, points[k][i]);
+        append_little_endian(chunk, v[i]);
       }
     }
+  };
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    append(points[k], true);
+    if (normals) append((*normals)[k], false);
     if (ascii) chunk += '\n';
     if (chunk.size() > (1u << 16)) {
       os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
@@ -201,14 +210,20 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii) {
   os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
 }
 
+// the columns of `points`, followed by those of `normals` when given
 template <int m>
-void write_columns(std::ostream& os, const Point_vector<m>& points) {
+void write_columns(std::ostream& os, const Point_vector<m>& points, const Point_vector<m>* normals = nullptr) {
   std::string chunk;
   for (std::size_t k = 0; k < points.size(); ++k) {
     for (int i = 0; i < m; ++i) {
       if (i > 0) chunk += ' ';
       append_double(chunk, points[k][i]);
     }
+    if (normals)
+      for (int i = 0; i < m; ++i) {
+        chunk += ' ';
+        append_double(chunk, (*normals)[k][i]);
+      }
     chunk += '\n';
     if (chunk.size() > (1u << 16)) {
       os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
