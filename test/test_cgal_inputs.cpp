@@ -206,3 +206,75 @@ TEST(CgalInputs, PlyWithNormalsIsReadBack) {
     std::remove(path.c_str());
   }
 }
+
+namespace {
+
+// rho_hat(1) of the paper's Table 1 with great-circle distances:
+// (mean(sd_1) - std(sd_1)) / (mean(sd_1) + std(sd_1)), sd_1 the distance from
+// a point to its nearest neighbour
+double rho_hat_1(const Point_vector<3>& pts) {
+  CGAL::Meshless_subdivision::internal::K_nearest_neighbors<3> knn;
+  knn.compute(pts, 1);
+  double sum = 0., sum2 = 0.;
+  for (double c : knn.distance) {
+    const double d = 2. * std::asin(std::min(1., c / 2.));
+    sum += d;
+    sum2 += d * d;
+  }
+  const double n = double(knn.distance.size()), mean = sum / n;
+  const double sd = std::sqrt(std::max(0., sum2 / n - mean * mean));
+  return (mean - sd) / (mean + sd);
+}
+
+// the 2144 points of the sphere experiment, subdivided to 10000 points with
+// `oracle`, against one whole iteration
+template <class Oracle>
+void check_output_size(Oracle& oracle, const char* name) {
+  const Point_vector<3> base = regular_sphere_points<3>(2144, 2);
+  Point_vector<3> whole = base, sized = base;
+  subdivide(whole, oracle, CGAL::parameters::number_of_iterations(1));
+  const Subdivision_report report = subdivide(sized, oracle, CGAL::parameters::number_of_output_points(10000));
+  ASSERT_FALSE(report.cancelled);
+  ASSERT_EQ(report.sizes.size(), 3u);  // a whole iteration, then the partial one
+  EXPECT_EQ(report.pairs[1], 10000u - report.sizes[1]);
+  EXPECT_NEAR(double(sized.size()), 10000., 10.);
+  const double r_whole = rho_hat_1(whole), r_sized = rho_hat_1(sized);
+  std::cout << name << ": " << whole.size() << " points after one iteration, rho_hat(1) " << r_whole << "; "
+            << sized.size() << " points asked 10000, rho_hat(1) " << r_sized << " (" << report.merged[1]
+            << " merged)\n";
+  EXPECT_GE(r_sized, r_whole - 0.02);
+  for (const auto& p : sized) EXPECT_NEAR(p.norm(), 1., 0.01);
+}
+
+}  // namespace
+
+// number_of_output_points: 10000 points (+-10) from the 2144 sphere, as
+// uniform as a whole iteration (rho_hat(1) no more than 0.02 below)
+TEST(OutputSize, TenThousandPointsFromThe2144SphereExactOracle) {
+  Exact_sphere_oracle<3> oracle;
+  check_output_size(oracle, "exact sphere oracle");
+}
+
+TEST(OutputSize, TenThousandPointsFromThe2144SphereFastMarching) {
+  Fast_marching_oracle<3> oracle;
+  check_output_size(oracle, "fast-marching oracle");
+}
+
+// the target is reached exactly when it is a whole iteration's size, and a
+// target below the input is refused
+TEST(OutputSize, WholeIterationTargetAndTooSmallATarget) {
+  const Point_vector<3> base = regular_sphere_points<3>(600, 3);
+  Exact_sphere_oracle<3> oracle;
+  Point_vector<3> whole = base, sized = base, same = base;
+  subdivide(whole, oracle, CGAL::parameters::number_of_iterations(1));
+  subdivide(sized, oracle, CGAL::parameters::number_of_output_points(4 * 600 - 6));
+  EXPECT_TRUE(sized == whole);
+  const Subdivision_report r = subdivide(same, oracle, CGAL::parameters::number_of_output_points(600));
+  EXPECT_TRUE(same == base);
+  EXPECT_EQ(r.sizes.size(), 1u);
+  EXPECT_THROW(subdivide(same, oracle, CGAL::parameters::number_of_output_points(599)), std::invalid_argument);
+  // with number_of_iterations, the most iterations run
+  Point_vector<3> capped = base;
+  subdivide(capped, oracle, CGAL::parameters::number_of_output_points(100000).number_of_iterations(1));
+  EXPECT_TRUE(capped == whole);
+}

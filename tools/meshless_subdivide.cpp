@@ -79,6 +79,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   po::options_description visible("Options", 100, 50);
   visible.add_options()
       ("iterations", po::value<std::string>()->value_name("N"), "iterations of subdivision, N >= 0 (default 1)")
+      ("output-size", po::value<std::string>()->value_name("N"),
+       "subdivide to N points instead: whole iterations while they stay under N, then a last refinement "
+       "that inserts only the points needed, at the longest natural-neighbour pairs spread over the surface, "
+       "then the averaging (N >= the input points; not with --iterations)")
       ("oracle", po::value<std::string>()->value_name("NAME"),
        (std::string("distance oracle: sphere, fast-marching or extrinsic (default ") + default_oracle + ")").c_str())
       ("weights", po::value<std::string>()->value_name("W"), "weights of the rules: uniform or reciprocal (default uniform)")
@@ -101,7 +105,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   Band_options::add_to(visible, "fast-marching, extrinsic: ");
   const po::variables_map vm =
       parse_arguments(join_negative_values(argc, argv,
-                                           {"--iterations", "--averaging-steps", "--dimension", "--threads",
+                                           {"--iterations", "--output-size", "--averaging-steps", "--dimension", "--threads",
                                             "--grid-spacing", "--grid-spacing-factor", "--band-radius",
                                             "--memory-budget", "--manifold-dimension", "--simplify"}),
                       visible);
@@ -116,6 +120,13 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   o.output = vm["output"].as<std::string>();
   if (vm.count("iterations"))
     o.iterations = parse_int("iterations", vm["iterations"].as<std::string>(), 0, 1000000, "a whole number >= 0");
+  if (vm.count("output-size")) {
+    if (vm.count("iterations"))
+      throw Bad_input("give --iterations or --output-size, not both: --output-size N chooses the iterations "
+                      "that reach N points");
+    o.output_size = static_cast<std::size_t>(parse_integer("output-size", vm["output-size"].as<std::string>(), 1,
+                                                           1000000000000, "a whole number >= 1 (the points wanted)"));
+  }
   if (vm.count("averaging-steps"))
     o.averaging_steps =
         parse_int("averaging-steps", vm["averaging-steps"].as<std::string>(), 0, 1000000, "a whole number >= 0");
@@ -176,6 +187,12 @@ template <int m>
 void check_memory(const Options& o, std::size_t n) {
   double points = static_cast<double>(n);
   for (int i = 0; i < o.iterations; ++i) points *= 4.;
+  if (o.output_size) {
+    if (o.output_size < n)
+      throw Bad_input("--output-size " + std::to_string(o.output_size) + " is below the " + std::to_string(n) +
+                      " input points; the subdivision only adds points: ask for at least " + std::to_string(n));
+    points = static_cast<double>(o.output_size);
+  }
   const double bytes = points * m * sizeof(double) * 2.;  // a lower bound: the result and one copy
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return;

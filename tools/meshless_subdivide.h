@@ -44,6 +44,8 @@ const Oracle_entry oracle_table[] = {
 struct Options {
   std::string input, output;
   int iterations = 1;
+  // --output-size: the number of output points (0: --iterations whole iterations)
+  std::size_t output_size = 0;
   std::string oracle = default_oracle;
   std::string weights = "uniform";
   std::string rule = "paper";

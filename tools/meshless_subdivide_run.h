@@ -88,12 +88,17 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
   sp.averaging_steps = o.averaging_steps;
   sp.natural_neighbor_pairs = pairs;
   Reporting_visitor<Oracle> visitor(report, o);
-  const auto np = CGAL::parameters::number_of_iterations(o.iterations)
+  // (--output-size: at most as many iterations as the target needs)
+  const auto np = CGAL::parameters::number_of_iterations(o.output_size ? 1000000 : o.iterations)
+                      .number_of_output_points(o.output_size)
                       .callback([&report](const MS::Progress& p) { return report.progress(p); })
                       .visitor(std::ref(visitor));
   const std::size_t n = points.size();
   const auto start = Clock::now();
-  report.say("subdividing: " + std::to_string(o.iterations) + " iteration(s), " +
+  report.say("subdividing: " +
+             (o.output_size ? "to " + std::to_string(o.output_size) + " points"
+                            : std::to_string(o.iterations) + " iteration(s)") +
+             ", " +
              (o.rule == "midpoint" ? std::string("midpoint rule") : o.weights + " weights") + ", " +
              std::to_string(o.averaging_steps) + " averaging step(s), " + o.oracle + " oracle");
   try {

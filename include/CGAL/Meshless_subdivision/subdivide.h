@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -188,6 +189,10 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
   return pairs;
 }
 
+template <class ConcurrencyTag, class Oracle, class Masks, class ProgressFn>
+bool refine_pairs(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
+                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress);
+
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the refinement rule to the oracle's current point set: appends to
 /// `points` one point per unordered natural-neighbour pair {p, q}, in the
@@ -200,7 +205,17 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
 bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
             const ProgressFn& progress) {
-  const auto pairs = neighbour_pairs(oracle);
+  return refine_pairs<ConcurrencyTag>(points, oracle, masks, neighbour_pairs(oracle), progress);
+}
+
+/// \ingroup PkgMeshlessSubdivisionEngine
+/// the same as `refine()` for the natural-neighbour pairs `pairs` only
+/// (pairs of `neighbour_pairs(oracle)`): appends one point per pair, in their order.
+/// \pre `oracle.reset(points)` was called.
+/// \tparam Masks a model of `SubdivisionMasks`.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
+bool refine_pairs(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
+                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress) {
   Point_vector<Oracle::dimension> inserted(pairs.size());
   auto body = [&](std::size_t e) {
     std::vector<std::size_t> indices;
@@ -239,6 +254,43 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
   return true;
 }
 
+namespace internal {
+
+// chooses `count` of the natural-neighbour pairs `pairs` of the oracle's
+// points, spread evenly over the surface: by decreasing geodesic length
+// (ties: the order of `pairs`), in passes that each take a pair only when
+// neither of its points is in a pair taken before in the pass; returns the
+// chosen pairs in the order of `pairs`.
+template <class Oracle>
+std::vector<std::array<std::size_t, 2>> longest_spread_pairs(const Oracle& oracle,
+                                                             const std::vector<std::array<std::size_t, 2>>& pairs,
+                                                             std::size_t count) {
+  std::vector<double> length(pairs.size());
+  for (std::size_t e = 0; e < pairs.size(); ++e) length[e] = oracle.geodesic_distance(pairs[e][0], pairs[e][1]);
+  std::vector<std::size_t> order(pairs.size());
+  for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
+  std::vector<char> taken(pairs.size(), 0);
+  std::vector<std::size_t> pass(oracle.number_of_points(), 0);
+  std::size_t chosen = 0;
+  for (std::size_t round = 1; chosen < count; ++round) {
+    for (std::size_t e : order) {
+      if (chosen == count) break;
+      if (taken[e] || pass[pairs[e][0]] == round || pass[pairs[e][1]] == round) continue;
+      taken[e] = 1;
+      pass[pairs[e][0]] = pass[pairs[e][1]] = round;
+      ++chosen;
+    }
+  }
+  std::vector<std::array<std::size_t, 2>> out;
+  out.reserve(count);
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+    if (taken[e]) out.push_back(pairs[e]);
+  return out;
+}
+
+}  // namespace internal
+
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// runs meshless subdivision (Algorithm 1) on `points`, in the engine's own
 /// coordinates: each iteration refines over the natural neighbours of the
@@ -256,6 +308,15 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
 /// \param oracle the oracle, reset on every level.
 /// \param masks the rules' masks.
 /// \param np CGAL named parameters: `number_of_iterations` (default 1);
+///   `number_of_output_points` N (default 0: none): whole iterations while
+///   they keep the points at most N, then a last refinement that inserts
+///   only the N - n points needed (n the points before it), at the
+///   natural-neighbour pairs of greatest geodesic length, taken in passes
+///   in which no point is in two chosen pairs (so spread over the surface),
+///   then the averaging; the output has N points less those the averaging
+///   merges (see `Subdivision_report`); N must be at least the number of
+///   input points; with N, `number_of_iterations`, when given, is the most
+///   iterations run (the partial one included);
 ///   `callback`, a callable taking a `Progress` (or a `double`, the fraction
 ///   done) and returning false to cancel; `visitor`, a model of
 ///   `SubdivisionVisitor`.
@@ -272,7 +333,24 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
   using CGAL::parameters::get_parameter;
   static_assert(internal::is_named_parameters<NamedParameters>::value,
                 "the fourth argument of subdivide() must be CGAL named parameters (CGAL::parameters::...)");
-  const int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  constexpr bool has_iterations =
+      internal::has_named_parameter<NamedParameters, internal_np::number_of_iterations_t>::value;
+  const std::size_t target =
+      std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_output_points), std::size_t(0)));
+  const bool has_target = target > 0;
+  int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  if (has_target) {
+    if (target < points.size())
+      throw std::invalid_argument("asked for " + std::to_string(target) + " output points, fewer than the " +
+                                  std::to_string(points.size()) +
+                                  " input points: the subdivision only adds points; ask for at least " +
+                                  std::to_string(points.size()));
+    // the iterations of about 4n points each that reach the target, for the
+    // progress, at most number_of_iterations when given
+    int needed = 0;
+    for (double n = double(points.size()); n < double(target); n = 4. * n - 6.) ++needed;
+    iterations = has_iterations ? std::min(iterations, needed) : needed;
+  }
   const auto callback = choose_parameter(get_parameter(np, internal_np::callback), [](const Progress&) { return true; });
   typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NamedParameters,
                                                        Default_subdivision_visitor>::type Visitor;
@@ -302,8 +380,10 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
     return report("neighbours", step)(1.);
   };
   levels.sizes.push_back(current.size());
-  for (int it = 1; it <= iterations; ++it) {
+  const int most = has_target && !has_iterations ? std::numeric_limits<int>::max() : iterations;
+  for (int it = 1; it <= most && (!has_target || current.size() < target); ++it) {
     info.iteration = it;
+    info.iterations = std::max(info.iterations, it);
     const bool input = it == 1;
     if (!reset(0, [&] {
           if (input)
@@ -313,7 +393,11 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
         }))
       return Subdivision_report{true, {}, {}, {}};
     const std::size_t before = current.size();
-    if (!refine<ConcurrencyTag>(current, oracle, masks, report("refinement", 1)))
+    std::vector<std::array<std::size_t, 2>> pairs = neighbour_pairs(oracle);
+    const bool last = has_target && before + pairs.size() > target;  // a partial refinement, the last
+    if (last) pairs = internal::longest_spread_pairs(oracle, pairs, target - before);
+    if (has_target && pairs.empty()) break;  // (no natural neighbours: nothing to insert)
+    if (!refine_pairs<ConcurrencyTag>(current, oracle, masks, pairs, report("refinement", 1)))
       return Subdivision_report{true, {}, {}, {}};
     levels.pairs.push_back(current.size() - before);
     levels.merged.push_back(internal::remove_coinciding_points<Oracle::dimension>(current, before));
@@ -326,6 +410,7 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
       levels.merged.back() += internal::remove_coinciding_points<Oracle::dimension>(current, 0);
     }
     levels.sizes.push_back(current.size());
+    if (last) break;
   }
   points.swap(current);
   return levels;
