@@ -160,6 +160,15 @@ else
   fail "--no-normals" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
+# --output-size: whole iterations, then a partial one, to exactly the points asked
+want=$((4 * (4 * n - 6) + 100))
+if run "$work/sphere.xyz" "$work/sized.ply" --output-size "$want" -q --oracle sphere &&
+   [ "$(ply_vertices "$work/sized.ply")" = "$want" ]; then
+  pass "--output-size $want from $n sphere points: $want vertices"
+else
+  fail "--output-size $want" "$(ply_vertices "$work/sized.ply" 2> /dev/null) vertices; exit $?; $(head -c 300 "$work/stderr")"
+fi
+
 if run "$work/sphere.xyz" "$work/t1.xyz" --iterations 2 --threads 1 -q --oracle sphere &&
    run "$work/sphere.xyz" "$work/t2.xyz" --iterations 2 --threads 2 -q --oracle sphere &&
    run "$work/sphere.xyz" "$work/tall.xyz" --iterations 2 -q --oracle sphere &&
@@ -356,6 +365,8 @@ expect_refusal "OUTPUT a hard link of INPUT" 2 "same file" "$work/sphere.xyz" "$
 expect_refusal "an unknown option" 2 "--frobnicate" "$work/sphere.xyz" "$o" --frobnicate
 expect_refusal "--iterations -1" 2 "--iterations must be a whole number >= 0" "$work/sphere.xyz" "$o" --iterations -1
 expect_refusal "--iterations abc" 2 "--iterations" "$work/sphere.xyz" "$o" --iterations abc
+expect_refusal "--output-size with --iterations" 2 "not both" "$work/sphere.xyz" "$o" --output-size 1000 --iterations 2
+expect_refusal "--output-size below the input" 2 "only adds points" "$work/sphere.xyz" "$o" --output-size 100
 expect_refusal "--dimension 2" 2 "--dimension must be 3, 4, 5 or 6" "$work/sphere.xyz" "$o" --dimension 2
 expect_refusal "--threads 0" 2 "--threads" "$work/sphere.xyz" "$o" --threads 0
 expect_refusal "--weights unknown" 2 "reciprocal" "$work/sphere.xyz" "$o" --weights bad
