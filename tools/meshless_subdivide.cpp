@@ -79,6 +79,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   po::options_description visible("Options", 100, 50);
   visible.add_options()
       ("iterations", po::value<std::string>()->value_name("N"), "iterations of subdivision, N >= 0 (default 1)")
+      ("output-size", po::value<std::string>()->value_name("N"),
+       "subdivide to N points instead: whole iterations while they stay under N, then a last refinement "
+       "that inserts only the points needed, at the longest natural-neighbour pairs spread over the surface, "
+       "then the averaging (N >= the input points; not with --iterations)")
       ("oracle", po::value<std::string>()->value_name("NAME"),
        (std::string("distance oracle: sphere, fast-marching or extrinsic (default ") + default_oracle + ")").c_str())
       ("weights", po::value<std::string>()->value_name("W"), "weights of the rules: uniform or reciprocal (default uniform)")
@@ -91,6 +95,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "first reduce the input to N of its points by intrinsic farthest point simplification, N >= 3 "
        "(default: no simplification)")
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
+      ("no-normals", "write the points alone: without it, a PLY OUTPUT of a surface in R^3 holds the unit normal "
+       "of each point (nx ny nz, from the oracle's frame of the surface, oriented outward)")
       ("threads", po::value<std::string>()->value_name("T"), "use at most T threads, T >= 1; 1 runs sequentially (default: all)")
       ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
@@ -99,7 +105,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   Band_options::add_to(visible, "fast-marching, extrinsic: ");
   const po::variables_map vm =
       parse_arguments(join_negative_values(argc, argv,
-                                           {"--iterations", "--averaging-steps", "--dimension", "--threads",
+                                           {"--iterations", "--output-size", "--averaging-steps", "--dimension", "--threads",
                                             "--grid-spacing", "--grid-spacing-factor", "--band-radius",
                                             "--memory-budget", "--manifold-dimension", "--simplify"}),
                       visible);
@@ -114,6 +120,13 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   o.output = vm["output"].as<std::string>();
   if (vm.count("iterations"))
     o.iterations = parse_int("iterations", vm["iterations"].as<std::string>(), 0, 1000000, "a whole number >= 0");
+  if (vm.count("output-size")) {
+    if (vm.count("iterations"))
+      throw Bad_input("give --iterations or --output-size, not both: --output-size N chooses the iterations "
+                      "that reach N points");
+    o.output_size = static_cast<std::size_t>(parse_integer("output-size", vm["output-size"].as<std::string>(), 1,
+                                                           1000000000000, "a whole number >= 1 (the points wanted)"));
+  }
   if (vm.count("averaging-steps"))
     o.averaging_steps =
         parse_int("averaging-steps", vm["averaging-steps"].as<std::string>(), 0, 1000000, "a whole number >= 0");
@@ -162,6 +175,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   o.project_to_sphere = vm.count("project-to-sphere") > 0;
   o.merge_duplicates = vm.count("merge-duplicates") > 0;
   o.quiet = vm.count("quiet") > 0;
+  o.normals = o.dimension == 3 && MS::internal::lower_extension(o.output) == ".ply" && !vm.count("no-normals") &&
+              (o.oracle == "sphere" || o.band.manifold_dimension == 2);
   return true;
 }
 // ---------------------------------------------------------------------------
@@ -172,6 +187,12 @@ template <int m>
 void check_memory(const Options& o, std::size_t n) {
   double points = static_cast<double>(n);
   for (int i = 0; i < o.iterations; ++i) points *= 4.;
+  if (o.output_size) {
+    if (o.output_size < n)
+      throw Bad_input("--output-size " + std::to_string(o.output_size) + " is below the " + std::to_string(n) +
+                      " input points; the subdivision only adds points: ask for at least " + std::to_string(n));
+    points = static_cast<double>(o.output_size);
+  }
   const double bytes = points * m * sizeof(double) * 2.;  // a lower bound: the result and one copy
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
   if (pages <= 0 || page <= 0) return;
@@ -217,19 +238,23 @@ int run(const Options& o) {
   check_memory<m>(o, o.simplify ? std::min(o.simplify, points.size()) : points.size());
 
   // Each oracle prepares the points its own way, then subdivides them.
+  MS::Point_vector<m> normals;
   if (o.oracle == "sphere") {
-    run_sphere<m>(o, report, points);
+    run_sphere<m>(o, report, points, normals);
   } else if (o.oracle == "fast-marching") {
-    run_fast_marching<m>(o, report, points);
+    run_fast_marching<m>(o, report, points, normals);
   } else if (o.oracle == "extrinsic") {
-    run_extrinsic<m>(o, report, points);
+    run_extrinsic<m>(o, report, points, normals);
   } else {
     throw Bad_input("unknown oracle '" + o.oracle + "'; choose sphere, fast-marching or extrinsic");
   }
 
   t = Clock::now();
   try {
-    MS::write_points<m>(o.output, points, o.ascii);
+    if (o.normals)
+      MS::write_points_with_normals<m>(o.output, points, normals, o.ascii);
+    else
+      MS::write_points<m>(o.output, points, o.ascii);
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory writing '" + o.output + "'; nothing was written");
   } catch (const std::exception& e) {
@@ -237,7 +262,8 @@ int run(const Options& o) {
   }
   std::error_code ec;
   const auto size = fs::file_size(o.output, ec);
-  report.say("wrote " + std::to_string(points.size()) + " points to '" + o.output + "'" +
+  report.say("wrote " + std::to_string(points.size()) + " points" + (o.normals ? " with normals" : "") + " to '" +
+             o.output + "'" +
              (ec ? std::string() : ", " + format_bytes(static_cast<double>(size))) + " (" +
              format_seconds(seconds_since(t)) + ")");
   report.say("done in " + format_seconds(seconds_since(start)));
