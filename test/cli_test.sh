@@ -214,6 +214,18 @@ else
   fail "--help" "exit $?"
 fi
 
+# --version: every tool prints the version of version.h and exits 0
+version="$(sed -n 's/^#define CGAL_MESHLESS_SUBDIVISION_VERSION "\(.*\)"$/\1/p' \
+  "$(dirname "$0")/../include/CGAL/Meshless_subdivision/version.h")"
+for t in meshless_subdivide meshless_simplify meshless_geodesics; do
+  if [ -n "$version" ] && "$bin/$t" --version > "$work/stdout" 2> "$work/stderr" &&
+     grep -q "^$t $version " "$work/stdout" && grep -q 'GPL-3.0-or-later' "$work/stdout"; then
+    pass "$t --version prints $version and the licence, and exits 0"
+  else
+    fail "$t --version" "$(head -c 300 "$work/stdout") $(head -c 300 "$work/stderr")"
+  fi
+done
+
 # The fast-marching and extrinsic oracles, on nf sphere points: about 4n - 6
 # points, all near the unit sphere.
 # check_sphere_run NAME FILE: the vertex count within 3% of 4nf-6, every point within 0.01 of the sphere

@@ -27,6 +27,7 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.
 
 #include "meshless_geodesics.h"
+#include "tool_version.h"
 
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
@@ -79,6 +80,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "the index of the source point, from 0 to n-1 in input order (required)")
       ("dimension", po::value<std::string>()->value_name("m"), "ambient dimension of the points, 3 to 6 (default 3)")
       ("quiet,q", "do not report the parameters and phases on stderr")
+      ("version", "print the version and the licence, and exit")
       ("help,h", "print this help and exit");
   Band_options::add_to(visible);
   const po::variables_map vm = parse_arguments(
@@ -88,6 +90,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);
+    return false;
+  }
+  if (vm.count("version")) {
+    print_version(std::cout, program);
     return false;
   }
   if (!vm.count("input") || !vm.count("output"))

@@ -22,6 +22,7 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.
 
 #include "meshless_simplify.h"
+#include "tool_version.h"
 
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
@@ -73,6 +74,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       ("dimension", po::value<std::string>()->value_name("m"), "ambient dimension of the points, 3 to 6 (default 3)")
       ("ascii", "write a PLY OUTPUT as ASCII instead of binary")
       ("quiet,q", "do not report the parameters and the progress on stderr")
+      ("version", "print the version and the licence, and exit")
       ("help,h", "print this help and exit");
   Band_options::add_to(visible);
   const po::variables_map vm = parse_arguments(
@@ -82,6 +84,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);
+    return false;
+  }
+  if (vm.count("version")) {
+    print_version(std::cout, program);
     return false;
   }
   if (!vm.count("input") || !vm.count("output"))

@@ -19,6 +19,7 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.  The
 // tool never writes over its input and never leaves a partial output file.
 #include "meshless_subdivide.h"
+#include "tool_version.h"
 
 #include <CGAL/Meshless_subdivision/IO.h>
 
@@ -101,6 +102,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
       ("quiet,q", "do not report the phases on stderr")
+      ("version", "print the version and the licence, and exit")
       ("help,h", "print this help and exit");
   Band_options::add_to(visible, "fast-marching, extrinsic: ");
   const po::variables_map vm =
@@ -111,6 +113,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
                       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);
+    return false;
+  }
+  if (vm.count("version")) {
+    print_version(std::cout, program);
     return false;
   }
   if (!vm.count("input") || !vm.count("output"))
