@@ -674,7 +674,7 @@ if [ "$(sort -u "$work/denormal.xyz" | wc -l)" = "$nf" ]; then
 else
   fail "distinct denormal points" "the test data holds repeated points"
 fi
-run "$work/sphere.xyz" "$work/sphere_ascii.ply" --iterations 0 --ascii
+run "$work/sphere.xyz" "$work/sphere_ascii.ply" --iterations 0 --ascii --no-normals
 header_lines=$(awk '/^end_header/ { print NR; exit }' "$work/sphere_ascii.ply")
 awk -v l=$((header_lines + 7)) 'NR == l { print "0.5 nan 0.5"; next } { print }' "$work/sphere_ascii.ply" > "$work/nan_ascii.ply"
 expect_refusal "a NaN in an ASCII PLY names its line" 2 "line $((header_lines + 7))" "$work/nan_ascii.ply" "$o"
