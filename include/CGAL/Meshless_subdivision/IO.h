@@ -79,10 +79,7 @@ inline Output_file values_file(const std::string& path, const std::vector<double
     for (double x : values) {
       append_double(chunk, x);
       chunk += '\n';
-      if (chunk.size() > (1u << 16)) {
-        os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-        chunk.clear();
-      }
+      flush_when_full(os, chunk);
     }
     os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
   }};

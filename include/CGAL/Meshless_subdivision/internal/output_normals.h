@@ -12,13 +12,6 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 
-#include <CGAL/Epick_d.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/Search_traits_d.h>
-#include <CGAL/property_map.h>
-#include <boost/iterator/counting_iterator.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -54,25 +47,11 @@ struct has_projector_normal<Oracle, decltype(void(std::declval<const Oracle&>().
 // the index, in `reference`, of the point nearest to each point of `points`
 template <int m>
 std::vector<std::size_t> nearest_points(const Point_vector<m>& reference, const Point_vector<m>& points) {
-  typedef CGAL::Epick_d<CGAL::Dimension_tag<m>> K;
-  typedef typename K::Point_d Point_d;
-  typedef CGAL::Search_traits_d<K, CGAL::Dimension_tag<m>> Base;
-  typedef typename CGAL::Pointer_property_map<Point_d>::const_type Pmap;
-  typedef CGAL::Search_traits_adapter<std::size_t, Pmap, Base> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  typedef typename Search::Tree Tree;
-  typedef typename Search::Distance Distance;
-  std::vector<Point_d> pts;
-  pts.reserve(reference.size());
-  for (const auto& p : reference) pts.emplace_back(p.data(), p.data() + m);
-  Pmap pmap(pts.data());
-  Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(pts.size()),
-            typename Tree::Splitter(), Traits(pmap));
-  Distance dist(pmap);
+  const Point_kd_tree<m> tree(reference);
   std::vector<std::size_t> nearest(points.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    Search search(tree, Point_d(points[i].data(), points[i].data() + m), 1, 0, true, dist);
-    if (search.begin() != search.end()) nearest[i] = search.begin()->first;
+    const std::vector<std::size_t> found = tree.nearest(points[i], 1);
+    if (!found.empty()) nearest[i] = found.front();
   }
   return nearest;
 }

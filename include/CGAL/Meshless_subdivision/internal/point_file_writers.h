@@ -266,6 +266,15 @@ inline void append_double(std::string& out, double x) {
 }
 
 /// writes `x` as 8 little-endian bytes.
+// writes `chunk` to `os` and clears it once it holds more than 64 KiB
+// (the writers build their text or bytes in chunks of that size)
+inline void flush_when_full(std::ostream& os, std::string& chunk) {
+  if (chunk.size() > (1u << 16)) {
+    os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    chunk.clear();
+  }
+}
+
 inline void append_little_endian(std::string& out, double x) {
   std::uint64_t u;
   std::memcpy(&u, &x, sizeof u);
@@ -303,10 +312,7 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, cons
     append(points[k], true);
     if (normals) append((*normals)[k], false);
     if (ascii) chunk += '\n';
-    if (chunk.size() > (1u << 16)) {
-      os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-      chunk.clear();
-    }
+    flush_when_full(os, chunk);
   }
   os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
 }
@@ -326,10 +332,7 @@ void write_columns(std::ostream& os, const Point_vector<m>& points, const Point_
         append_double(chunk, (*normals)[k][i]);
       }
     chunk += '\n';
-    if (chunk.size() > (1u << 16)) {
-      os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
-      chunk.clear();
-    }
+    flush_when_full(os, chunk);
   }
   os.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
 }
