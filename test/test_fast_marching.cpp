@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -40,6 +41,10 @@ namespace {
 // the oracle as the tools run it: its reset() on TBB's threads
 template <int m>
 using Parallel_oracle = Fast_marching_oracle<m, Alexa_adamson_projector<m>, CGAL::Parallel_tag>;
+// the oracle with the paper's descent for every centroid: the local
+// distance maps of every point, computed by reset()
+template <int m>
+using Descent_oracle = Fast_marching_oracle<m, Alexa_adamson_projector<m>, CGAL::Parallel_tag, Geodesic_centroids>;
 
 struct Error_stats {
   double mean = 0., max = 0., bias = 0.;
@@ -81,6 +86,16 @@ const Point_vector<3>& sphere_2144() {
 const Parallel_oracle<3>& oracle_2144() {
   static Parallel_oracle<3> o = [] {
     Parallel_oracle<3> x;
+    x.reset(sphere_2144());
+    return x;
+  }();
+  return o;
+}
+
+// the same with the descent for every centroid (and every local map)
+const Descent_oracle<3>& descent_oracle_2144() {
+  static Descent_oracle<3> o = [] {
+    Descent_oracle<3> x;
     x.reset(sphere_2144());
     return x;
   }();
@@ -571,7 +586,7 @@ TEST(Fast_marching_oracle, FlatTorusInR4) {
       pts.push_back(Vector<4>(std::cos(a), std::sin(a), std::cos(b), std::sin(b)) * (scale / std::sqrt(2.)));
       angles.push_back({a, b});
     }
-  Parallel_oracle<4> o;
+  Descent_oracle<4> o;
   o.reset(pts);
   auto wrap = [](double t) {
     t = std::fmod(std::abs(t), 2. * M_PI);
@@ -602,7 +617,7 @@ TEST(Fast_marching_oracle, FlatTorusInR4) {
 // Recall >= 97% of the exact spherical Delaunay edges, <= 5% extra pairs.
 TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
   const Point_vector<3>& pts = sphere_2144();
-  const auto& o = oracle_2144();
+  const auto& o = descent_oracle_2144();
   Exact_sphere_oracle<3> exact;
   exact.reset(pts);
   std::size_t common = 0, found = 0, truth = 0;
@@ -731,47 +746,148 @@ TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   EXPECT_LT(std::min(std::abs(g.z()), std::abs(g.z() - gap)), 0.03) << g.transpose();
 }
 
-// The centroid of natural neighbourhoods (averaging and refinement sets) is
-// within 1e-2 (max) and 5e-3 (mean) of the exact weighted Karcher mean on
-// the 2144-point sphere with the default grid (dx = 0.0166).  The target was
-// 1e-3: the local maps err by 1-2% (up to 8%) at the 3-6 dx of a
-// neighbourhood, which moves the descent's minimiser by a few 1e-3.
-TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
+namespace {
+// the distances from the centroids of natural neighbourhoods of the 2144
+// sphere (a point's, and the joint one of a pair, with non-uniform
+// weights) to the exact weighted Karcher mean of the same points: max, mean
+template <class Oracle>
+std::array<double, 2> centroid_errors(const Oracle& o) {
   const Point_vector<3>& pts = sphere_2144();
-  const auto& o = oracle_2144();
   Exact_sphere_oracle<3> exact;
   exact.reset(pts);
-  double worst = 0., worst_g0 = 0., mean = 0.;
+  double worst = 0., mean = 0.;
   int count = 0;
-  for (std::size_t p = 0; p < pts.size(); p += 97) {
+  for (std::size_t p = 0; p < pts.size(); p += 13) {
     const auto& np = o.natural_neighbors(p);
-    const std::size_t q = np.front();
+    const std::size_t q = np[p % np.size()];
     const auto& nq = o.natural_neighbors(q);
     std::vector<std::size_t> joint;
     std::set_union(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(joint));
-    for (const std::vector<std::size_t>* set : {&np, static_cast<const std::vector<std::size_t>*>(&joint)}) {
+    std::vector<std::size_t> with_p = np;  // the averaging mask {p} with N_p
+    with_p.insert(with_p.begin(), p);
+    const std::vector<std::size_t>* sets[] = {&np, &with_p, &joint};
+    for (const std::vector<std::size_t>* set : sets) {
       std::vector<double> w(set->size());
       double sum = 0.;
       for (std::size_t k = 0; k < w.size(); ++k) sum += w[k] = 1. + 0.5 * double(k % 3);  // non-uniform
       for (double& x : w) x /= sum;
-      const Vector<3> g = o.weighted_centroid(*set, w);
-      const Vector<3> karcher = exact.weighted_centroid(*set, w);
-      Vector<3> e = Vector<3>::Zero();
-      for (std::size_t k = 0; k < w.size(); ++k) e += w[k] * pts[(*set)[k]];
-      worst = std::max(worst, (g - karcher).norm());
-      worst_g0 = std::max(worst_g0, (e / e.norm() - karcher).norm());
-      mean += (g - karcher).norm();
+      const double e = (o.weighted_centroid(*set, w) - exact.weighted_centroid(*set, w)).norm();
+      worst = std::max(worst, e);
+      mean += e;
       ++count;
     }
   }
-  std::cout << "centroids on sphere 2144: max distance to the Karcher mean " << worst << " (mean " << mean / count
-            << "); projected Euclidean centroid: " << worst_g0 << "; descent failures "
-            << o.statistics().descent_failures << "\n";
-  // the mean spacing is 0.075: within 3% (max) and 1.3% (mean) of it; the
-  // descent measured 1.2e-3 and 3.9e-4 (with multilinear gradients of the
-  // distance maps it was 9.5e-3 and 3.5e-3)
+  return {worst, mean / count};
+}
+}  // namespace
+
+// The centroids of the default oracle (on the local chart) of natural
+// neighbourhoods (averaging and refinement masks) are within 2e-4 (max) and
+// 5e-5 (mean) of the exact weighted Karcher mean on the 2144-point sphere,
+// every one on the chart (the sphere's neighbourhoods bend by about 0.08).
+TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
+  const auto& o = oracle_2144();
+  const std::size_t before = o.statistics().chart_centroids;
+  const std::array<double, 2> e = centroid_errors(o);
+  std::cout << "chart centroids on sphere 2144: max distance to the Karcher mean " << e[0] << " (mean " << e[1]
+            << "); " << o.statistics().chart_centroids - before << " on the chart, "
+            << o.statistics().chart_fallbacks << " by the descent\n";
+  EXPECT_LE(e[0], 2e-4);
+  EXPECT_LE(e[1], 5e-5);
+  EXPECT_GT(o.statistics().chart_centroids, before + 400);
+  EXPECT_EQ(o.statistics().chart_fallbacks, 0u);
+}
+
+// The paper's descent on the local distance maps (the chart's fallback)
+// comes within 2.5e-3 (max) and 1e-3 (mean) of the exact Karcher mean with
+// the default grid (dx = 0.0166): the maps err by 1-2% (up to 8%) at the
+// 3-6 dx of a neighbourhood, which moves the descent's minimiser by a few
+// 1e-3 (the mean spacing is 0.075).
+TEST(Fast_marching_oracle, DescentCentroidsMatchTheKarcherMean) {
+  const auto& o = descent_oracle_2144();
+  const std::array<double, 2> e = centroid_errors(o);
+  std::cout << "descent centroids on sphere 2144: max distance to the Karcher mean " << e[0] << " (mean " << e[1]
+            << "); descent failures " << o.statistics().descent_failures << "\n";
+  EXPECT_LE(e[0], 2.5e-3);
+  EXPECT_LE(e[1], 1e-3);
+  EXPECT_EQ(o.statistics().chart_centroids, 0u);
+}
+
+// On a torus (curvatures of both signs, up to 1/r = 2.9), the chart
+// centroids of every point's averaging masks agree with the descent on the
+// distance maps (an independent path: fast marching in the band) within the
+// descent's own error on the sphere (2.5e-3 max, 1e-3 mean), and every
+// mask is on the chart.
+TEST(Fast_marching_oracle, ChartAndDescentCentroidsAgreeOnATorus) {
+  const Point_vector<3> pts = torus_points(3000, 1., 0.35);
+  Parallel_oracle<3> chart;
+  Descent_oracle<3> descent;
+  chart.reset(pts);
+  descent.reset(pts);
+  double worst = 0., mean = 0.;
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < pts.size(); p += 3) {
+    ASSERT_EQ(chart.natural_neighbors(p), descent.natural_neighbors(p));
+    std::vector<std::size_t> mask = chart.natural_neighbors(p);
+    mask.insert(mask.begin(), p);
+    std::vector<double> w(mask.size(), 0.4 / double(mask.size() - 1));
+    w[0] = 0.6;
+    const double e = (chart.weighted_centroid(mask, w) - descent.weighted_centroid(mask, w)).norm();
+    worst = std::max(worst, e);
+    mean += e;
+    ++count;
+  }
+  mean /= double(count);
+  std::cout << "torus, " << count << " masks: chart against descent centroids max " << worst << ", mean " << mean
+            << " (dx " << chart.statistics().grid_spacing << "); " << chart.statistics().chart_fallbacks
+            << " chart fallbacks\n";
   EXPECT_LE(worst, 2.5e-3);
-  EXPECT_LE(mean / count, 1e-3);
+  EXPECT_LE(mean, 1e-3);
+  EXPECT_EQ(chart.statistics().chart_centroids, count);
+  EXPECT_EQ(chart.statistics().chart_fallbacks, 0u);
+}
+
+// Across a sharp crease (two square lattices meeting at a right angle) the
+// mask of a point on the crease bends far away from any tangent space: the
+// chart is not trusted, and the centroid is the descent's on the maps, bit
+// for bit.  A mask on one face, away from the crease, stays on the chart,
+// on the plane, and agrees with the descent.
+TEST(Fast_marching_oracle, ChartFallsBackToTheDescentAcrossACrease) {
+  Point_vector<3> pts;
+  const double s = 0.05;
+  for (int i = -14; i <= 0; ++i)
+    for (int j = 0; j < 20; ++j) pts.push_back(Vector<3>(s * i, s * j, 0.));
+  for (int k = 1; k <= 14; ++k)
+    for (int j = 0; j < 20; ++j) pts.push_back(Vector<3>(0., s * j, s * k));
+  Parallel_oracle<3> chart;
+  Descent_oracle<3> descent;
+  chart.reset(pts);
+  descent.reset(pts);
+  const std::size_t on_crease = 14 * 20 + 10, on_face = 4 * 20 + 10;  // (0, 0.5, 0) and (-0.5, 0.5, 0)
+  std::vector<std::size_t> mask = chart.natural_neighbors(on_crease);
+  mask.insert(mask.begin(), on_crease);
+  std::size_t up = 0;
+  for (std::size_t k : mask) up += pts[k].z() > 1e-9;
+  ASSERT_GT(up, 0u);  // the mask has points on both faces
+  const std::vector<double> w(mask.size(), 1. / double(mask.size()));
+  const Vector<3> a = chart.weighted_centroid(mask, w), b = descent.weighted_centroid(mask, w);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0) << a.transpose() << " / " << b.transpose();
+  EXPECT_EQ(chart.statistics().chart_fallbacks, 1u);
+  EXPECT_EQ(chart.statistics().chart_centroids, 0u);
+  std::vector<std::size_t> flat = chart.natural_neighbors(on_face);
+  flat.insert(flat.begin(), on_face);
+  std::vector<double> u(flat.size(), 0.4 / double(flat.size() - 1));
+  u[0] = 0.6;
+  const Vector<3> c = chart.weighted_centroid(flat, u), d = descent.weighted_centroid(flat, u);
+  std::cout << "crease: centroid of the crease mask " << a.transpose() << "; on a face, chart " << c.transpose()
+            << ", descent " << d.transpose() << "\n";
+  EXPECT_EQ(chart.statistics().chart_centroids, 1u);
+  EXPECT_LT((c - d).norm(), 2e-3);
+  EXPECT_LT(std::abs(c.z()), 1e-9);
+  // the weighted centroid of a planar mask is its weighted Euclidean centroid
+  Vector<3> e = Vector<3>::Zero();
+  for (std::size_t k = 0; k < flat.size(); ++k) e += u[k] * pts[flat[k]];
+  EXPECT_LT((c - e).norm(), 1e-9);
 }
 
 // reset(points, Centroid_use::averaging) keeps the natural neighbours and
@@ -784,8 +900,8 @@ TEST(Fast_marching_oracle, CentroidsMatchTheKarcherMean) {
 // too come out exactly as with the full maps.
 TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   const Point_vector<3>& pts = sphere_2144();
-  const auto& full = oracle_2144();
-  Parallel_oracle<3> avg;
+  const auto& full = descent_oracle_2144();
+  Descent_oracle<3> avg;
   avg.reset(pts, Centroid_use::averaging);
   std::cout << "local map vertices: " << full.statistics().local_map_vertices << " for any centroid, "
             << avg.statistics().local_map_vertices << " for the averaging\n";
@@ -1140,12 +1256,13 @@ TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
 }
 
 // The extrinsic oracle computes no local map on reset; its geodesic
-// distances, from maps marched when asked, are the fast-marching oracle's
-// bit for bit, for a reset for any centroid and one for the averaging.
+// distances, from maps marched when asked, are those of the oracle whose
+// reset marches every map bit for bit, for a reset for any centroid and one
+// for the averaging.
 TEST(Fast_marching_oracle, ExtrinsicOracleMarchesMapsWhenAsked) {
   const Point_vector<3> pts = regular_sphere_points<3>(600, 11);
   for (Centroid_use use : {Centroid_use::any, Centroid_use::averaging}) {
-    Parallel_oracle<3> o;
+    Descent_oracle<3> o;
     Extrinsic_oracle<3> x;
     o.reset(pts, use);
     x.reset(pts, use);

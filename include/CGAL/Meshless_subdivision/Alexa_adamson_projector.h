@@ -176,6 +176,46 @@ class Alexa_adamson_projector {
     return true;
   }
 
+  /// sets the d columns of `tangent` to an orthonormal basis of the tangent
+  /// space at `x` (a point on the surface: a projection) of the quadric that
+  /// the projection fits in the frame at a(x), above the tangent coordinates
+  /// of `x` (the frame's tangent space where the fit fails); returns false
+  /// when fewer than d+1 points are within the support.  Any manifold
+  /// dimension.  Thread-safe.
+  bool tangent_basis(const Vector& x, Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    Frame f;
+    if (!frame(x, f)) return false;
+    const auto n = f.basis.leftCols(c);
+    const auto t = f.basis.rightCols(d);
+    Coefficients coef;
+    if (!fit_quadric(f, coef)) {
+      tangent = t;
+      return true;
+    }
+    // the surface a + t u + n H(u) has the tangent vectors t_i + n dH/du_i
+    const Small_vector u = t.transpose() * (x - f.a);
+    Small_matrix jac(c, d);
+    for (int k = 0; k < c; ++k) {
+      for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
+      int idx = 1 + d;
+      for (int i = 0; i < d; ++i)
+        for (int l = i; l < d; ++l, ++idx) {
+          const double a = coef(idx, k) / (h_ * h_);
+          jac(k, i) += a * u[l];
+          jac(k, l) += a * u[i];
+        }
+    }
+    Eigen::Matrix<double, m, Eigen::Dynamic> span = t + n * jac;
+    // Gram-Schmidt (d <= m - 1 columns, nearly orthonormal already)
+    for (int i = 0; i < d; ++i) {
+      for (int l = 0; l < i; ++l) span.col(i) -= span.col(l).dot(span.col(i)) * span.col(l);
+      span.col(i).normalize();
+    }
+    tangent = span;
+    return true;
+  }
+
   /// returns the projection of `x` onto the implicit surface.
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {

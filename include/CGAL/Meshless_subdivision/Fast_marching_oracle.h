@@ -13,10 +13,12 @@
 #define CGAL_MESHLESS_SUBDIVISION_FAST_MARCHING_ORACLE_H
 
 #include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
+#include <CGAL/Meshless_subdivision/Chart_centroids.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_statistics.h>
 #include <CGAL/Meshless_subdivision/Geodesic_centroids.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Chart_centroid.h>
 #include <CGAL/Meshless_subdivision/internal/Local_distance_maps.h>
 #include <CGAL/Meshless_subdivision/internal/Map_descent.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
@@ -72,14 +74,18 @@ struct Takes_mean_spacing<Projector, m,
 ///   points are natural neighbours where their labels meet across a grid
 ///   edge of the band (the discrete geodesic Voronoi diagram, Sec. 6.2.2).
 ///   Parts of the cloud whose bands do not touch never become neighbours.
-/// - Geodesic distances: one local distance map per point, computed by
-///   `reset()` (in parallel with `CGAL::Parallel_tag`), reaching a little beyond the point's 2-ring;
-///   `geodesic_distance(i, j)` is the mean of map i interpolated
-///   (multilinearly) at p_j and map j at p_i.
-/// - Weighted geodesic centroids (Algorithm 2): g_0 is the projection by
-///   `Projector` of the weighted Euclidean centroid; then g descends along
-///   -V(g), V = sum_k w_k d_k(g) grad d_k(g) (eq. 9) from the interpolated
-///   maps, the step taken in the tangent space at g and re-projected.
+/// - Geodesic distances: one local distance map per point, reaching a
+///   little beyond the point's 2-ring, marched at its first read (by
+///   `reset()` for every point, in parallel with `CGAL::Parallel_tag`, with
+///   the policy `Geodesic_centroids`); `geodesic_distance(i, j)` is the mean
+///   of map i interpolated (multilinearly) at p_j and map j at p_i.
+/// - Weighted geodesic centroids: g_0 is the projection by `Projector` of
+///   the weighted Euclidean centroid.  By default (`Chart_centroids`) the
+///   Karcher mean is then computed on the local chart of the projector's
+///   surface where a criterion shows the chart can be trusted, and by
+///   Algorithm 2 elsewhere: g descends along -V(g),
+///   V = sum_k w_k d_k(g) grad d_k(g) (eq. 9) from the interpolated maps, the
+///   step taken in the tangent space at g and re-projected.
 ///
 /// All results are independent of the number of threads.
 /// \tparam m the ambient dimension.
@@ -87,14 +93,18 @@ struct Takes_mean_spacing<Projector, m,
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or
 /// `CGAL::Parallel_tag`: the loops of `reset()` (the band, the local maps)
 /// run on TBB's threads with the latter when TBB is linked.
-/// \tparam CentroidPolicy `Geodesic_centroids` (the default: the descent of
-/// Algorithm 2) or `Extrinsic_centroids` (g_0 alone, see `Extrinsic_oracle`):
-/// a class with a `static constexpr bool local_maps_on_reset` (whether
-/// `reset()` computes the local distance maps of every point, or a distance
-/// marches those it reads) and a `static Vector centroid(const Vector& g_0,
-/// const Descend& descend)`, `descend(g)` returning the descent from g.
+/// \tparam CentroidPolicy `Chart_centroids` (the default: on the local chart
+/// where it can be trusted, else the descent of Algorithm 2),
+/// `Geodesic_centroids` (the descent for every centroid) or
+/// `Extrinsic_centroids` (g_0 alone, see `Extrinsic_oracle`): a class with a
+/// `static constexpr bool local_maps_on_reset` (whether `reset()` computes
+/// the local distance maps of every point, or a distance marches those it
+/// reads) and a `static Vector centroid(const Vector& g_0, const Descend&
+/// descend, const Chart& chart)`, `descend(g)` returning the descent from g
+/// and `chart(g)` computing in g the centroid on the chart from g, false
+/// when the chart cannot be trusted.
 template <int m, class Projector = Alexa_adamson_projector<m>, class ConcurrencyTag = CGAL::Sequential_tag,
-          class CentroidPolicy = Geodesic_centroids>
+          class CentroidPolicy = Chart_centroids>
 class Fast_marching_oracle {
  public:
   /// the ambient dimension m
@@ -217,9 +227,9 @@ class Fast_marching_oracle {
   /// Thread-safe.
   Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
     const Vector start = descent_.start(band_, projector_, indices, weights);
-    return CentroidPolicy::centroid(start, [&](const Vector& g) {
-      return descent_.descend(band_, maps_, projector_, indices, weights, g);
-    });
+    return CentroidPolicy::centroid(
+        start, [&](const Vector& g) { return descent_.descend(band_, maps_, projector_, indices, weights, g); },
+        [&](Vector& g) { return chart_centroid(indices, weights, g); });
   }
 
   /// returns the geodesic distances from point `i` to every point (infinity
@@ -251,6 +261,8 @@ class Fast_marching_oracle {
     s.map_misses = descent_.number_of_map_misses();
     s.map_extensions = maps_.number_of_extensions();
     s.far_starts = descent_.number_of_far_starts();
+    s.chart_centroids = chart_centroids_;
+    s.chart_fallbacks = chart_fallbacks_;
     return s;
   }
 
@@ -276,6 +288,25 @@ class Fast_marching_oracle {
     else
       projector_.reset(band_.points());
     descent_.clear_counts();
+    chart_centroids_ = 0;
+    chart_fallbacks_ = 0;
+  }
+
+  // the centroid on the local chart from g (see Chart_centroids), counted
+  bool chart_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights,
+                      Vector& g) const {
+    if constexpr (internal::Has_tangent_basis<Projector, m>::value) {
+      internal::Chart_settings settings;
+      settings.max_bend = band_.parameters().chart_max_bend;
+      settings.tolerance = band_.parameters().chart_tolerance * band_.dx();
+      settings.min_chord = 0.5 * band_.mean_nearest_neighbor_distance();
+      if (internal::chart_centroid<m>(projector_, band_.points(), indices, weights, settings, g)) {
+        ++chart_centroids_;
+        return true;
+      }
+    }
+    ++chart_fallbacks_;
+    return false;
   }
 
   Band band_;
@@ -284,6 +315,7 @@ class Fast_marching_oracle {
   Maps maps_;
   Descent descent_;
   std::vector<std::string> warnings_;
+  mutable internal::Atomic_counter chart_centroids_, chart_fallbacks_;
 };
 
 }  // namespace Meshless_subdivision

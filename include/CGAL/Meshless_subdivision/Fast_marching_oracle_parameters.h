@@ -81,6 +81,14 @@ struct Fast_marching_oracle_parameters {
   /// the descent of a weighted centroid stops when its step (the tangent
   /// part of V, about the distance to the minimiser) is below this many dx
   double descent_tolerance = 1e-3;
+  /// the centroids on the local chart (`Chart_centroids`): the chart is
+  /// trusted when every point of the mask bends at most this much away from
+  /// the tangent space at the centroid (2 delta / c: twice its offset from
+  /// the tangent space over its chord, the curvature times the chord of the
+  /// circle through it tangent there)
+  double chart_max_bend = 0.5;
+  /// the iteration on the chart stops when its step is below this many dx
+  double chart_tolerance = 1e-4;
 };
 
 }  // namespace Meshless_subdivision

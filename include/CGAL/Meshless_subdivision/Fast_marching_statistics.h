@@ -55,6 +55,12 @@ struct Fast_marching_statistics {
   /// Euclidean centroid, because that centroid lay beyond the projector's
   /// reach (a mask that wraps around a part thinner than its own width)
   std::size_t far_starts = 0;
+  /// the centroids computed on the local chart (`Chart_centroids`)
+  std::size_t chart_centroids = 0;
+  /// the centroids the chart could not be trusted with, computed by the
+  /// descent on the local distance maps instead (`Chart_centroids`; every
+  /// centroid with `Geodesic_centroids`)
+  std::size_t chart_fallbacks = 0;
 };
 
 }  // namespace Meshless_subdivision

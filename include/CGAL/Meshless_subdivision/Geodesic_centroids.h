@@ -10,7 +10,9 @@ namespace CGAL {
 namespace Meshless_subdivision {
 
 /// \ingroup PkgMeshlessSubdivisionOracles
-/// The centroid policy of `Fast_marching_oracle` for the method of the paper:
+/// The centroid policy of `Fast_marching_oracle` for the method of the paper
+/// as written, for every centroid (the default, `Chart_centroids`, keeps it
+/// for the neighbourhoods its chart cannot be trusted with):
 /// the weighted geodesic centroid (Karcher mean, eq. 8) by descent along
 /// -V (Algorithm 2) from g_0, the projection of the weighted Euclidean
 /// centroid.  `reset()` computes the local distance map of every point, which
@@ -19,8 +21,9 @@ struct Geodesic_centroids {
   /// whether `reset()` computes the local distance maps of every point
   static constexpr bool local_maps_on_reset = true;
   /// returns `descend(start)`: the descent of Algorithm 2 from g_0 `start`.
-  template <class Vector, class Descend>
-  static Vector centroid(const Vector& start, const Descend& descend) {
+  template <class Vector, class Descend, class Chart>
+  static Vector centroid(const Vector& start, const Descend& descend, const Chart& chart) {
+    (void)chart;
     return descend(start);
   }
 };
