@@ -39,7 +39,7 @@ using namespace CGAL::Meshless_subdivision;
 
 namespace {
 
-const int factors[] = {25, 35, 50, 70};  // F x 100
+const int factors[] = {0, 25, 35, 50, 70};  // F x 100 (0: the defaults)
 
 const Point_vector<3>& base_set() {
   static const Point_vector<3> base = regular_sphere_points<3>(2144, 2);
@@ -48,7 +48,9 @@ const Point_vector<3>& base_set() {
 
 Fast_marching_oracle_parameters parameters(int factor) {
   Fast_marching_oracle_parameters p;
+  if (factor == 0) return p;  // the defaults: F for the refinement's reset, 0.5 for the averaging's
   p.grid_spacing_factor = factor / 100.;
+  p.averaging_grid_spacing_factor = factor / 100.;
   return p;
 }
 
@@ -156,7 +158,7 @@ Accuracy accuracy(int factor, const std::array<double, 10>& exact_rho, const Exa
 
 BENCHMARK(BM_edge_aware_upsample)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_meshless_iteration)
-    ->Arg(factors[0])->Arg(factors[1])->Arg(factors[2])->Arg(factors[3])
+    ->Arg(factors[0])->Arg(factors[1])->Arg(factors[2])->Arg(factors[3])->Arg(factors[4])
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 int main(int argc, char** argv) {
@@ -173,8 +175,11 @@ int main(int argc, char** argv) {
   exact_base.reset(base_set());
   const Point_vector<3> sphere_8570 = regular_sphere_points<3>(8570, 7);
 
-  std::printf("\nThe 2144-point sphere, one iteration, dx = F x the mean nearest-neighbour distance "
+  std::printf("\nThe 2144-point sphere, one iteration, dx = F x the mean nearest-neighbour distance in both "
+              "resets (F = default: %.2f for the refinement's, %.2f for the averaging's) "
               "(edge_aware_upsample_point_set: %.3f s)\n\n",
+              Fast_marching_oracle_parameters().grid_spacing_factor,
+              Fast_marching_oracle_parameters().averaging_grid_spacing_factor,
               peer);
   std::printf("| F | time (s) | / peer | \\|P1\\| | mean h | max rho_hat diff | dup | Delaunay found | extra | "
               "distance mean | distance max | h spread / input's (L, M, H) | \\|\\|Dh\\|\\| / Loop's (L, M, H) | "
@@ -184,9 +189,10 @@ int main(int argc, char** argv) {
     if (!outputs().count(factor)) continue;  // filtered out
     const double t = reporter.seconds["BM_meshless_iteration/" + std::to_string(factor)];
     const Accuracy a = accuracy(factor, exact_rho, exact_base, sphere_8570);
-    std::printf("| %.2f | %.2f | %.1f | %zu | %.5f | %.4f | %zu | %.2f%% | %.2f%% | %.2f%%, %.2f%% | %.2f%%, %.2f%% "
+    const std::string f = factor ? std::to_string(factor / 100.).substr(0, 4) : std::string("default");
+    std::printf("| %s | %.2f | %.1f | %zu | %.5f | %.4f | %zu | %.2f%% | %.2f%% | %.2f%%, %.2f%% | %.2f%%, %.2f%% "
                 "| %.2f, %.2f, %.2f | %.2f, %.2f, %.2f | %.4f, %.4f, %.4f |\n",
-                factor / 100., t, peer > 0. ? t / peer : 0., a.size, a.mean_h, a.rho_difference, a.duplicates,
+                f.c_str(), t, peer > 0. ? t / peer : 0., a.size, a.mean_h, a.rho_difference, a.duplicates,
                 100. * a.found, 100. * a.extra, 100. * a.distance_mean[0], 100. * a.distance_mean[1],
                 100. * a.distance_max[0], 100. * a.distance_max[1], a.h_spread[0], a.h_spread[1], a.h_spread[2],
                 a.dh_ratio[0], a.dh_ratio[1], a.dh_ratio[2], a.noisy_mean_h[0], a.noisy_mean_h[1],

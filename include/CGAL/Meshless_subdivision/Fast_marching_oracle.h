@@ -122,7 +122,7 @@ class Fast_marching_oracle {
   /// of `points`.
   ///
   /// Defaults from the data (s = the mean distance from a point to its
-  /// nearest neighbour): dx = s / 4; r = the largest distance from a point to
+  /// nearest neighbour): dx = s / 4 (s / 2 for `Centroid_use::averaging`); r = the largest distance from a point to
   /// its third nearest neighbour, plus 2 dx; the thin band keeps the
   /// vertices within 2 dx of the implicit surface.
   ///
@@ -158,7 +158,7 @@ class Fast_marching_oracle {
     warnings_.clear();
     std::vector<std::string> widened;
     double width = band_.parameters().surface_band_width;
-    band_.estimate_surface(points);
+    band_.estimate_surface(points, use == Centroid_use::averaging);
     for (int attempt = 0;; ++attempt) {
       maps_.clear();            // (their workspaces hold the slots of the previous grid)
       band_.build_grid(width);  // a retry keeps the surface estimate: only the grid changes

@@ -22,6 +22,11 @@ struct Fast_marching_oracle_parameters {
   double grid_spacing = 0.;
   /// dx relative to the mean nearest-neighbour distance when `grid_spacing` is 0
   double grid_spacing_factor = 0.25;
+  /// dx relative to the mean nearest-neighbour distance, when `grid_spacing`
+  /// is 0, of a reset for the averaging masks only (`Centroid_use::averaging`:
+  /// the engine's reset of each refined level), whose one-rings a coarser
+  /// grid finds as well; 0: `grid_spacing_factor`
+  double averaging_grid_spacing_factor = 0.5;
   /// the radius r of the balls whose union is the offset band; 0: the
   /// largest distance from a point to its third nearest neighbour, plus 2 dx
   /// (a ball of that radius around every point covers the sampled surface

@@ -97,8 +97,8 @@ class Offset_band {
 
   /// the first part of the band: the checks of the points, the density, the
   /// defaults, the implicit surface (the local PCA) and the noise estimate;
-  /// clears the warnings.
-  void estimate_surface(const Point_vector<m>& points) {
+  /// clears the warnings.  `averaging`: dx from `averaging_grid_spacing_factor`.
+  void estimate_surface(const Point_vector<m>& points, bool averaging = false) {
     Phase_timer timer;
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
@@ -173,7 +173,10 @@ class Offset_band {
          << mean_nn << ", and the squares of the grid's distances underflow; scale the points up";
       throw std::invalid_argument(os.str());
     }
-    dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : parameters_.grid_spacing_factor * mean_nn;
+    const bool coarse = averaging && parameters_.averaging_grid_spacing_factor > 0.;
+    const double factor = coarse ? parameters_.averaging_grid_spacing_factor : parameters_.grid_spacing_factor;
+    const char* factor_name = coarse ? "averaging_grid_spacing_factor" : "grid_spacing_factor";
+    dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : factor * mean_nn;
     if (!(dx_ > 0.) || !std::isfinite(dx_)) throw std::invalid_argument("the grid spacing must be positive");
     if (dx_ > mean_nn) {
       // A grid coarser than the points loses their Voronoi cells (on 400
@@ -186,13 +189,15 @@ class Offset_band {
       if (parameters_.grid_spacing > 0.)
         os << "grid_spacing " << dx_;
       else
-        os << "the grid spacing " << dx_ << " (grid_spacing_factor " << parameters_.grid_spacing_factor
+        os << "the grid spacing " << dx_ << " (" << factor_name << " " << factor
            << " times the mean nearest-neighbour distance)";
       os << " is larger than the mean distance " << mean_nn
          << " from a point to its nearest neighbour: the grid cannot resolve the points (their Voronoi cells "
-            "fall between its vertices); give a grid spacing of at most that distance (grid_spacing_factor at "
-            "most 1; the default factor is "
-         << Fast_marching_oracle_parameters().grid_spacing_factor << ")";
+            "fall between its vertices); give a grid spacing of at most that distance ("
+         << factor_name << " at most 1; the default factor is "
+         << (coarse ? Fast_marching_oracle_parameters().averaging_grid_spacing_factor
+                    : Fast_marching_oracle_parameters().grid_spacing_factor)
+         << ")";
       throw std::invalid_argument(os.str());
     }
     if (!parameters_.point_radii.empty()) {
