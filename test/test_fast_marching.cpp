@@ -651,6 +651,41 @@ TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
   EXPECT_LE(o.statistics().local_map_bytes_estimate, 1.5 * double(o.statistics().local_map_bytes));
 }
 
+// A reset for the averaging masks builds its grid at half the mean
+// nearest-neighbour distance (averaging_grid_spacing_factor) instead of a
+// quarter: on the 8570-point sphere (a refined level's density) its natural
+// neighbours still hold >= 97% of the exact spherical Delaunay edges with
+// <= 5% extra pairs (97.7% and 1.8% measured, against 98.6% and 1.1%), with a
+// quarter of the band vertices (the thin band keeps its width in dx).
+TEST(Fast_marching_oracle, AveragingGridFindsTheNaturalNeighbours) {
+  const Point_vector<3> pts = regular_sphere_points<3>(8570, 7);
+  Exact_sphere_oracle<3> exact;
+  exact.reset(pts);
+  Parallel_oracle<3> fine, coarse;
+  fine.reset(pts);
+  coarse.reset(pts, Centroid_use::averaging);
+  EXPECT_NEAR(coarse.statistics().grid_spacing, 2. * fine.statistics().grid_spacing, 1e-12);
+  for (const Parallel_oracle<3>* o : {&fine, &coarse}) {
+    std::size_t common = 0, found = 0, truth = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto& a = o->natural_neighbors(i);
+      const auto& b = exact.natural_neighbors(i);
+      std::vector<std::size_t> both;
+      std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+      common += both.size();
+      found += a.size();
+      truth += b.size();
+    }
+    const double recall = double(common) / double(truth), extra = double(found - common) / double(truth);
+    std::cout << "sphere 8570, dx " << o->statistics().grid_spacing << ", " << o->statistics().band_vertices
+              << " band vertices: Delaunay edges found " << recall * 100. << "%, extra pairs " << extra * 100.
+              << "%\n";
+    EXPECT_GE(recall, 0.97);
+    EXPECT_LE(extra, 0.05);
+  }
+  EXPECT_LE(4 * coarse.statistics().band_vertices, fine.statistics().band_vertices + fine.statistics().band_vertices / 20);
+}
+
 // Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood
 // (the lattice's 10th neighbour is 0.2 away), farther than the band of
 // radius 0.09: no natural neighbour across them.
@@ -901,7 +936,9 @@ TEST(Fast_marching_oracle, ChartFallsBackToTheDescentAcrossACrease) {
 TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   const Point_vector<3>& pts = sphere_2144();
   const auto& full = descent_oracle_2144();
-  Descent_oracle<3> avg;
+  Fast_marching_oracle_parameters same_grid;  // (the grid of a reset for any centroid)
+  same_grid.averaging_grid_spacing_factor = 0.;
+  Descent_oracle<3> avg(same_grid);
   avg.reset(pts, Centroid_use::averaging);
   std::cout << "local map vertices: " << full.statistics().local_map_vertices << " for any centroid, "
             << avg.statistics().local_map_vertices << " for the averaging\n";

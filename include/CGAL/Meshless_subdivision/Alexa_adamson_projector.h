@@ -216,6 +216,24 @@ class Alexa_adamson_projector {
     return true;
   }
 
+  /// sets `y` to the projection of `x`, a point near the surface (a small
+  /// part of h off it, as the centroid of a few neighbouring points, or a
+  /// short tangent step from a point of the surface), by the iteration of
+  /// `project()` started at `x` itself rather than at the point of the cloud
+  /// nearest to it: fewer iterations.  Returns false, `y` unspecified, when
+  /// the iteration leaves the points' support or ends beyond `reach` of
+  /// every point (`project()` then tries the other starts).  Thread-safe.
+  bool project_nearby(const Vector& x, Vector& y) const {
+    try {
+      y = iterate(x, parameters_.step, true);
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+    if (!(parameters_.reach > 0.)) return true;
+    const double reach = parameters_.reach * spacing_;
+    return nearest_distance(y, reach) <= reach;
+  }
+
   /// returns the projection of `x` onto the implicit surface.
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {
@@ -289,13 +307,17 @@ class Alexa_adamson_projector {
     return std::sqrt(d2);
   }
 
-  // Algorithm 3, with the changes of the parameters and the step `step`, from x
-  Vector iterate(const Vector& x, Projection_step step) const {
+  // Algorithm 3, with the changes of the parameters and the step `step`,
+  // from x (from_x: started at x itself)
+  Vector iterate(const Vector& x, Projection_step step, bool from_x = false) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     Frame f;
-    if (!frame(x, f)) throw_far(x);
-    Vector y = f.a;  // Algorithm 3, line 1
-    if (parameters_.start_at_nearest_point) y = grid_.points()[nearest_in(f)];
+    Vector y = x;
+    if (!from_x) {
+      if (!frame(x, f)) throw_far(x);
+      y = f.a;  // Algorithm 3, line 1
+      if (parameters_.start_at_nearest_point) y = grid_.points()[nearest_in(f)];
+    }
     const double eps = parameters_.tolerance * h_;
     for (int it = 0; it < parameters_.max_iterations; ++it) {
       if (!frame(y, f)) throw_far(y);

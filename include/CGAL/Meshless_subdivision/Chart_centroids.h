@@ -17,7 +17,8 @@ namespace Meshless_subdivision {
 ///
 /// On the chart, from g_0 (the projection of the weighted Euclidean
 /// centroid), g moves to the projection of g + sum_k w_k log_g(p_k), until
-/// the step is below `chart_tolerance` dx.  log_g(p) is taken from the chord
+/// the step is below `chart_tolerance` dx (or the next step would be: the
+/// iteration contracts by about the square of the mask's bend).  log_g(p) is taken from the chord
 /// e = p - g and its part u in the tangent space at g (the tangent space of
 /// the projector's quadric fit, `tangent_basis()`): the direction of u, the
 /// length of the arc of the circle through p tangent to u at g.  That arc is
@@ -45,13 +46,13 @@ namespace Meshless_subdivision {
 struct Chart_centroids {
   /// whether `reset()` computes the local distance maps of every point
   static constexpr bool local_maps_on_reset = false;
-  /// returns `g` when `chart(g)` (g set to g_0 `start`) computes the
-  /// centroid on the chart, else `descend(start)`.
-  template <class Vector, class Descend, class Chart>
-  static Vector centroid(const Vector& start, const Descend& descend, const Chart& chart) {
-    Vector g = start;
+  /// returns `g` when `chart(g)` computes the centroid on the chart, else
+  /// `descend(start())`.
+  template <class Start, class Descend, class Chart>
+  static auto centroid(const Start& start, const Descend& descend, const Chart& chart) {
+    decltype(start()) g;
     if (chart(g)) return g;
-    return descend(start);
+    return descend(start());
   }
 };
 

@@ -18,12 +18,12 @@ namespace Meshless_subdivision {
 struct Extrinsic_centroids {
   /// whether `reset()` computes the local distance maps of every point
   static constexpr bool local_maps_on_reset = false;
-  /// returns g_0 `start` as it is (`descend` is not called).
-  template <class Vector, class Descend, class Chart>
-  static Vector centroid(const Vector& start, const Descend& descend, const Chart& chart) {
+  /// returns g_0 `start()` as it is (`descend` is not called).
+  template <class Start, class Descend, class Chart>
+  static auto centroid(const Start& start, const Descend& descend, const Chart& chart) {
     (void)descend;
     (void)chart;
-    return start;
+    return start();
   }
 };
 

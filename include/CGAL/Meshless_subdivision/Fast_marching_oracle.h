@@ -99,10 +99,10 @@ struct Takes_mean_spacing<Projector, m,
 /// `Extrinsic_centroids` (g_0 alone, see `Extrinsic_oracle`): a class with a
 /// `static constexpr bool local_maps_on_reset` (whether `reset()` computes
 /// the local distance maps of every point, or a distance marches those it
-/// reads) and a `static Vector centroid(const Vector& g_0, const Descend&
-/// descend, const Chart& chart)`, `descend(g)` returning the descent from g
-/// and `chart(g)` computing in g the centroid on the chart from g, false
-/// when the chart cannot be trusted.
+/// reads) and a `static Vector centroid(const Start& start, const Descend&
+/// descend, const Chart& chart)`, `start()` returning g_0, `descend(g)` the
+/// descent from g, and `chart(g)` computing in g the centroid on the chart,
+/// false when the chart cannot be trusted.
 template <int m, class Projector = Alexa_adamson_projector<m>, class ConcurrencyTag = CGAL::Sequential_tag,
           class CentroidPolicy = Chart_centroids>
 class Fast_marching_oracle {
@@ -222,13 +222,14 @@ class Fast_marching_oracle {
   }
 
   /// returns the weighted geodesic centroid of the points `indices` with
-  /// weights `weights` (summing to 1), by Algorithm 2 (by `CentroidPolicy`
-  /// from g_0, the projection of the weighted Euclidean centroid).
+  /// weights `weights` (summing to 1), by `CentroidPolicy` (by default on
+  /// the local chart where it can be trusted, else by Algorithm 2 from g_0,
+  /// the projection of the weighted Euclidean centroid).
   /// Thread-safe.
   Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
-    const Vector start = descent_.start(band_, projector_, indices, weights);
     return CentroidPolicy::centroid(
-        start, [&](const Vector& g) { return descent_.descend(band_, maps_, projector_, indices, weights, g); },
+        [&]() -> Vector { return descent_.start(band_, projector_, indices, weights); },
+        [&](const Vector& g) { return descent_.descend(band_, maps_, projector_, indices, weights, g); },
         [&](Vector& g) { return chart_centroid(indices, weights, g); });
   }
 

@@ -25,7 +25,8 @@ struct Fast_marching_oracle_parameters {
   /// dx relative to the mean nearest-neighbour distance, when `grid_spacing`
   /// is 0, of a reset for the averaging masks only (`Centroid_use::averaging`:
   /// the engine's reset of each refined level), whose one-rings a coarser
-  /// grid finds as well; 0: `grid_spacing_factor`
+  /// grid finds as well, on a quarter of the band vertices in a surface's
+  /// thin band; 0: `grid_spacing_factor`
   double averaging_grid_spacing_factor = 0.5;
   /// the radius r of the balls whose union is the offset band; 0: the
   /// largest distance from a point to its third nearest neighbour, plus 2 dx

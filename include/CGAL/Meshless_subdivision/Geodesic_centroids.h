@@ -20,11 +20,11 @@ namespace Meshless_subdivision {
 struct Geodesic_centroids {
   /// whether `reset()` computes the local distance maps of every point
   static constexpr bool local_maps_on_reset = true;
-  /// returns `descend(start)`: the descent of Algorithm 2 from g_0 `start`.
-  template <class Vector, class Descend, class Chart>
-  static Vector centroid(const Vector& start, const Descend& descend, const Chart& chart) {
+  /// returns `descend(start())`: the descent of Algorithm 2 from g_0 `start()`.
+  template <class Start, class Descend, class Chart>
+  static auto centroid(const Start& start, const Descend& descend, const Chart& chart) {
     (void)chart;
-    return descend(start);
+    return descend(start());
   }
 };
 

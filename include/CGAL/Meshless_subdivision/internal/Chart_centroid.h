@@ -24,6 +24,29 @@ namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
 
+// whether a projector has `project_nearby(x, y)` (see Alexa_adamson_projector)
+template <class Projector, int m, class = void>
+struct Has_project_nearby : std::false_type {};
+template <class Projector, int m>
+struct Has_project_nearby<Projector, m,
+                          std::void_t<decltype(std::declval<const Projector&>().project_nearby(
+                              std::declval<const Vector<m>&>(), std::declval<Vector<m>&>()))>> : std::true_type {};
+
+// y = the projection of x, a point near the surface; false when it fails
+template <int m, class Projector>
+bool project_nearby(const Projector& projector, const Vector<m>& x, Vector<m>& y) {
+  if constexpr (Has_project_nearby<Projector, m>::value) {
+    return projector.project_nearby(x, y);
+  } else {
+    try {
+      y = projector.project(x);
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+    return true;
+  }
+}
+
 // whether a projector has `tangent_basis(x, T)` (an optional member of the
 // `Projector` concept, which the chart centroids need)
 template <class Projector, int m, class = void>
@@ -58,8 +81,10 @@ struct Chart_settings {
 /// that chord: kappa = 2 delta / min_chord^2, so that a point off the
 /// surface by delta, near g, pulls by its tangent distance.  Returns false
 /// when the bend kappa max(|e|, min_chord) exceeds `max_bend`.
+/// `bend`, if given, is raised to the point's bend.
 template <class Small>
-bool chart_logarithm(double chord2, const Small& u, double max_bend, double min_chord, Small& log) {
+bool chart_logarithm(double chord2, const Small& u, double max_bend, double min_chord, Small& log,
+                     double* bend = nullptr) {
   const double t2 = u.squaredNorm();
   if (!(t2 > 0.)) {
     log = Small::Zero(u.size());
@@ -69,6 +94,7 @@ bool chart_logarithm(double chord2, const Small& u, double max_bend, double min_
   const double delta = std::sqrt(std::max(0., chord2 - t2));
   const double kappa = 2. * delta / (c * c);
   if (!(kappa * c <= max_bend)) return false;
+  if (bend) *bend = std::max(*bend, kappa * c);
   const double x = kappa * t;  // <= kappa c <= max_bend
   if (!(x < 1.)) return false;
   const double ratio = x > 1e-4 ? std::asin(x) / x : 1. + x * x / 6.;
@@ -78,36 +104,41 @@ bool chart_logarithm(double chord2, const Small& u, double max_bend, double min_
 
 /// Computes in `g` the weighted Karcher mean of the points `indices` of
 /// `points` with weights `weights` (summing to 1) on the surface of
-/// `projector`, from `g` (on the surface: a projection), by the iteration
-/// g <- P(g + T v), v = sum_k w_k log_g(p_k) in the tangent basis T at g.
-/// Returns false, `g` unspecified, when the chart cannot be trusted: a point
-/// bends more than `settings.max_bend` away from the tangent space at g (a
-/// neighbourhood large against the curvature radius, across a sharp
-/// feature, or reaching another sheet), the projector has no tangent space
-/// or fails, or the iteration does not settle within `settings.max_steps`.
+/// `projector`: from g_0, the projection of their weighted Euclidean
+/// centroid, by the iteration g <- P(g + T v), v = sum_k w_k log_g(p_k) in
+/// the tangent basis T at g.  The iteration contracts by about the square
+/// of the largest bend b of the mask a step: it stops when the step is below
+/// `settings.tolerance`, or when the step just taken times b^2 is (the next
+/// one would be shorter).  Returns false, `g` unspecified, when the chart
+/// cannot be trusted: a point bends more than `settings.max_bend` away from
+/// the tangent space at g (a neighbourhood large against the curvature
+/// radius, across a sharp feature, or reaching another sheet), a projection
+/// fails, or the iteration does not settle within `settings.max_steps`.
 template <int m, class Projector>
 bool chart_centroid(const Projector& projector, const Point_vector<m>& points,
                     const std::vector<std::size_t>& indices, const std::vector<double>& weights,
                     const Chart_settings& settings, Vector<m>& g) {
   typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, m, 1> Small;
+  Vector<m> euclidean = Vector<m>::Zero();
+  for (std::size_t k = 0; k < indices.size(); ++k) euclidean += weights[k] * points[indices[k]];
+  if (!project_nearby<m>(projector, euclidean, g)) return false;
   Eigen::Matrix<double, m, Eigen::Dynamic> tangent;
   Small u, log, v;
-  for (int step = 0; step <= settings.max_steps; ++step) {
+  for (int step = 0; step < settings.max_steps; ++step) {
     if (!projector.tangent_basis(g, tangent)) return false;
     v = Small::Zero(tangent.cols());
+    double bend = 0.;
     for (std::size_t k = 0; k < indices.size(); ++k) {
       const Vector<m> e = points[indices[k]] - g;
       u = tangent.transpose() * e;
-      if (!chart_logarithm(e.squaredNorm(), u, settings.max_bend, settings.min_chord, log)) return false;
+      if (!chart_logarithm(e.squaredNorm(), u, settings.max_bend, settings.min_chord, log, &bend)) return false;
       v += weights[k] * log;
     }
-    if (!(v.norm() >= settings.tolerance)) return v.allFinite();
-    if (step == settings.max_steps) break;
-    try {
-      g = projector.project(Vector<m>(g + tangent * v));
-    } catch (const std::runtime_error&) {
-      return false;
-    }
+    const double length = v.norm();
+    if (!std::isfinite(length)) return false;
+    if (!(length >= settings.tolerance)) return true;
+    if (!project_nearby<m>(projector, Vector<m>(g + tangent * v), g)) return false;
+    if (length * bend * bend < settings.tolerance) return true;
   }
   return false;
 }
