@@ -140,10 +140,8 @@ Accuracy accuracy(int factor, const std::array<double, 10>& exact_rho, const Exa
     Exact_sphere_oracle<3> directions(Off_sphere_policy::project, 0.);
     directions.reset(noisy);
     const Point_vector<3> loop = loop_subdivide(noisy, directions.hull_triangles(), 1).points;
-    Alexa_adamson_parameters smoothing;
-    smoothing.bandwidth_factor = 3.;
-    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle{parameters(factor),
-                                                                           Alexa_adamson_projector<3>(smoothing)};
+    // (the projector's defaults: its bandwidth grows with the noise it measures)
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle{parameters(factor)};
     Point_vector<3> q = noisy;
     subdivide<CGAL::Parallel_tag>(q, oracle);
     const Mean_std h_in = height_statistics<3>(noisy), h_out = height_statistics<3>(q);

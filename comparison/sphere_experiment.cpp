@@ -75,14 +75,11 @@ void noise_experiment(const Point_vector<3>& base, const std::string& out_dir, s
     rows[l].seconds[1] = seconds_since(t0);
     // Meshless, the paper's rule, uniform weights, and the midpoint rule.
     t0 = std::chrono::steady_clock::now();
-    // Noisy input wants a projector that averages over more points: the
-    // Alexa-Adamson bandwidth goes from its default 1.5 s to 3 s (s the mean
-    // nearest-neighbour distance).  (At 1.5 s the h spread stays at 0.55 of
-    // the input's.)
-    Alexa_adamson_parameters smoothing;
-    smoothing.bandwidth_factor = 3.;
-    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle{Fast_marching_oracle_parameters{},
-                                                                           Alexa_adamson_projector<3>(smoothing)};
+    // The defaults: noisy input makes the projector average over more points
+    // (its bandwidth grows from 1.5 s towards 3 s with the noise it measures,
+    // s the mean nearest-neighbour distance; at 1.5 s the h spread stays at
+    // 0.55 of the input's).
+    Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> oracle;
     sets[2] = noisy;
     subdivide<CGAL::Parallel_tag>(sets[2], oracle);
     rows[l].seconds[2] = seconds_since(t0);

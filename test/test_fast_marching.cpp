@@ -1040,6 +1040,48 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
   EXPECT_EQ(o.statistics().far_starts, 0u);
 }
 
+// The projector's noise estimate: 0 (the default bandwidth, 1.5 s) on clean
+// spheres and a torus; on the 2144-point sphere with
+// Gaussian radial noise of deviation sigma (0.007, 0.022), between 0.4 and
+// 0.8 sigma, and the bandwidth 3 s; a refinement of the noisy points (its
+// first points) keeps the estimate, the set alone would not look noisy.
+TEST(Alexa_adamson_projector, NoiseEstimateChoosesTheBandwidth) {
+  auto factor = [](const Alexa_adamson_projector<3>& p) { return p.bandwidth() / p.spacing(); };
+  for (const Point_vector<3>& clean : {sphere_2144(), regular_sphere_points<3>(300, 4), torus_points(3000, 1., 0.35)}) {
+    Alexa_adamson_projector<3> p;
+    p.reset(clean);
+    EXPECT_EQ(p.noise_level(), 0.);
+    EXPECT_NEAR(factor(p), 1.5, 1e-12);
+  }
+  for (double sigma : {0.007, 0.022}) {
+    internal::Portable_normal normal(77);
+    Point_vector<3> noisy = sphere_2144();
+    for (auto& q : noisy) q *= 1. + sigma * normal();
+    Alexa_adamson_projector<3> p;
+    p.reset(noisy);
+    std::cout << "noise " << sigma << ": estimate " << p.noise_level() << ", bandwidth " << factor(p) << " s\n";
+    EXPECT_GT(p.noise_level(), 0.4 * sigma);
+    EXPECT_LT(p.noise_level(), 0.8 * sigma);
+    EXPECT_NEAR(factor(p), 3., 1e-12);
+    // a refinement: the noisy points, then as many points on the sphere
+    Point_vector<3> refined = noisy;
+    for (const auto& q : regular_sphere_points<3>(noisy.size(), 9)) refined.push_back(q);
+    const double estimate = p.noise_level();
+    p.reset(refined);
+    EXPECT_EQ(p.noise_level(), estimate);
+    EXPECT_NEAR(factor(p), 3., 1e-12);
+  }
+  // no bandwidth growth when noisy_bandwidth_factor is not above bandwidth_factor
+  Alexa_adamson_parameters fixed;
+  fixed.noisy_bandwidth_factor = fixed.bandwidth_factor;
+  internal::Portable_normal normal(78);
+  Point_vector<3> noisy = sphere_2144();
+  for (auto& q : noisy) q *= 1. + 0.011 * normal();
+  Alexa_adamson_projector<3> p(fixed);
+  p.reset(noisy);
+  EXPECT_NEAR(factor(p), 1.5, 1e-12);
+}
+
 // The Alexa-Adamson projection of points near the sphere lands within 1e-3 of it.
 // A Euclidean centroid the projector reaches is projected; the fallback
 // start of a far centroid skips stray points (beyond the projector's

@@ -42,6 +42,15 @@ struct Alexa_adamson_parameters {
   double bandwidth = 0.;
   /// h relative to the mean nearest-neighbour distance when `bandwidth` is 0
   double bandwidth_factor = 1.5;
+  /// the largest h relative to the mean nearest-neighbour distance s when
+  /// `bandwidth` is 0 and the points look noisy (see
+  /// `Alexa_adamson_projector::noise_level()`: an estimate sigma of the
+  /// noise): h = min(noisy_bandwidth_factor, bandwidth_factor + 25 sigma / s) s,
+  /// so that the projection averages the noise over more points (3 s
+  /// halves the spread of the sphere's noisy heights of the paper's noise
+  /// experiment where 1.5 s leaves 0.55 of it).  Not above `bandwidth_factor`:
+  /// no change with noise.
+  double noisy_bandwidth_factor = 3.;
   /// the points farther than `support` h from x are ignored (their weight is below exp(-9))
   double support = 3.;
   /// the dimension d of the sampled manifold: the normal space is spanned by

@@ -118,8 +118,42 @@ class Alexa_adamson_projector {
       h_ = parameters_.bandwidth_factor * spacing_;
       if (!(h_ > 0.)) throw std::invalid_argument("the points are all the same point");
     }
-    grid_.build(points, parameters_.support * h_);
+    // a refinement of the previous points (they are its first points, as
+    // the engine's refined levels are) keeps their noise estimate: its new
+    // points are centroids, smoother than the noise its old points still carry
+    const Point_vector<m>& previous = grid_.points();
+    const bool refines = !previous.empty() && points.size() > previous.size() &&
+                         std::equal(previous.begin(), previous.end(), points.begin());
+    grid_.build(points, parameters_.support * std::max(h_, 1.5 * spacing_));
+    if (!refines) noise_ = 0.;
+    if (!(parameters_.bandwidth > 0.) && parameters_.noisy_bandwidth_factor > parameters_.bandwidth_factor) {
+      if (!refines) noise_ = estimate_noise(points);
+      if (noise_ > 0.) {
+        h_ = std::min(parameters_.noisy_bandwidth_factor,
+                      parameters_.bandwidth_factor + noise_bandwidth_slope * noise_ / spacing_) *
+             spacing_;
+        grid_.build(points, parameters_.support * h_);
+      }
+    }
   }
+
+  /// returns the noise estimate of the last `reset()` (0: the points do not
+  /// look noisy), or of the reset before when the points of that one are the
+  /// first points of this one, unchanged (a refinement of them).  At about 500 of the points, evenly spread over their
+  /// order, the quadric is fitted with Gaussian widths s and 1.5 s (s: the
+  /// mean nearest-neighbour distance) and the weighted RMS distance r of the
+  /// frame's points to it is measured.  Noise leaves about the same r at
+  /// both widths (a little more at 1.5 s, the fit's fewer degrees of freedom
+  /// per point), while a smooth surface's higher orders, a sharp feature or
+  /// a part thinner than the frame make r grow with the width; a point looks
+  /// noisy when r(1.5 s) < 1.75 r(s) and r(s) > 0.02 s.  When more than half
+  /// of them do, the estimate is the median r(s) over those (about 0.6
+  /// sigma for Gaussian noise of deviation sigma, measured on the sphere).
+  /// Measured on 1000 of the points: 64-82% of the points of the 2144-point
+  /// sphere with radial noise of 0.003 to 0.022 look noisy, none of clean
+  /// spheres of 150 to 8570 points, of tori and of knot1, 19% of fandisk's
+  /// and 23% of camel's (their creases and thin legs).
+  double noise_level() const { return noise_; }
 
   /// returns the Gaussian width h.
   double bandwidth() const { return h_; }
@@ -341,12 +375,15 @@ class Alexa_adamson_projector {
     return y;
   }
 
-  bool frame(const Vector& x, Frame& f) const {
+  bool frame(const Vector& x, Frame& f) const { return frame(x, f, h_); }
+
+  // the frame at x with the Gaussian width h (at most h_)
+  bool frame(const Vector& x, Frame& f, double h) const {
     double wsum = 0.;
     f.a.setZero();
     f.near.clear();
-    const double inv_h2 = 1. / (h_ * h_);
-    grid_.for_each_in_ball(x, parameters_.support * h_, [&](std::size_t j, double d2) {
+    const double inv_h2 = 1. / (h * h);
+    grid_.for_each_in_ball(x, parameters_.support * h, [&](std::size_t j, double d2) {
       const double w = std::exp(-d2 * inv_h2);
       f.near.push_back({j, w});
       wsum += w;
@@ -510,6 +547,47 @@ class Alexa_adamson_projector {
     return f.a + t * u + n * height(u);
   }
 
+  // the weighted RMS distance of the points of the frame of width h at x
+  // to the quadric fitted there (-1: no fit)
+  double quadric_residual(const Vector& x, double h) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    Frame f;
+    Coefficients coef;
+    Terms row;
+    if (!frame(x, f, h) || !fit_quadric(f, coef)) return -1.;
+    const auto n = f.basis.leftCols(c);
+    const auto t = f.basis.rightCols(d);
+    double sum = 0., weight = 0.;
+    for (const auto& e : f.near) {
+      const Vector dd = grid_.points()[e.first] - f.a;
+      monomials(t.transpose() * dd, row);
+      const Small_vector r = n.transpose() * dd - coef.transpose() * row;
+      sum += e.second * r.squaredNorm();
+      weight += e.second;
+    }
+    return weight > 0. ? std::sqrt(sum / weight) : -1.;
+  }
+
+  // see noise_level(): the noise estimate, 0 when the points do not look noisy
+  double estimate_noise(const Point_vector<m>& points) const {
+    const std::size_t stride = std::max<std::size_t>(1, points.size() / noise_samples);
+    std::vector<double> rms;
+    std::size_t sampled = 0;
+    for (std::size_t i = 0; i < points.size(); i += stride) {
+      const double r1 = quadric_residual(points[i], spacing_), r15 = quadric_residual(points[i], 1.5 * spacing_);
+      if (r1 < 0. || r15 < 0.) continue;
+      ++sampled;
+      if (r15 < noise_growth * r1 && r1 > noise_floor * spacing_) rms.push_back(r1);
+    }
+    if (sampled == 0 || double(rms.size()) <= noisy_fraction * double(sampled)) return 0.;
+    std::nth_element(rms.begin(), rms.begin() + rms.size() / 2, rms.end());
+    return rms[rms.size() / 2];
+  }
+
+  // the noise estimate's constants (see noise_level())
+  static constexpr std::size_t noise_samples = 500;
+  static constexpr double noise_growth = 1.75, noise_floor = 0.02, noisy_fraction = 0.5;
+
   [[noreturn]] void throw_far(const Vector& x) const {
     std::ostringstream os;
     os << "cannot project (" << x.transpose() << "): it is farther than " << parameters_.support * h_
@@ -517,9 +595,14 @@ class Alexa_adamson_projector {
     throw std::runtime_error(os.str());
   }
 
+  // the bandwidth factor grows by this much per unit of noise / spacing (see
+  // Alexa_adamson_parameters::noisy_bandwidth_factor)
+  static constexpr double noise_bandwidth_slope = 25.;
+
   Alexa_adamson_parameters parameters_;
   double h_ = 0.;
   double spacing_ = 0.;
+  double noise_ = 0.;
   internal::Point_hash_grid<m> grid_;
 };
 
