@@ -12,9 +12,13 @@ manifold M onto M.  It is the template parameter `Projector` of
 - The oracle holds a copy of the projector given to its constructor (a
   default-constructed one when none is given) and calls `reset()` on it with
   the oracle's points at the end of each of its own resets.
-- The starting point g_0 of the centroid descent (Algorithm 2) is the
-  projection of the weighted Euclidean centroid e of the mask.  The
-  extrinsic oracle returns g_0 itself as the centroid.
+- The starting point g_0 of a centroid is the projection of the weighted
+  Euclidean centroid e of the mask.  The extrinsic oracle returns g_0 itself
+  as the centroid.
+- The default centroid policy (`Chart_centroids`) computes the Karcher mean
+  on the local chart when the projector has the optional `tangent_basis()`
+  (else every centroid takes the descent), projecting each step with the
+  optional `project_nearby()` when there is one (else `project()`).
 - The descent of the fast-marching oracle projects each trial point
   g - t V(g) back onto M.
 - `project()` is called concurrently from the threads of the engine
@@ -63,4 +67,17 @@ public:
   /// returns the projection of `x` onto M.  Throws `std::runtime_error` when
   /// `x` is beyond the projector's reach.  Thread-safe.
   CGAL::Meshless_subdivision::Vector<dimension> project(const CGAL::Meshless_subdivision::Vector<dimension>& x) const;
+
+  /// optional: sets the d columns of `tangent` to an orthonormal basis of the
+  /// tangent space of M at `x`, a point of M (a projection); false when it
+  /// cannot.  Thread-safe.  With it, the default centroid policy computes
+  /// centroids on the local chart.
+  bool tangent_basis(const CGAL::Meshless_subdivision::Vector<dimension>& x,
+                     Eigen::Matrix<double, dimension, Eigen::Dynamic>& tangent) const;
+
+  /// optional: sets `y` to the projection of `x`, a point near M (a short
+  /// step from a point of M), by a cheaper path than `project()`; false when
+  /// it fails (the chart then hands the centroid to the descent).  Thread-safe.
+  bool project_nearby(const CGAL::Meshless_subdivision::Vector<dimension>& x,
+                      CGAL::Meshless_subdivision::Vector<dimension>& y) const;
 };
