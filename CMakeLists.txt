@@ -8,6 +8,7 @@
 #                                                             surface distance, pictures, the experiments:
 #                                                             OpenMesh and libpng as well
 #   the command-line tools                       tools/       Boost.Program_options
+#   the runs the tools and the module share      runs/        (a static library, compiled once)
 #   the Python module meshless_subdivision       python/      pybind11, Python 3 and NumPy
 cmake_minimum_required(VERSION 3.16)
 file(STRINGS include/CGAL/Meshless_subdivision/version.h _version REGEX "define CGAL_MESHLESS_SUBDIVISION_VERSION \"")
@@ -97,6 +98,11 @@ if(MESHLESS_BUILD_COMPARISON)
   endif()
 endif()
 
+# The runs that the tools and the Python module share (runs/), compiled once:
+# a static library built only when one of them links it.
+if(MESHLESS_BUILD_TOOLS OR MESHLESS_BUILD_PYTHON)
+  add_subdirectory(runs)
+endif()
 if(MESHLESS_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
