@@ -1,35 +1,12 @@
-# The command-line tools and what they share (tool_support.h).
+# The command-line tools and what they share (tool_support.h).  Each tool is
+# one unit: its command line, messages and I/O; the library's runs (the
+# subdivision with each oracle, the simplification, the geodesic distances)
+# are those of Meshless_subdivision_runs (runs/), compiled once for the tools
+# and the Python module.
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 
-# meshless_subdivide: the command line in one unit; the run of each oracle and
-# the simplification, in each ambient dimension (3 to 6), each in a unit of
-# its own, so that no unit instantiates them all.
-set(_units meshless_subdivide.cpp)
-foreach(M 3 4 5 6)
-  foreach(ORACLE sphere fast_marching extrinsic)
-    set(_unit ${CMAKE_CURRENT_BINARY_DIR}/meshless_subdivide_${ORACLE}_${M}.cpp)
-    configure_file(meshless_subdivide_instance.cpp.in ${_unit} @ONLY)
-    list(APPEND _units ${_unit})
-  endforeach()
-  set(_unit ${CMAKE_CURRENT_BINARY_DIR}/meshless_subdivide_simplify_${M}.cpp)
-  configure_file(meshless_subdivide_simplify.cpp.in ${_unit} @ONLY)
-  list(APPEND _units ${_unit})
-endforeach()
-meshless_program(meshless_subdivide SOURCES ${_units} LIBRARIES Boost::program_options)
-target_include_directories(meshless_subdivide PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-
-# meshless_geodesics and meshless_simplify: the command line in one unit, the
-# run in each ambient dimension in a unit of its own.
-foreach(TOOL meshless_geodesics meshless_simplify)
-  string(REPLACE "meshless_" "" _short ${TOOL})
-  set(NAMESPACE ${_short}_tool)
-  set(_units ${TOOL}.cpp)
-  foreach(M 3 4 5 6)
-    set(_unit ${CMAKE_CURRENT_BINARY_DIR}/${TOOL}_${M}.cpp)
-    configure_file(tool_instance.cpp.in ${_unit} @ONLY)
-    list(APPEND _units ${_unit})
-  endforeach()
-  meshless_program(${TOOL} SOURCES ${_units} LIBRARIES Boost::program_options)
+foreach(TOOL meshless_subdivide meshless_geodesics meshless_simplify)
+  meshless_program(${TOOL} SOURCES ${TOOL}.cpp LIBRARIES Meshless_subdivision_runs Boost::program_options)
   target_include_directories(${TOOL} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 install(TARGETS meshless_subdivide meshless_geodesics meshless_simplify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

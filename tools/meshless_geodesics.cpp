@@ -27,10 +27,9 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.
 
 #include "meshless_geodesics.h"
+#include "meshless_geodesics_run.h"
 #include "tool_version.h"
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
-#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 
 #include <algorithm>

@@ -1,15 +1,17 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// meshless_geodesics: the run in one ambient dimension (see meshless_geodesics.h), included by
-// the translation units that instantiate it.
+// meshless_geodesics: the run in one ambient dimension (see meshless_geodesics.h); the
+// band and the march are those of the shared library Meshless_subdivision_runs
+// (runs/meshless_runs.h).
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_GEODESICS_RUN_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_GEODESICS_RUN_H
 
 #include "meshless_geodesics.h"
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
-#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+
+#include "meshless_runs.h"
+
 #include <CGAL/Meshless_subdivision/IO.h>
 
 #include <algorithm>
@@ -50,24 +52,19 @@ int run(const Options& o) {
                     "' are the same point; remove the duplicate points (the distances are written in input order, "
                     "one per point)");
 
-  MS::Fast_marching_oracle_parameters parameters = o.band.parameters();
-  // distances_from() marches afresh over the whole band: the per-point local
-  // distance maps of reset() (which serve the subdivision) are not used, so
-  // they are kept to a dx around each point
-  parameters.map_extent_factor = 0.;
-  parameters.map_margin = 1.;
-
+  // (distances_from() marches afresh over the whole band: the per-point local
+  // distance maps of reset(), which serve the subdivision, are kept to a dx
+  // around each point)
   t = Clock::now();
-  typedef MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
-  std::unique_ptr<Oracle> oracle;
+  std::unique_ptr<meshless_runs::Geodesic_distances<m>> oracle;
   try {
-    oracle = std::make_unique<Oracle>(parameters, o.band.template projector<m>());
+    oracle = std::make_unique<meshless_runs::Geodesic_distances<m>>(o.band.parameters(), o.band.projection());
     oracle->reset(points);
   } catch (const std::invalid_argument& e) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what());
   } catch (const std::length_error& e) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what() +
-                    o.band.memory_hint(oracle->statistics().grid_spacing));
+                    o.band.memory_hint(oracle ? oracle->statistics().grid_spacing : 0.));
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, or lower "
                   "--memory-budget below the free memory");
@@ -76,7 +73,7 @@ int run(const Options& o) {
   }
   {
     report.say("band (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
-               std::to_string(m) + "): " + describe_band(*oracle) + " (" + format_seconds(seconds_since(t)) + ")");
+               std::to_string(m) + "): " + describe_band(oracle->statistics()) + " (" + format_seconds(seconds_since(t)) + ")");
   }
   for (const std::string& w : oracle->warnings()) report.warn(w);
 

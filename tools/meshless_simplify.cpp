@@ -22,6 +22,7 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.
 
 #include "meshless_simplify.h"
+#include "meshless_simplify_run.h"
 #include "tool_version.h"
 
 #include <CGAL/Meshless_subdivision/IO.h>

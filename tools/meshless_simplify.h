@@ -1,8 +1,7 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// meshless_simplify's options and its run in one ambient dimension, instantiated for
-// each dimension in a translation unit of its own (tool_instance.cpp.in).
+// meshless_simplify's options and its run in one ambient dimension (meshless_simplify_run.h).
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SIMPLIFY_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SIMPLIFY_H

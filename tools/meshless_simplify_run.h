@@ -1,15 +1,16 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// meshless_simplify: the run in one ambient dimension (see meshless_simplify.h), included by
-// the translation units that instantiate it.
+// meshless_simplify: the run in one ambient dimension (see meshless_simplify.h); the
+// simplification is that of the shared library Meshless_subdivision_runs (tool_simplify.h).
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SIMPLIFY_RUN_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SIMPLIFY_RUN_H
 
 #include "meshless_simplify.h"
+#include "tool_simplify.h"
+
 #include <CGAL/Meshless_subdivision/IO.h>
-#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 
 #include <cmath>
 #include <iostream>

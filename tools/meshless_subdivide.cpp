@@ -19,6 +19,8 @@
 // Every non-zero exit prints on stderr what is wrong and what to change.  The
 // tool never writes over its input and never leaves a partial output file.
 #include "meshless_subdivide.h"
+#include "meshless_subdivide_run.h"
+#include "meshless_subdivide_simplify.h"
 #include "tool_version.h"
 
 #include <CGAL/Meshless_subdivision/IO.h>

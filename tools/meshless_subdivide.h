@@ -1,10 +1,9 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// meshless_subdivide's parts shared by its translation units: the options,
-// the progress reporter, and the runs of the three oracles, each
-// instantiated for every ambient dimension in a translation unit of its own
-// (meshless_subdivide_instance.cpp.in), so that no unit compiles them all.
+// meshless_subdivide's parts: the options, the progress reporter, and the
+// runs of the three oracles (meshless_subdivide_run.h), whose subdivision is
+// that of the shared library Meshless_subdivision_runs (runs/meshless_runs.h).
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_H
@@ -12,7 +11,7 @@
 #include "tool_support.h"
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
-#include <CGAL/Meshless_subdivision/subdivide.h>
+#include <CGAL/Meshless_subdivision/Progress.h>
 
 #include <array>
 #include <cstddef>

@@ -1,59 +1,51 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// meshless_subdivide: the runs of the three oracles (see meshless_subdivide.h),
-// included by the translation units that instantiate them.
+// meshless_subdivide: the runs of the three oracles (see meshless_subdivide.h).
+// The subdivision itself, its normals and the simplification are those of
+// the shared library Meshless_subdivision_runs (runs/meshless_runs.h),
+// compiled once for the tools and the Python module; this header holds what
+// is the tool's own: its messages on stderr, from the library's hooks, and
+// the mapping of the library's exceptions to its errors and exit codes.
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_RUN_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_RUN_H
 
 #include "meshless_subdivide.h"
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
-#include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
-#include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
-#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
-#include <CGAL/Meshless_subdivision/IO.h>
-#include <CGAL/Meshless_subdivision/Weights.h>
-#include <CGAL/Meshless_subdivision/subdivide.h>
-
-#include <CGAL/tags.h>
+#include "meshless_runs.h"
 
 #include <array>
-#include <functional>
 #include <cmath>
-#include <memory>
 #include <new>
-#include <sstream>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
+#include <typeinfo>
 #include <vector>
 
 namespace tool {
 namespace subdivide_tool {
 
-/// The `SubdivisionVisitor` of the tool: reports on stderr, after each reset
-/// of the oracle, the band it chose (fast-marching and extrinsic oracles,
-/// unless quiet) and its warnings (always), and knows which reset is under
-/// way, so that a refusal of the input becomes `Bad_input`.
-template <class Oracle>
+/// The tool's hooks of a reset of the oracle: reports on stderr, after each
+/// reset, the band it chose (fast-marching and extrinsic oracles, unless
+/// quiet) and its warnings (always), and knows which reset is under way, so
+/// that a refusal of the input becomes `Bad_input`.
 class Reporting_visitor {
  public:
   Reporting_visitor(Reporter& report, const Options& options) : report_(&report), options_(&options) {}
 
-  void before_reset(const Oracle&, const MS::Progress& at) {
+  void before_reset(const MS::Progress& at) {
     input_ = at.iteration == 1 && at.step == 0;
     start_ = Clock::now();
     in_reset_ = true;
   }
-  void after_reset(const Oracle& oracle, const MS::Progress&) {
+  void after_reset(const meshless_runs::Reset_summary& oracle) {
     in_reset_ = false;
     const std::string took = " (" + format_seconds(seconds_since(start_)) + ")";
-    if constexpr (is_band_oracle) {
-      report_->say("  " + options_->oracle + " oracle on " + std::to_string(oracle.number_of_points()) +
-                   " points: " + describe_band(oracle) + took);
-      for (const std::string& w : oracle.warnings()) report_->warn(w);
+    if (oracle.band) {
+      report_->say("  " + options_->oracle + " oracle on " + std::to_string(oracle.points) +
+                   " points: " + describe_band(oracle.statistics) + took);
+      for (const std::string& w : oracle.warnings) report_->warn(w);
     } else if (input_) {
       report_->say("  natural neighbours of the input, " + options_->oracle + " oracle" + took);
     }
@@ -72,29 +64,62 @@ class Reporting_visitor {
   }
 
  private:
-  static constexpr bool is_band_oracle = !std::is_same<Oracle, MS::Exact_sphere_oracle<Oracle::dimension>>::value;
   Reporter* report_;
   const Options* options_;
   bool input_ = false, in_reset_ = false;
   Clock::time_point start_;
 };
 
-/// subdivides `points` with `masks`: the first iteration resets `oracle`
-/// with the natural-neighbour `pairs` of `points` when given.
-template <int m, class Oracle, class Masks>
-void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& points, Oracle& oracle,
-                      const Masks& masks, const std::vector<std::array<std::size_t, 2>>& pairs) {
-  MS::Subdivision_parameters sp;
-  sp.averaging_steps = o.averaging_steps;
-  sp.natural_neighbor_pairs = pairs;
-  Reporting_visitor<Oracle> visitor(report, o);
+/// the settings of the library's run of the oracle `oracle` for the options `o`.
+inline meshless_runs::Subdivision_settings subdivision_settings(const Options& o, meshless_runs::Oracle_kind oracle) {
+  meshless_runs::Subdivision_settings s;
+  s.oracle = oracle;
+  s.masks = o.rule == "midpoint"          ? meshless_runs::Masks_kind::midpoint
+            : o.weights == "reciprocal" ? meshless_runs::Masks_kind::paper_reciprocal
+                                        : meshless_runs::Masks_kind::paper_uniform;
+  s.band = o.band.parameters();
+  s.projection = o.band.projection();
   // (--output-size: at most as many iterations as the target needs)
-  const auto np = CGAL::parameters::number_of_iterations(o.output_size ? 1000000 : o.iterations)
-                      .number_of_output_points(o.output_size)
-                      .callback([&report](const MS::Progress& p) { return report.progress(p); })
-                      .visitor(std::ref(visitor));
+  s.iterations = o.output_size ? 1000000 : o.iterations;
+  s.output_points = o.output_size;
+  s.averaging_steps = o.averaging_steps;
+  s.normals = o.normals;
+  return s;
+}
+
+/// subdivides `points` with the oracle `oracle` and the masks of the rule and
+/// weights of `o`: the first iteration resets the oracle with the
+/// natural-neighbour `pairs` of `points` when given; then, when the options
+/// ask for them, the unit normals of the subdivided points, from the
+/// oracle's last level, oriented outward.
+template <int m>
+void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& points,
+                      meshless_runs::Oracle_kind oracle, const std::vector<std::array<std::size_t, 2>>& pairs,
+                      MS::Point_vector<m>& normals) {
+  meshless_runs::Subdivision_settings settings = subdivision_settings(o, oracle);
+  settings.natural_neighbor_pairs = pairs;
+  Reporting_visitor visitor(report, o);
   const std::size_t n = points.size();
   const auto start = Clock::now();
+  bool subdivided = false;
+  double failed_dx = 0.;  // the grid spacing of the band under way when the subdivision failed
+  Clock::time_point normals_start;
+  meshless_runs::Subdivision_hooks hooks;
+  hooks.progress = [&report](const MS::Progress& p) { return report.progress(p); };
+  hooks.before_reset = [&visitor](const MS::Progress& at) { visitor.before_reset(at); };
+  hooks.after_reset = [&visitor](const meshless_runs::Reset_summary& r, const MS::Progress&) {
+    visitor.after_reset(r);
+  };
+  hooks.failed = [&failed_dx](const meshless_runs::Reset_summary& r) {
+    if (r.band) failed_dx = r.statistics.grid_spacing;
+  };
+  hooks.subdivided = [&] {
+    subdivided = true;
+    report.end_phase();
+    report.say("subdivided " + std::to_string(n) + " -> " + std::to_string(points.size()) + " points (" +
+               format_seconds(seconds_since(start)) + ")");
+    normals_start = Clock::now();
+  };
   report.say("subdividing: " +
              (o.output_size ? "to " + std::to_string(o.output_size) + " points"
                             : std::to_string(o.iterations) + " iteration(s)") +
@@ -102,61 +127,47 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
              (o.rule == "midpoint" ? std::string("midpoint rule") : o.weights + " weights") + ", " +
              std::to_string(o.averaging_steps) + " averaging step(s), " + o.oracle + " oracle");
   try {
-#ifdef CGAL_LINKED_WITH_TBB
+#ifndef CGAL_LINKED_WITH_TBB
     // (run() limits the threads of TBB to --threads: one instantiation
     // serves every number of threads, the output being the same)
-    MS::subdivide<CGAL::Parallel_tag>(points, oracle, masks, np, sp);
-#else
     if (o.threads > 1) report.warn("this build has no TBB: running on one thread");
-    MS::subdivide<CGAL::Sequential_tag>(points, oracle, masks, np, sp);
 #endif
-  } catch (const std::bad_alloc&) {
-    report.end_phase();
-    if (visitor.failed_on_input())
-      throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, lower "
-                    "--memory-budget below the free memory, or use fewer input points");
-    throw Failure("ran out of memory " + report.where() +
-                  "; use fewer iterations or fewer input points (each iteration multiplies the points by about 4)");
-  } catch (const std::length_error& e) {
-    // a band beyond the memory budget, refused before allocating
-    report.end_phase();
-    if (!visitor.failed_in_reset()) throw Failure(std::string("the subdivision failed: ") + e.what());
-    double dx = 0.;
-    if constexpr (!std::is_same<Oracle, MS::Exact_sphere_oracle<m>>::value) dx = oracle.statistics().grid_spacing;
-    throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(dx));
-  } catch (const std::invalid_argument& e) {
-    report.end_phase();
-    if (visitor.failed_on_input()) {
-      std::string message = visitor.where(n) + e.what();
-      if (message.find("not on the unit sphere") != std::string::npos)
-        message += " (--project-to-sphere does so radially)";
-      throw Bad_input(message);
-    }
-    throw Failure("the subdivision failed " + report.where() + ": " + e.what() +
-                  "; check the input points, or try fewer iterations");
+    meshless_runs::subdivide_points<m>(points, settings, hooks, normals);
   } catch (const std::exception& e) {
+    if (subdivided)
+      throw Failure(std::string("computing the normals of the output failed: ") + e.what() +
+                    "; pass --no-normals to write the points alone");
     report.end_phase();
+    if (dynamic_cast<const std::bad_alloc*>(&e)) {
+      if (visitor.failed_on_input())
+        throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, lower "
+                      "--memory-budget below the free memory, or use fewer input points");
+      throw Failure("ran out of memory " + report.where() +
+                    "; use fewer iterations or fewer input points (each iteration multiplies the points by about 4)");
+    }
+    if (dynamic_cast<const std::length_error*>(&e)) {
+      // a band beyond the memory budget, refused before allocating
+      if (!visitor.failed_in_reset()) throw Failure(std::string("the subdivision failed: ") + e.what());
+      throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(failed_dx));
+    }
+    if (dynamic_cast<const std::invalid_argument*>(&e)) {
+      if (visitor.failed_on_input()) {
+        std::string message = visitor.where(n) + e.what();
+        if (message.find("not on the unit sphere") != std::string::npos)
+          message += " (--project-to-sphere does so radially)";
+        throw Bad_input(message);
+      }
+      throw Failure("the subdivision failed " + report.where() + ": " + e.what() +
+                    "; check the input points, or try fewer iterations");
+    }
     if (visitor.failed_on_input())
       throw Failure(std::string("computing the natural neighbours of the input failed: ") + e.what());
     throw Failure("the subdivision failed " + report.where() + ": " + e.what() +
                   "; check the input points, or try fewer iterations");
   }
-  report.end_phase();
-  report.say("subdivided " + std::to_string(n) + " -> " + std::to_string(points.size()) + " points (" +
-             format_seconds(seconds_since(start)) + ")");
-}
-
-/// subdivides `points` with the masks of the rule and weights of `o`.
-template <int m, class Oracle>
-void subdivide_with_masks(const Options& o, Reporter& report, MS::Point_vector<m>& points, Oracle& oracle,
-                          const std::vector<std::array<std::size_t, 2>>& pairs) {
-  if (o.rule == "midpoint")
-    subdivide_points<m>(o, report, points, oracle, MS::Midpoint_masks(), pairs);
-  else if (o.weights == "reciprocal")
-    subdivide_points<m>(o, report, points, oracle, MS::Natural_neighbour_masks<MS::Reciprocal_distance_weights>(),
-                        pairs);
-  else
-    subdivide_points<m>(o, report, points, oracle, MS::Natural_neighbour_masks<MS::Uniform_weights>(), pairs);
+  if (o.normals)
+    report.say("normals of the " + std::to_string(points.size()) + " points, oriented outward (" +
+               format_seconds(seconds_since(normals_start)) + ")");
 }
 
 /// finds the repeated points: refuses them, or merges them with --merge-duplicates.
@@ -174,23 +185,6 @@ void handle_duplicates(const Options& o, Reporter& report, MS::Point_vector<m>& 
   report.warn("merged " + std::to_string(removed) + " duplicate point" + (removed == 1 ? "" : "s") + after +
               " (kept the first of each): " + std::to_string(before) + " -> " + std::to_string(points.size()) +
               " points");
-}
-
-/// the unit normals of the subdivided `points`, from `oracle` (its last
-/// level), oriented outward, when the options ask for them.
-template <int m, class Oracle>
-void compute_normals(const Options& o, Reporter& report, const Oracle& oracle, const MS::Point_vector<m>& points,
-                     MS::Point_vector<m>& normals) {
-  if (!o.normals) return;
-  const auto start = Clock::now();
-  try {
-    normals = MS::internal::output_normals(oracle, points, MS::Point_vector<m>(), MS::Point_vector<m>());
-  } catch (const std::exception& e) {
-    throw Failure(std::string("computing the normals of the output failed: ") + e.what() +
-                  "; pass --no-normals to write the points alone");
-  }
-  report.say("normals of the " + std::to_string(points.size()) + " points, oriented outward (" +
-             format_seconds(seconds_since(start)) + ")");
 }
 
 /// the sphere oracle: puts the points on the unit sphere, or refuses them.
@@ -214,20 +208,17 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points,
   }
   handle_duplicates<m>(o, report, points, projected > 0 ? " after the projection onto the sphere" : "");
   simplify_input<m>(o, report, points);  // (the exact oracle computes its own neighbours)
-
-  MS::Exact_sphere_oracle<m> oracle(MS::Off_sphere_policy::refuse, tolerance);
-  subdivide_with_masks<m>(o, report, points, oracle, {});
-  compute_normals<m>(o, report, oracle, points, normals);
+  subdivide_points<m>(o, report, points, meshless_runs::Oracle_kind::sphere, {}, normals);
 }
 
-/// the fast-marching and extrinsic oracles (`Oracle`): the band of the input,
+/// the fast-marching and extrinsic oracles (`oracle`): the band of the input,
 /// then the subdivision.
-template <int m, class Oracle>
-void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
+template <int m>
+void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals,
+                     meshless_runs::Oracle_kind oracle) {
   handle_duplicates<m>(o, report, points, "");
-  std::unique_ptr<Oracle> oracle;
   try {
-    oracle = std::make_unique<Oracle>(o.band.parameters(), o.band.template projector<m>());
+    meshless_runs::check_oracle<m>(oracle, o.band.parameters(), o.band.projection());
   } catch (const std::invalid_argument& e) {
     throw Bad_input(e.what());
   }
@@ -235,20 +226,17 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   report.say("natural neighbours of the " + std::string(o.simplify ? "base points" : "input") + ", " + o.oracle +
              " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
              std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
-  subdivide_with_masks<m>(o, report, points, *oracle, pairs);
-  compute_normals<m>(o, report, *oracle, points, normals);
+  subdivide_points<m>(o, report, points, oracle, pairs, normals);
 }
 
 template <int m>
 void run_fast_marching(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
-  typedef MS::Fast_marching_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
-  run_point_cloud<m, Oracle>(o, report, points, normals);
+  run_point_cloud<m>(o, report, points, normals, meshless_runs::Oracle_kind::fast_marching);
 }
 
 template <int m>
 void run_extrinsic(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
-  typedef MS::Extrinsic_oracle<m, MS::Alexa_adamson_projector<m>, CGAL::Parallel_tag> Oracle;
-  run_point_cloud<m, Oracle>(o, report, points, normals);
+  run_point_cloud<m>(o, report, points, normals, meshless_runs::Oracle_kind::extrinsic);
 }
 
 }  // namespace subdivide_tool

@@ -2,15 +2,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // meshless_subdivide --simplify: the intrinsic farthest point simplification
-// of the input (see meshless_subdivide.h), included by the translation units
-// that instantiate it, apart from the oracles' runs.
+// of the input (see meshless_subdivide.h), by the shared library's run
+// (tool_simplify.h).
 
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_SIMPLIFY_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_SIMPLIFY_H
 
 #include "meshless_subdivide.h"
-
-#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
+#include "tool_simplify.h"
 
 #include <array>
 #include <cstddef>

@@ -10,11 +10,11 @@
 #ifndef MESHLESS_SUBDIVISION_TOOL_SUPPORT_H
 #define MESHLESS_SUBDIVISION_TOOL_SUPPORT_H
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
-#include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/Alexa_adamson_parameters.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
+#include <CGAL/Meshless_subdivision/Fast_marching_statistics.h>
 #include <CGAL/Meshless_subdivision/IO.h>
 #include <CGAL/Meshless_subdivision/duplicate_points.h>
-#include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 
 #include <boost/program_options.hpp>
 
@@ -280,12 +280,11 @@ struct Band_options {
     p.manifold_dimension = manifold_dimension;
   }
 
-  /// the Alexa-Adamson projector for a manifold of this dimension.
-  template <int m>
-  MS::Alexa_adamson_projector<m> projector() const {
+  /// the settings of the Alexa-Adamson projector for a manifold of this dimension.
+  MS::Alexa_adamson_parameters projection() const {
     MS::Alexa_adamson_parameters p;
     p.manifold_dimension = manifold_dimension;
-    return MS::Alexa_adamson_projector<m>(p);
+    return p;
   }
 
   /// the hint that follows a grid of spacing `dx` refused for the memory budget.
@@ -316,12 +315,10 @@ struct Band_options {
   }
 };
 
-/// describes the band of `oracle` in one line.
-template <class Oracle>
-std::string describe_band(const Oracle& oracle) {
+/// describes the band of an oracle, of statistics `s`, in one line.
+inline std::string describe_band(const MS::Fast_marching_statistics& s) {
   std::ostringstream os;
   os.precision(4);
-  const MS::Fast_marching_statistics s = oracle.statistics();
   os << "grid spacing dx = " << s.grid_spacing << ", band radius r = " << s.band_radius << ", band half-width "
      << s.surface_band_half_width << ", " << s.band_vertices << " band vertices";
   return os.str();
@@ -459,39 +456,6 @@ class Progress_bar {
   double fraction_ = 0.;
   Clock::time_point started_, last_;
 };
-
-/// runs the intrinsic farthest point simplification of the points of
-/// `input` with `parameters` under the phase `phase` of `bar`, its errors
-/// turned into Bad_input (bad input, a band beyond the memory budget) or
-/// Failure (out of memory).
-template <int m>
-MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
-                                                         MS::Farthest_point_simplification_parameters parameters,
-                                                         const std::string& input, const Band_options& band,
-                                                         Progress_bar& bar, const std::string& phase) {
-  band.apply(parameters.band);
-  parameters.progress = [&bar](double f) {
-    bar.update(f);
-    return true;
-  };
-  bar.start(phase);
-  try {
-    MS::Farthest_point_simplification_result r =
-        MS::farthest_point_simplification<m, CGAL::Parallel_tag>(points, parameters);
-    bar.finish();
-    return r;
-  } catch (const std::length_error& e) {
-    bar.finish();
-    throw Bad_input("'" + input + "': " + e.what() + band.memory_hint(0.));
-  } catch (const std::invalid_argument& e) {
-    bar.finish();
-    throw Bad_input("'" + input + "': " + e.what());
-  } catch (const std::bad_alloc&) {
-    bar.finish();
-    throw Failure("ran out of memory simplifying the input; increase --grid-spacing, or lower --memory-budget "
-                  "below the free memory");
-  }
-}
 
 /// the message written on stderr by `on_signal()` for the signal `sig`
 /// (composed before any signal, as a handler may not allocate).
