@@ -6,35 +6,18 @@
 # The module is built into ${CMAKE_BINARY_DIR}/python:
 #   PYTHONPATH=build/python python3 -c "import meshless_subdivision"
 
-# The module's NumPy glue in one unit; the subdivision of each oracle and the
-# simplification with the geodesic distances, in each ambient dimension (3 to
-# 6), each in a unit of its own, as tools/ does, so that no unit instantiates
-# them all.
-set(_units module.cpp)
-foreach(M 3 4 5 6)
-  foreach(ORACLE sphere fast_marching extrinsic)
-    if(ORACLE STREQUAL "sphere")
-      set(PAIRS "")
-    else()
-      set(PAIRS "const Pairs&, ")
-    endif()
-    set(_unit ${CMAKE_CURRENT_BINARY_DIR}/python_subdivide_${ORACLE}_${M}.cpp)
-    configure_file(subdivide_instance.cpp.in ${_unit} @ONLY)
-    list(APPEND _units ${_unit})
-  endforeach()
-  set(_unit ${CMAKE_CURRENT_BINARY_DIR}/python_queries_${M}.cpp)
-  configure_file(queries_instance.cpp.in ${_unit} @ONLY)
-  list(APPEND _units ${_unit})
-endforeach()
-
+# The module is one unit, its NumPy glue; the library's runs (the
+# subdivision with each oracle, the simplification, the geodesic distances)
+# are those of Meshless_subdivision_runs (runs/), compiled once for the module
+# and the command-line tools.
 # NO_EXTRAS: no link-time optimisation (it would compile the library's
 # templates a second time at link, the heaviest part of the build)
-pybind11_add_module(meshless_subdivision_python MODULE NO_EXTRAS ${_units})
+pybind11_add_module(meshless_subdivision_python MODULE NO_EXTRAS module.cpp)
 set_target_properties(meshless_subdivision_python PROPERTIES
   OUTPUT_NAME meshless_subdivision
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(meshless_subdivision_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(meshless_subdivision_python PRIVATE Meshless_subdivision)
+target_link_libraries(meshless_subdivision_python PRIVATE Meshless_subdivision_runs)
 
 # (Debian's python3 looks in /usr/lib/python3/dist-packages and /usr/local/lib/python3/dist-packages)
 set(MESHLESS_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
