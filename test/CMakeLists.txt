@@ -31,12 +31,15 @@ endif()
 # build tree), with AddressSanitizer.  A crash it finds is kept in the corpus
 # as a regression input.
 option(MESHLESS_FUZZERS "build the libFuzzer targets of the readers (clang)" ON)
+# The three targets are linked from one object: each takes its format from
+# its name (fuzz_ply, fuzz_off, fuzz_xyz).
 if(MESHLESS_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_library(fuzz_point_file OBJECT fuzz/fuzz_point_file.cpp)
+  target_link_libraries(fuzz_point_file PRIVATE Meshless_subdivision)
+  target_compile_options(fuzz_point_file PRIVATE -fsanitize=fuzzer,address -O1 -g)
   foreach(format ply off xyz)
-    add_executable(fuzz_${format} fuzz/fuzz_point_file.cpp)
+    add_executable(fuzz_${format} $<TARGET_OBJECTS:fuzz_point_file>)
     target_link_libraries(fuzz_${format} PRIVATE Meshless_subdivision)
-    target_compile_definitions(fuzz_${format} PRIVATE MESHLESS_FUZZ_EXTENSION=\".${format}\")
-    target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address -O1 -g)
     target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer,address)
     set(found ${CMAKE_CURRENT_BINARY_DIR}/fuzz_found_${format})
     file(MAKE_DIRECTORY ${found})
