@@ -87,8 +87,12 @@ bool subdivide_with(MS::Point_vector<m>& points, Oracle& oracle, const Masks& ma
     throw;
   }
   if (hooks.subdivided) hooks.subdivided();
-  if (s.normals && !cancelled)
-    normals = MS::internal::output_normals(oracle, points, MS::Point_vector<m>(), MS::Point_vector<m>());
+  if (s.normals && !cancelled) {
+    MS::Alexa_adamson_parameters own_frame;  // (where the oracle has no normal: the frame of the output points)
+    own_frame.manifold_dimension = m - 1;
+    normals = MS::internal::output_normals(oracle, points, MS::Point_vector<m>(), MS::Point_vector<m>(),
+                                           MS::Alexa_adamson_projector<m>(own_frame));
+  }
   return !cancelled;
 }
 

@@ -7,6 +7,7 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
 #define CGAL_MESHLESS_SUBDIVISION_SUBDIVIDE_H
 
+#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Masks.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Progress.h>
@@ -526,7 +527,10 @@ subdivide_point_set_with_normals(const PointRange& input, Oracle& oracle, PointN
   Point_vector<Traits::dimension> v = in;
   Subdivision_report report = subdivide<ConcurrencyTag>(v, oracle, masks, np, parameters);
   if (report.cancelled) return report;
-  const Point_vector<Traits::dimension> normals = internal::output_normals(oracle, v, in, in_normals);
+  Alexa_adamson_parameters own_frame;  // (where the oracle has no normal: the frame of the output points)
+  own_frame.manifold_dimension = Traits::dimension - 1;
+  const Point_vector<Traits::dimension> normals =
+      internal::output_normals(oracle, v, in, in_normals, Alexa_adamson_projector<Traits::dimension>(own_frame));
   for (std::size_t i = 0; i < v.size(); ++i)
     *output++ = std::make_pair(Traits::construct(v[i]), Normal_of::construct(normals[i]));
   return report;

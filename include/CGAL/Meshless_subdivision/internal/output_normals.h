@@ -8,7 +8,6 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_OUTPUT_NORMALS_H
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_OUTPUT_NORMALS_H
 
-#include <CGAL/Meshless_subdivision/Alexa_adamson_projector.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 
@@ -110,12 +109,13 @@ void orient_normals_outward(const Point_vector<m>& points, Point_vector<m>& norm
 // the oriented unit normals of `points`, the output of a subdivision by
 // `oracle`: unoriented from the oracle's own normal(), else from its
 // projector's normal() (the quadric of the Alexa-Adamson projection), else
-// from an Alexa-Adamson projector on the points themselves; then turned to agree with the normal of the nearest input point
+// from `own`, a projector (with reset(points) and normal(x, n): the callers
+// pass an Alexa-Adamson projector of manifold dimension m - 1) reset on the points themselves; then turned to agree with the normal of the nearest input point
 // when `input_normals` is not empty, else oriented by orient_normals_outward().
-template <class Oracle>
+template <class Oracle, class Projector>
 Point_vector<Oracle::dimension> output_normals(const Oracle& oracle, const Point_vector<Oracle::dimension>& points,
                                                const Point_vector<Oracle::dimension>& input_points,
-                                               const Point_vector<Oracle::dimension>& input_normals) {
+                                               const Point_vector<Oracle::dimension>& input_normals, Projector own) {
   constexpr int m = Oracle::dimension;
   const std::size_t n = points.size();
   Point_vector<m> normals(n, Vector<m>::Zero());
@@ -129,9 +129,6 @@ Point_vector<Oracle::dimension> output_normals(const Oracle& oracle, const Point
     if (!found) missing.push_back(i);
   }
   if (!missing.empty()) {  // the frame of the points themselves
-    Alexa_adamson_parameters prm;
-    prm.manifold_dimension = m - 1;
-    Alexa_adamson_projector<m> own(prm);
     own.reset(points);
     for (std::size_t i : missing)
       if (!own.normal(points[i], normals[i]))
