@@ -24,7 +24,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -157,8 +156,31 @@ class Point_hash_grid {
   void build(const Point_vector<m>& points, double cell) {
     points_ = points;
     cell_ = cell;
+    const std::size_t n = points.size();
+    // the points sorted by cell (lexicographically by coordinates), in
+    // increasing index within a cell, stored contiguously
+    std::vector<std::pair<std::array<std::int64_t, m>, std::size_t>> keyed(n);
+    for (std::size_t i = 0; i < n; ++i) keyed[i] = {coords(points[i]), i};
+    std::sort(keyed.begin(), keyed.end());
+    sorted_points_.resize(n);
+    sorted_index_.resize(n);
     cells_.clear();
-    for (std::size_t i = 0; i < points.size(); ++i) cells_[coords(points[i])].push_back(i);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k == 0 || keyed[k].first != keyed[k - 1].first) cells_.push_back({keyed[k].first, k, k});
+      ++cells_.back().end;
+      sorted_points_[k] = points[keyed[k].second];
+      sorted_index_[k] = keyed[k].second;
+    }
+    // open addressing, at most half full: the slot holds a cell's index + 1
+    std::size_t capacity = 16;
+    while (capacity < 2 * cells_.size()) capacity *= 2;
+    mask_ = capacity - 1;
+    table_.assign(capacity, 0);
+    for (std::size_t c = 0; c < cells_.size(); ++c) {
+      std::size_t h = hash(cells_[c].coords) & mask_;
+      while (table_[h] != 0) h = (h + 1) & mask_;
+      table_[h] = std::uint32_t(c + 1);
+    }
   }
   /// returns the cell side.
   double cell() const { return cell_; }
@@ -167,9 +189,10 @@ class Point_hash_grid {
   /// calls `f(index, squared_distance)` for every point within `radius` of `x`.
   template <class F>
   void for_each_in_ball(const Vector<m>& x, double radius, const F& f) const {
+    if (cells_.empty()) return;
     // the cells that meet the ball's bounding box, in lexicographic order
     // (axis 0 fastest: the order of the points given to f, on which sums
-    // over them depend, is that of the cells)
+    // over them depend, is that of the cells, then of the indices)
     // (with a margin against rounding at the box's faces)
     std::array<std::int64_t, m> lo, hi, q;
     const double box = radius * (1. + 1e-9) + 1e-12 * cell_;
@@ -180,12 +203,15 @@ class Point_hash_grid {
     q = lo;
     const double r2 = radius * radius;
     for (;;) {
-      auto it = cells_.find(q);
-      if (it != cells_.end())
-        for (std::size_t j : it->second) {
-          const double d2 = (points_[j] - x).squaredNorm();
-          if (d2 <= r2) f(j, d2);
+      for (std::size_t h = hash(q) & mask_; table_[h] != 0; h = (h + 1) & mask_) {
+        const Cell& c = cells_[table_[h] - 1];
+        if (c.coords != q) continue;
+        for (std::size_t k = c.begin; k < c.end; ++k) {
+          const double d2 = (sorted_points_[k] - x).squaredNorm();
+          if (d2 <= r2) f(sorted_index_[k], d2);
         }
+        break;
+      }
       int i = 0;
       for (; i < m; ++i) {
         if (++q[i] <= hi[i]) break;
@@ -201,23 +227,29 @@ class Point_hash_grid {
     for (int i = 0; i < m; ++i) c[i] = std::int64_t(std::floor(x[i] / cell_));
     return c;
   }
-  // The cells are keyed by their coordinates, not by a hash of them: two
-  // cells whose hashes collide keep lists of their own (with a hash as the
-  // key, a query that visited both would report their points twice).
-  struct Cell_hash {
-    std::size_t operator()(const std::array<std::int64_t, m>& c) const {
-      std::uint64_t h = 0x9e3779b97f4a7c15ull;
-      for (int i = 0; i < m; ++i) {
-        h ^= std::uint64_t(c[i]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-        h *= 0xff51afd7ed558ccdull;
-        h ^= h >> 33;
-      }
-      return std::size_t(h);
+  // The cells are keyed by their coordinates, compared in full: two cells
+  // whose hashes collide keep lists of their own (with a hash as the key, a
+  // query that visited both would report their points twice).
+  static std::size_t hash(const std::array<std::int64_t, m>& c) {
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (int i = 0; i < m; ++i) {
+      h ^= std::uint64_t(c[i]) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      h *= 0xff51afd7ed558ccdull;
+      h ^= h >> 33;
     }
+    return std::size_t(h);
+  }
+  struct Cell {
+    std::array<std::int64_t, m> coords;
+    std::size_t begin, end;  // its points in sorted_points_
   };
   Point_vector<m> points_;
   double cell_ = 1.;
-  std::unordered_map<std::array<std::int64_t, m>, std::vector<std::size_t>, Cell_hash> cells_;
+  Point_vector<m> sorted_points_;
+  std::vector<std::size_t> sorted_index_;
+  std::vector<Cell> cells_;
+  std::vector<std::uint32_t> table_;
+  std::size_t mask_ = 0;
 };
 
 }  // namespace internal
