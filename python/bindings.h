@@ -57,6 +57,8 @@ struct Subdivide_settings {
   std::string weights = "uniform";  // "uniform" or "reciprocal" (rule "paper")
   int averaging_steps = 1;
   Band_settings band;  // the fast-marching and extrinsic oracles
+  std::size_t output_size = 0;  // the number of output points (0: `iterations` whole iterations)
+  bool normals = false;         // whether to compute the oriented unit normals of the output
 };
 
 /// What the simplification returns to the glue.
@@ -71,7 +73,7 @@ struct Simplification {
 /// empty.  Adds the warnings of the oracle after each of its resets to `warnings`.
 template <int m>
 void subdivide_points(MS::Point_vector<m>& points, meshless_runs::Oracle_kind oracle, const Subdivide_settings& s,
-                      const Pairs& pairs, std::vector<std::string>& warnings) {
+                      const Pairs& pairs, std::vector<std::string>& warnings, MS::Point_vector<m>& normals) {
   meshless_runs::Subdivision_settings settings;
   settings.oracle = oracle;
   settings.masks = s.rule == "midpoint"          ? meshless_runs::Masks_kind::midpoint
@@ -79,35 +81,37 @@ void subdivide_points(MS::Point_vector<m>& points, meshless_runs::Oracle_kind or
                                                : meshless_runs::Masks_kind::paper_uniform;
   s.band.apply(settings.band);
   settings.projection.manifold_dimension = s.band.manifold_dimension;
-  settings.iterations = s.iterations;
+  // (output_size: at most as many iterations as the target needs, as the tools do)
+  settings.iterations = s.output_size ? 1000000 : s.iterations;
+  settings.output_points = s.output_size;
+  settings.normals = s.normals;
   settings.averaging_steps = s.averaging_steps;
   settings.natural_neighbor_pairs = pairs;
   meshless_runs::Subdivision_hooks hooks;
   hooks.after_reset = [&warnings](const meshless_runs::Reset_summary& r, const MS::Progress&) {
     warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
   };
-  MS::Point_vector<m> normals;
   meshless_runs::subdivide_points<m>(points, settings, hooks, normals);
 }
 
 /// subdivides `points` (on the unit sphere S^{m-1}) with the exact sphere oracle.
 template <int m>
 void subdivide_sphere(MS::Point_vector<m>& points, const Subdivide_settings& settings,
-                      std::vector<std::string>& warnings) {
-  subdivide_points<m>(points, meshless_runs::Oracle_kind::sphere, settings, Pairs(), warnings);
+                      std::vector<std::string>& warnings, MS::Point_vector<m>& normals) {
+  subdivide_points<m>(points, meshless_runs::Oracle_kind::sphere, settings, Pairs(), warnings, normals);
 }
 /// subdivides `points` with the fast-marching oracle; the first iteration
 /// takes the natural neighbours `pairs` of `points` when not empty.
 template <int m>
 void subdivide_fast_marching(MS::Point_vector<m>& points, const Subdivide_settings& settings, const Pairs& pairs,
-                             std::vector<std::string>& warnings) {
-  subdivide_points<m>(points, meshless_runs::Oracle_kind::fast_marching, settings, pairs, warnings);
+                             std::vector<std::string>& warnings, MS::Point_vector<m>& normals) {
+  subdivide_points<m>(points, meshless_runs::Oracle_kind::fast_marching, settings, pairs, warnings, normals);
 }
 /// the same with the extrinsic oracle.
 template <int m>
 void subdivide_extrinsic(MS::Point_vector<m>& points, const Subdivide_settings& settings, const Pairs& pairs,
-                         std::vector<std::string>& warnings) {
-  subdivide_points<m>(points, meshless_runs::Oracle_kind::extrinsic, settings, pairs, warnings);
+                         std::vector<std::string>& warnings, MS::Point_vector<m>& normals) {
+  subdivide_points<m>(points, meshless_runs::Oracle_kind::extrinsic, settings, pairs, warnings, normals);
 }
 
 /// intrinsic farthest point simplification of `points` to `size` points or

@@ -174,7 +174,8 @@ struct Band_arguments {
 
 py::object subdivide(const Array& input, int iterations, const std::string& oracle, const std::string& rule,
                      const std::optional<std::string>& weights, int averaging_steps, const Band_arguments& band,
-                     long long simplify, bool project_to_sphere, bool merge_duplicates, int threads) {
+                     long long simplify, bool project_to_sphere, bool merge_duplicates, int threads,
+                     long long output_size, bool normals) {
   const int m = dimension_of(input);
   if (oracle != "sphere" && oracle != "fast-marching" && oracle != "extrinsic")
     throw std::invalid_argument("unknown oracle '" + oracle +
@@ -202,6 +203,15 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
   if (simplify < 0 || simplify == 1 || simplify == 2)
     throw std::invalid_argument("simplify must be a whole number >= 3 (the number of base points), or 0 for no "
                                 "simplification; got " + std::to_string(simplify));
+  if (output_size < 0)
+    throw std::invalid_argument("output_size must be a whole number >= 0 (0: `iterations` whole iterations); got " +
+                                std::to_string(output_size));
+  if (normals && s.band.manifold_dimension != m - 1)
+    throw std::invalid_argument("normals are defined on hypersurfaces only (manifold_dimension " +
+                                std::to_string(m - 1) + " in R^" + std::to_string(m) + "); got manifold_dimension " +
+                                std::to_string(s.band.manifold_dimension) + ": drop normals=True");
+  s.output_size = static_cast<std::size_t>(output_size);
+  s.normals = normals;
   s.iterations = iterations;
   s.rule = rule;
   s.weights = weights.value_or("uniform");
@@ -211,6 +221,7 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
   return dispatch_dimension(m, [&](auto dimension) -> py::object {
     constexpr int M = decltype(dimension)::value;
     MS::Point_vector<M> points = to_points<M>(input);
+    MS::Point_vector<M> point_normals;
     std::vector<std::string> warnings;
     {
       py::gil_scoped_release release;
@@ -252,15 +263,20 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
         points.swap(base);
         pairs = std::move(r.natural_neighbor_pairs);
       }
+      if (s.output_size && s.output_size < points.size())
+        throw std::invalid_argument("output_size=" + std::to_string(s.output_size) + " is below the " +
+                                    std::to_string(points.size()) +
+                                    " input points: subdivision only adds points (simplify reduces them)");
       if (oracle == "sphere")
-        subdivide_sphere<M>(points, s, warnings);
+        subdivide_sphere<M>(points, s, warnings, point_normals);
       else if (oracle == "fast-marching")
-        subdivide_fast_marching<M>(points, s, pairs, warnings);
+        subdivide_fast_marching<M>(points, s, pairs, warnings, point_normals);
       else
-        subdivide_extrinsic<M>(points, s, pairs, warnings);
+        subdivide_extrinsic<M>(points, s, pairs, warnings, point_normals);
     }
     warn(warnings);
-    return to_array<M>(points);
+    if (!normals) return to_array<M>(points);
+    return py::make_tuple(to_array<M>(points), to_array<M>(point_normals));
   });
 }
 
@@ -356,18 +372,19 @@ PYBIND11_MODULE(meshless_subdivision, mod) {
          const std::optional<std::string>& weights, int averaging_steps, std::optional<int> manifold_dimension,
          std::optional<double> grid_spacing, std::optional<double> grid_spacing_factor,
          std::optional<double> band_radius, std::optional<double> memory_budget_gib, long long simplify,
-         bool project_to_sphere, bool merge_duplicates, int threads) {
+         bool project_to_sphere, bool merge_duplicates, int threads, long long output_size, bool normals) {
         return subdivide(points, iterations, oracle, rule, weights, averaging_steps,
                          Band_arguments{manifold_dimension, grid_spacing, grid_spacing_factor, band_radius,
                                         memory_budget_gib},
-                         simplify, project_to_sphere, merge_duplicates, threads);
+                         simplify, project_to_sphere, merge_duplicates, threads, output_size, normals);
       },
       py::arg("points"), py::arg("iterations") = 1, py::arg("oracle") = "fast-marching", py::kw_only(),
       py::arg("rule") = "paper", py::arg("weights") = py::none(), py::arg("averaging_steps") = 1,
       py::arg("manifold_dimension") = py::none(), py::arg("grid_spacing") = py::none(),
       py::arg("grid_spacing_factor") = py::none(), py::arg("band_radius") = py::none(),
       py::arg("memory_budget_gib") = py::none(), py::arg("simplify") = 0, py::arg("project_to_sphere") = false,
-      py::arg("merge_duplicates") = false, py::arg("threads") = 0,
+      py::arg("merge_duplicates") = false, py::arg("threads") = 0, py::arg("output_size") = 0,
+      py::arg("normals") = false,
       (std::string("Subdivides the points (an array of shape (n, m)) and returns the subdivided points, an array\n"
                    "of shape (n', m), float64 (each iteration maps n points on a closed surface to about 4n).\n\n"
                    "iterations: iterations of subdivision, >= 0\n"
@@ -383,7 +400,11 @@ PYBIND11_MODULE(meshless_subdivision, mod) {
                    "project_to_sphere: oracle \"sphere\": project points off the unit sphere onto it (with a\n"
                    "  warning) instead of refusing them\n"
                    "merge_duplicates: merge repeated points (keeping the first, with a warning) instead of\n"
-                   "  refusing them\n") +
+                   "  refusing them\n"
+                   "output_size: subdivide to this many points instead of `iterations` iterations: whole\n"
+                   "  iterations while they stay under it, then a last refinement of the pairs needed (0: none)\n"
+                   "normals: also return the unit normals of the output points, oriented outward on closed\n"
+                   "  surfaces, as a second array of the same shape: (points, normals) (hypersurfaces only)\n") +
        band_doc() + "The band arguments apply to the fast-marching and extrinsic oracles only.")
           .c_str());
 

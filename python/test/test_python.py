@@ -239,8 +239,8 @@ class Releases_the_gil(unittest.TestCase):
         return seconds, len(middle), span["result"]
 
     def test_python_thread_runs_during_subdivide(self):
-        points = sphere_points(400)
-        seconds, ticks, result = self.ticks_during(lambda: ms.subdivide(points, 1, threads=2))
+        points = sphere_points(400)  # (two iterations: long enough to tell, 0.5-1 s here)
+        seconds, ticks, result = self.ticks_during(lambda: ms.subdivide(points, 2, threads=2))
         print(f"\n  subdivide took {seconds:.2f} s; the counting thread ticked {ticks} times in its middle half",
               end=" ")
         self.assertGreater(seconds, 0.2, "the subdivision is too short to tell")
@@ -291,6 +291,26 @@ class Arguments(unittest.TestCase):
         self.assertEqual(ms.subdivide(points, 0, "sphere").shape, points.shape)
         self.assertTrue(np.array_equal(ms.subdivide(points, 0, "sphere"), points))
         self.assertIsInstance(ms.__version__, str)
+
+    def test_output_size_and_normals(self):
+        points = sphere_points(600)
+        out = ms.subdivide(points, oracle="sphere", output_size=5000)
+        self.assertEqual(out.shape, (5000, 3))  # whole iterations to 2394, then 2606 pairs of the next
+        self.assertLess(np.max(np.abs(np.linalg.norm(out, axis=1) - 1.0)), 1e-9)
+        fine, normals = ms.subdivide(points, 1, normals=True)
+        self.assertEqual(normals.shape, fine.shape)
+        self.assertLess(np.max(np.abs(np.linalg.norm(normals, axis=1) - 1.0)), 1e-9)
+        # outward on the sphere: along the points' directions, within a few degrees
+        cosines = np.sum(normals * fine, axis=1) / np.linalg.norm(fine, axis=1)
+        self.assertGreater(np.min(cosines), math.cos(math.radians(5.0)))
+        # the same points as without normals
+        self.assertTrue(np.array_equal(fine, ms.subdivide(points, 1)))
+        with self.assertRaisesRegex(ValueError, "output_size=100 is below the 600 input points"):
+            ms.subdivide(points, oracle="sphere", output_size=100)
+        with self.assertRaisesRegex(ValueError, "output_size must be a whole number >= 0"):
+            ms.subdivide(points, oracle="sphere", output_size=-1)
+        with self.assertRaisesRegex(ValueError, "normals are defined on hypersurfaces only"):
+            ms.subdivide(sphere_points(400, 4), 1, manifold_dimension=2, normals=True)
 
     def test_threads_do_not_change_the_result(self):
         points = sphere_points(300)
