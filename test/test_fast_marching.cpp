@@ -1312,18 +1312,22 @@ TEST(Fast_marching_oracle, BadInput) {
   }
 }
 
-// The default oracle runs reset() on this thread: the same band, neighbours,
-// distances and centroids as on TBB's threads, bit for bit.
-TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
+// An oracle on CGAL::Sequential_tag runs reset() on this thread: the same
+// band, neighbours, distances and centroids as on TBB's threads, bit for
+// bit, with the default chart centroids and with the descent (whose reset
+// marches every local map: the same maps).
+template <class Policy>
+void check_sequential_and_parallel_agree() {
   const Point_vector<3> pts = regular_sphere_points<3>(600, 11);
-  Fast_marching_oracle<3> sequential;
-  Parallel_oracle<3> parallel;
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Sequential_tag, Policy> sequential;
+  Fast_marching_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag, Policy> parallel;
   sequential.reset(pts);
   parallel.reset(pts, Centroid_use::averaging);
   sequential.reset(pts, Centroid_use::averaging);  // (a second reset of the same oracle)
   ASSERT_EQ(sequential.statistics().band_vertices, parallel.statistics().band_vertices);
   EXPECT_EQ(sequential.statistics().local_map_vertices, parallel.statistics().local_map_vertices);
   EXPECT_EQ(sequential.statistics().local_map_bytes, parallel.statistics().local_map_bytes);
+  if (Policy::local_maps_on_reset) EXPECT_GT(parallel.statistics().local_map_vertices, 0u);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     ASSERT_EQ(sequential.natural_neighbors(i), parallel.natural_neighbors(i));
     std::vector<std::size_t> mask = parallel.natural_neighbors(i);
@@ -1332,6 +1336,11 @@ TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
     EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0) << "point " << i;
     EXPECT_EQ(sequential.geodesic_distance(i, mask[0]), parallel.geodesic_distance(i, mask[0]));
   }
+}
+
+TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
+  check_sequential_and_parallel_agree<Chart_centroids>();
+  check_sequential_and_parallel_agree<Geodesic_centroids>();
 }
 
 // The extrinsic oracle computes no local map on reset; its geodesic

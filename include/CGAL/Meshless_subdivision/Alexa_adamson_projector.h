@@ -124,9 +124,11 @@ class Alexa_adamson_projector {
     const Point_vector<m>& previous = grid_.points();
     const bool refines = !previous.empty() && points.size() > previous.size() &&
                          std::equal(previous.begin(), previous.end(), points.begin());
-    grid_.build(points, parameters_.support * std::max(h_, 1.5 * spacing_));
+    // (the noise estimate fits at widths up to 1.5 s: the grid's cells hold that support)
+    const bool adapts = !(parameters_.bandwidth > 0.) && parameters_.noisy_bandwidth_factor > parameters_.bandwidth_factor;
+    grid_.build(points, parameters_.support * (adapts ? std::max(h_, 1.5 * spacing_) : h_));
     if (!refines) noise_ = 0.;
-    if (!(parameters_.bandwidth > 0.) && parameters_.noisy_bandwidth_factor > parameters_.bandwidth_factor) {
+    if (adapts) {
       if (!refines) noise_ = estimate_noise(points);
       if (noise_ > 0.) {
         h_ = std::min(parameters_.noisy_bandwidth_factor,
@@ -196,17 +198,9 @@ class Alexa_adamson_projector {
     }
     // the surface a + t u + n0 H(u) has the normal n0 - t grad H(u)
     const auto t = f.basis.rightCols(d);
-    const Small_vector u = t.transpose() * (x - f.a);
-    Small_vector g = Small_vector::Zero(d);
-    for (int i = 0; i < d; ++i) g[i] = coef(1 + i, 0) / h_;
-    int idx = 1 + d;
-    for (int i = 0; i < d; ++i)
-      for (int l = i; l < d; ++l, ++idx) {
-        const double a = coef(idx, 0) / (h_ * h_);
-        g[i] += a * u[l];
-        g[l] += a * u[i];
-      }
-    n = (n0 - t * g).normalized();
+    Small_matrix jac(1, d);
+    quadric_jacobian(coef, Small_vector(t.transpose() * (x - f.a)), jac);
+    n = (n0 - t * jac.row(0).transpose()).normalized();
     return true;
   }
 
@@ -228,18 +222,8 @@ class Alexa_adamson_projector {
       return true;
     }
     // the surface a + t u + n H(u) has the tangent vectors t_i + n dH/du_i
-    const Small_vector u = t.transpose() * (x - f.a);
     Small_matrix jac(c, d);
-    for (int k = 0; k < c; ++k) {
-      for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
-      int idx = 1 + d;
-      for (int i = 0; i < d; ++i)
-        for (int l = i; l < d; ++l, ++idx) {
-          const double a = coef(idx, k) / (h_ * h_);
-          jac(k, i) += a * u[l];
-          jac(k, l) += a * u[i];
-        }
-    }
+    quadric_jacobian(coef, Small_vector(t.transpose() * (x - f.a)), jac);
     Eigen::Matrix<double, m, Eigen::Dynamic> span = t + n * jac;
     // Gram-Schmidt (d <= m - 1 columns, nearly orthonormal already)
     for (int i = 0; i < d; ++i) {
@@ -474,6 +458,22 @@ class Alexa_adamson_projector {
     }
   }
 
+  // the Jacobian (rows: the c normal coordinates) at tangent coordinates u
+  // of the quadric H(u) = coef^T monomials(u); `jac` has c rows and d columns
+  void quadric_jacobian(const Coefficients& coef, const Small_vector& u, Small_matrix& jac) const {
+    const int d = parameters_.manifold_dimension;
+    for (int k = 0; k < jac.rows(); ++k) {
+      for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
+      int idx = 1 + d;
+      for (int i = 0; i < d; ++i)
+        for (int l = i; l < d; ++l, ++idx) {
+          const double a = coef(idx, k) / (h_ * h_);
+          jac(k, i) += a * u[l];  // d(u_i u_l)/du_i = u_l (2 u_i when l = i)
+          jac(k, l) += a * u[i];
+        }
+    }
+  }
+
   // the point of the quadric above the tangent coordinates of x
   Vector quadric_above(const Frame& f, const Coefficients& coef, const Vector& x) const {
     const int d = parameters_.manifold_dimension, c = m - d;
@@ -509,15 +509,13 @@ class Alexa_adamson_projector {
     for (int it = 0; it < 30; ++it) {
       const Small_vector r = height(u) - vx;
       // J, and sum_k r_k Hess(H_k) (constant Hessians: H is quadratic)
+      quadric_jacobian(coef, u, jac);
       curvature.setZero();
       for (int k = 0; k < c; ++k) {
-        for (int i = 0; i < d; ++i) jac(k, i) = coef(1 + i, k) / h_;
         int idx = 1 + d;
         for (int i = 0; i < d; ++i)
           for (int l = i; l < d; ++l, ++idx) {
             const double a = coef(idx, k) / h2;
-            jac(k, i) += a * u[l];  // d(u_i u_l)/du_i = u_l (2 u_i when l = i)
-            jac(k, l) += a * u[i];
             curvature(i, l) += r[k] * a;
             curvature(l, i) += r[k] * a;
           }

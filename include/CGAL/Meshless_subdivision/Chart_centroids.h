@@ -29,8 +29,10 @@ namespace Meshless_subdivision {
 /// The criterion: the chart is trusted when every point of the mask bends
 /// at most `chart_max_bend` (0.5) away from the tangent space at g, kappa c =
 /// 2 delta / c <= 0.5, i.e. its chord leaves the tangent space at less than
-/// 14.5 degrees, where the arc exceeds the chord by at most 1.1% and the
-/// circle's second-order error is a small part of that (a point nearer to
+/// 14.5 degrees, where the arc exceeds the chord by at most 1.1% (the
+/// error of the circle's arc against the geodesic is not bounded here; the
+/// tests hold the chart to the exact Karcher mean on a sphere and to the
+/// descent on a torus) (a point nearer to
 /// g than half the mean nearest-neighbour distance s is measured as if at
 /// s / 2, its offset being the points' own distance to the surface rather
 /// than curvature); and when the

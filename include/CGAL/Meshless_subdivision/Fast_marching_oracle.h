@@ -19,6 +19,7 @@
 #include <CGAL/Meshless_subdivision/Geodesic_centroids.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Chart_centroid.h>
+#include <CGAL/Meshless_subdivision/internal/projector_members.h>
 #include <CGAL/Meshless_subdivision/internal/Local_distance_maps.h>
 #include <CGAL/Meshless_subdivision/internal/Map_descent.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
@@ -39,15 +40,6 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 
-namespace internal {
-// whether a projector has the optional `reset(points, mean_spacing)`
-template <class Projector, int m, class = void>
-struct Takes_mean_spacing : std::false_type {};
-template <class Projector, int m>
-struct Takes_mean_spacing<Projector, m,
-                          std::void_t<decltype(std::declval<Projector&>().reset(std::declval<const Point_vector<m>&>(),
-                                                                               0.))>> : std::true_type {};
-}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionOracles
 /// Model of `DistanceOracle` for a point cloud sampling a d-manifold of R^m,

@@ -10,6 +10,7 @@
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_CHART_CENTROID_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/projector_members.h>
 
 #include <Eigen/Core>
 
@@ -23,39 +24,6 @@
 namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
-
-// whether a projector has `project_nearby(x, y)` (see Alexa_adamson_projector)
-template <class Projector, int m, class = void>
-struct Has_project_nearby : std::false_type {};
-template <class Projector, int m>
-struct Has_project_nearby<Projector, m,
-                          std::void_t<decltype(std::declval<const Projector&>().project_nearby(
-                              std::declval<const Vector<m>&>(), std::declval<Vector<m>&>()))>> : std::true_type {};
-
-// y = the projection of x, a point near the surface; false when it fails
-template <int m, class Projector>
-bool project_nearby(const Projector& projector, const Vector<m>& x, Vector<m>& y) {
-  if constexpr (Has_project_nearby<Projector, m>::value) {
-    return projector.project_nearby(x, y);
-  } else {
-    try {
-      y = projector.project(x);
-    } catch (const std::runtime_error&) {
-      return false;
-    }
-    return true;
-  }
-}
-
-// whether a projector has `tangent_basis(x, T)` (an optional member of the
-// `Projector` concept, which the chart centroids need)
-template <class Projector, int m, class = void>
-struct Has_tangent_basis : std::false_type {};
-template <class Projector, int m>
-struct Has_tangent_basis<Projector, m,
-                         std::void_t<decltype(std::declval<const Projector&>().tangent_basis(
-                             std::declval<const Vector<m>&>(),
-                             std::declval<Eigen::Matrix<double, m, Eigen::Dynamic>&>()))>> : std::true_type {};
 
 /// The settings of `chart_centroid()`.
 struct Chart_settings {
