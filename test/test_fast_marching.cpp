@@ -135,6 +135,23 @@ double next_uniform(std::uint64_t& seed) {
   return double(seed >> 11) * (1. / 9007199254740992.);
 }
 
+// the natural neighbours of `o` against the exact spherical Delaunay edges
+// of `exact`: the share of the edges found, and the extra pairs per edge
+template <class Oracle>
+std::array<double, 2> delaunay_recall(const Oracle& o, const Exact_sphere_oracle<3>& exact, std::size_t n) {
+  std::size_t common = 0, found = 0, truth = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& a = o.natural_neighbors(i);
+    const auto& b = exact.natural_neighbors(i);
+    std::vector<std::size_t> both;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+    common += both.size();
+    found += a.size();
+    truth += b.size();
+  }
+  return {double(common) / double(truth), double(found - common) / double(truth)};
+}
+
 }  // namespace
 
 // The Godunov update solves sum (T - a_i)^2 = dx^2 dropping the axes above the solution.
@@ -666,17 +683,8 @@ TEST(Fast_marching_oracle, AveragingGridFindsTheNaturalNeighbours) {
   coarse.reset(pts, Centroid_use::averaging);
   EXPECT_NEAR(coarse.statistics().grid_spacing, 2. * fine.statistics().grid_spacing, 1e-12);
   for (const Parallel_oracle<3>* o : {&fine, &coarse}) {
-    std::size_t common = 0, found = 0, truth = 0;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto& a = o->natural_neighbors(i);
-      const auto& b = exact.natural_neighbors(i);
-      std::vector<std::size_t> both;
-      std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
-      common += both.size();
-      found += a.size();
-      truth += b.size();
-    }
-    const double recall = double(common) / double(truth), extra = double(found - common) / double(truth);
+    const std::array<double, 2> r = delaunay_recall(*o, exact, pts.size());
+    const double recall = r[0], extra = r[1];
     std::cout << "sphere 8570, dx " << o->statistics().grid_spacing << ", " << o->statistics().band_vertices
               << " band vertices: Delaunay edges found " << recall * 100. << "%, extra pairs " << extra * 100.
               << "%\n";
