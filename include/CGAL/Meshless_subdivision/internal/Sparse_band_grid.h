@@ -442,8 +442,13 @@ class Sparse_band_grid {
       lo = lo.cwiseMin(points[i] - Vector<m>::Constant(radii[i]));
       hi = hi.cwiseMax(points[i] + Vector<m>::Constant(radii[i]));
     }
+    // The lattice is anchored at the first point: it moves with the cloud, so that a translated cloud
+    // is marched on the translated grid (a lattice anchored at the coordinates' origin would cut a
+    // translated cloud differently), and it is the same for a refinement, whose first points are
+    // the previous points.
+    const Vector<m> anchor = points.empty() ? Vector<m>::Zero() : Vector<m>(points[0]);
     for (int k = 0; k < m; ++k) {
-      lo[k] = dx * std::floor(lo[k] / dx) - 2. * dx;  // a multiple of dx: the grid does not move with the data
+      lo[k] = anchor[k] + dx * std::floor((lo[k] - anchor[k]) / dx) - 2. * dx;
       if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
         std::ostringstream os;
         os << "the grid of spacing " << dx << " has more than " << (std::int64_t(1) << key_bits) * block_side
