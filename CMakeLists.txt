@@ -31,6 +31,21 @@ option(MESHLESS_BUILD_PYTHON "Build the Python module (needs Python 3 with NumPy
 option(MESHLESS_BUILD_TESTS "Build the tests" ON)
 option(MESHLESS_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" ON)
 option(MESHLESS_BUILD_DOC "Build the reference documentation with Doxygen" ON)
+# The highest ambient dimension m the tools and the Python module handle
+# (each m from 3 up is compiled once in runs/): a lower one builds faster, as
+# the sanitizer build does (scripts/sanitize.sh).
+set(MESHLESS_MAX_DIMENSION 6 CACHE STRING "the highest ambient dimension of the tools, 3 to 6")
+if(NOT MESHLESS_MAX_DIMENSION MATCHES "^[3-6]$")
+  message(FATAL_ERROR "MESHLESS_MAX_DIMENSION must be 3, 4, 5 or 6, got '${MESHLESS_MAX_DIMENSION}'")
+endif()
+# Every program under AddressSanitizer and UndefinedBehaviorSanitizer (with
+# float-cast-overflow), stopping at the first report (scripts/sanitize.sh).
+option(MESHLESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MESHLESS_SANITIZE)
+  set(_sanitize -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${_sanitize})
+  add_link_options(${_sanitize})
+endif()
 # ccache, with paths relative to the source tree so that clones and worktrees
 # of the project share their cache
 find_program(CCACHE_PROGRAM ccache)

@@ -24,6 +24,7 @@
 #endif
 
 #include <cmath>
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -81,14 +82,29 @@ py::array_t<double> to_array(const MS::Point_vector<m>& points) {
   return a;
 }
 
-/// calls `f(std::integral_constant<int, m>())` for m = `dimension` (3 to 6).
+#ifndef MESHLESS_MAX_DIMENSION
+#define MESHLESS_MAX_DIMENSION 6
+#endif
+
+/// calls `f(std::integral_constant<int, m>())` for m = `dimension` (3 to 6,
+/// checked by dimension_of(); up to the build's MESHLESS_MAX_DIMENSION).
 template <class F>
 py::object dispatch_dimension(int dimension, F f) {
+  if (dimension > MESHLESS_MAX_DIMENSION)
+    throw std::invalid_argument("this build handles points of R^3 to R^" + std::to_string(MESHLESS_MAX_DIMENSION) +
+                                " only (configured with MESHLESS_MAX_DIMENSION=" +
+                                std::to_string(MESHLESS_MAX_DIMENSION) + ")");
   switch (dimension) {
-    case 3: return f(std::integral_constant<int, 3>());
+#if MESHLESS_MAX_DIMENSION >= 4
     case 4: return f(std::integral_constant<int, 4>());
+#endif
+#if MESHLESS_MAX_DIMENSION >= 5
     case 5: return f(std::integral_constant<int, 5>());
-    default: return f(std::integral_constant<int, 6>());
+#endif
+#if MESHLESS_MAX_DIMENSION >= 6
+    case 6: return f(std::integral_constant<int, 6>());
+#endif
+    default: return f(std::integral_constant<int, 3>());
   }
 }
 
@@ -175,8 +191,11 @@ struct Band_arguments {
 py::object subdivide(const Array& input, int iterations, const std::string& oracle, const std::string& rule,
                      const std::optional<std::string>& weights, int averaging_steps, const Band_arguments& band,
                      long long simplify, bool project_to_sphere, bool merge_duplicates, int threads,
-                     long long output_size, bool normals) {
+                     long long output_size, bool normals, const std::string& outliers) {
   const int m = dimension_of(input);
+  if (outliers != "copy" && outliers != "drop" && outliers != "keep")
+    throw std::invalid_argument("unknown outliers '" + outliers +
+                                "'; choose outliers=\"copy\", \"drop\" or \"keep\"");
   if (oracle != "sphere" && oracle != "fast-marching" && oracle != "extrinsic")
     throw std::invalid_argument("unknown oracle '" + oracle +
                                 "'; choose oracle=\"fast-marching\", \"extrinsic\" or \"sphere\"");
@@ -250,6 +269,36 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
                              " (kept the first of each): " + std::to_string(before) + " -> " +
                              std::to_string(points.size()) + " points");
       }
+      // the isolated points set aside (oracles with a band), copied to the end of the output unchanged
+      MS::Point_vector<M> isolated;
+      if (oracle != "sphere" && outliers != "keep") {
+        const std::size_t part =
+            2 * (std::size_t(std::max(MS::Fast_marching_oracle_parameters().pca_neighbors, 3)) + 1);
+        const std::vector<std::size_t> found = meshless_runs::isolated_points<M>(points, part);
+        if (!found.empty()) {
+          MS::Point_vector<M> rest;
+          for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
+            if (k < found.size() && found[k] == i) {
+              isolated.push_back(points[i]);
+              ++k;
+            } else {
+              rest.push_back(points[i]);
+            }
+          }
+          points.swap(rest);
+          warnings.push_back("set aside " + std::to_string(found.size()) + " isolated point" +
+                             (found.size() == 1 ? "" : "s") + " (outliers; the first is point " +
+                             std::to_string(found[0]) + ", counting from 0" +
+                             (merge_duplicates ? " after merging the duplicates" : "") +
+                             "): no chain of points each within 4 typical spacings joins them to a group of " +
+                             std::to_string(part) + " points or more; " +
+                             (outliers == "drop" ? "they are left out of the output (outliers=\"drop\")"
+                                                 : "they are copied to the end of the output unchanged") +
+                             "; outliers=\"keep\" subdivides them with the rest");
+          if (outliers == "drop") isolated.clear();
+          if (s.output_size) s.output_size -= std::min(s.output_size, isolated.size());
+        }
+      }
       Pairs pairs;
       if (simplify > 0) {
         if (static_cast<std::size_t>(simplify) > points.size())
@@ -273,6 +322,8 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
         subdivide_fast_marching<M>(points, s, pairs, warnings, point_normals);
       else
         subdivide_extrinsic<M>(points, s, pairs, warnings, point_normals);
+      points.insert(points.end(), isolated.begin(), isolated.end());
+      if (normals) point_normals.resize(points.size(), MS::Vector<M>::Zero());
     }
     warn(warnings);
     if (!normals) return to_array<M>(points);
@@ -372,11 +423,12 @@ PYBIND11_MODULE(meshless_subdivision, mod) {
          const std::optional<std::string>& weights, int averaging_steps, std::optional<int> manifold_dimension,
          std::optional<double> grid_spacing, std::optional<double> grid_spacing_factor,
          std::optional<double> band_radius, std::optional<double> memory_budget_gib, long long simplify,
-         bool project_to_sphere, bool merge_duplicates, int threads, long long output_size, bool normals) {
+         bool project_to_sphere, bool merge_duplicates, int threads, long long output_size, bool normals,
+         const std::string& outliers) {
         return subdivide(points, iterations, oracle, rule, weights, averaging_steps,
                          Band_arguments{manifold_dimension, grid_spacing, grid_spacing_factor, band_radius,
                                         memory_budget_gib},
-                         simplify, project_to_sphere, merge_duplicates, threads, output_size, normals);
+                         simplify, project_to_sphere, merge_duplicates, threads, output_size, normals, outliers);
       },
       py::arg("points"), py::arg("iterations") = 1, py::arg("oracle") = "fast-marching", py::kw_only(),
       py::arg("rule") = "paper", py::arg("weights") = py::none(), py::arg("averaging_steps") = 1,
@@ -384,7 +436,7 @@ PYBIND11_MODULE(meshless_subdivision, mod) {
       py::arg("grid_spacing_factor") = py::none(), py::arg("band_radius") = py::none(),
       py::arg("memory_budget_gib") = py::none(), py::arg("simplify") = 0, py::arg("project_to_sphere") = false,
       py::arg("merge_duplicates") = false, py::arg("threads") = 0, py::arg("output_size") = 0,
-      py::arg("normals") = false,
+      py::arg("normals") = false, py::arg("outliers") = "copy",
       (std::string("Subdivides the points (an array of shape (n, m)) and returns the subdivided points, an array\n"
                    "of shape (n', m), float64 (each iteration maps n points on a closed surface to about 4n).\n\n"
                    "iterations: iterations of subdivision, >= 0\n"
@@ -404,7 +456,11 @@ PYBIND11_MODULE(meshless_subdivision, mod) {
                    "output_size: subdivide to this many points instead of `iterations` iterations: whole\n"
                    "  iterations while they stay under it, then a last refinement of the pairs needed (0: none)\n"
                    "normals: also return the unit normals of the output points, oriented outward on closed\n"
-                   "  surfaces, as a second array of the same shape: (points, normals) (hypersurfaces only)\n") +
+                   "  surfaces, as a second array of the same shape: (points, normals) (hypersurfaces only)\n"
+                   "outliers: the isolated points (groups too small for a neighbourhood, far from the rest):\n"
+                   "  \"copy\" (the default) sets them aside, with a warning, and copies them to the end of the\n"
+                   "  output unchanged (their normals 0); \"drop\" leaves them out; \"keep\" subdivides them with\n"
+                   "  the rest (the band then reaches them); fast-marching and extrinsic oracles\n") +
        band_doc() + "The band arguments apply to the fast-marching and extrinsic oracles only.")
           .c_str());
 

@@ -7,7 +7,7 @@
 # A static library, position-independent since the Python module (a shared
 # object) links it; built only when a tool or the module needs it.
 set(_units "")
-foreach(M 3 4 5 6)
+foreach(M RANGE 3 ${MESHLESS_MAX_DIMENSION})
   foreach(ORACLE sphere fast_marching extrinsic)
     set(_unit ${CMAKE_CURRENT_BINARY_DIR}/runs_subdivide_${ORACLE}_${M}.cpp)
     configure_file(subdivide_instance.cpp.in ${_unit} @ONLY)
@@ -23,4 +23,7 @@ set_target_properties(Meshless_subdivision_runs PROPERTIES POSITION_INDEPENDENT_
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(Meshless_subdivision_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(Meshless_subdivision_runs PUBLIC Meshless_subdivision)
+if(MESHLESS_MAX_DIMENSION LESS 6)  # (the front ends' default is 6)
+  target_compile_definitions(Meshless_subdivision_runs PUBLIC MESHLESS_MAX_DIMENSION=${MESHLESS_MAX_DIMENSION})
+endif()
 # (no precompiled header: that of meshless_pch is built without -fPIC)

@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// The intrinsic farthest point simplification of meshless_runs.h, included
-// by the translation units that instantiate it, one per ambient dimension
+// The intrinsic farthest point simplification and the outlier search of
+// meshless_runs.h, included by the translation units that instantiate them,
+// one per ambient dimension
 // (runs/simplify_instance.cpp.in).
 
 #ifndef MESHLESS_SUBDIVISION_RUNS_SIMPLIFY_RUNS_H
@@ -11,6 +12,7 @@
 #include "meshless_runs.h"
 
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
+#include <CGAL/Meshless_subdivision/isolated_points.h>
 
 #include <CGAL/tags.h>
 
@@ -20,6 +22,13 @@ template <int m>
 MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
                                                          const MS::Farthest_point_simplification_parameters& parameters) {
   return MS::farthest_point_simplification<m, CGAL::Parallel_tag>(points, parameters);
+}
+
+template <int m>
+std::vector<std::size_t> isolated_points(const MS::Point_vector<m>& points, std::size_t minimum_part_size) {
+  MS::Isolated_points_parameters parameters;
+  parameters.minimum_part_size = minimum_part_size;
+  return MS::find_isolated_points<m>(points, parameters);
 }
 
 }  // namespace meshless_runs

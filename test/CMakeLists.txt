@@ -4,7 +4,7 @@ include(GoogleTest)
 
 function(meshless_test name)
   meshless_program(${name} SOURCES ${name}.cpp LIBRARIES GTest::gtest_main ${ARGN})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1800 LABELS ${name})
 endfunction()
 
 # the core package
@@ -22,7 +22,9 @@ endif()
 
 # The command-line tools, driven as a user drives them.
 if(TARGET meshless_subdivide)
-  add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:meshless_subdivide>)
+  add_test(NAME cli_bad_input COMMAND ${CMAKE_COMMAND} -E env MESHLESS_MAX_DIMENSION=${MESHLESS_MAX_DIMENSION}
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE_DIR:meshless_subdivide>)
+  set_tests_properties(cli_bad_input PROPERTIES LABELS cli_bad_input)
 endif()
 
 # libFuzzer targets for the point-file readers (clang only): each runs in the

@@ -31,8 +31,13 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/meshless_cli.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 passed=0
 failed=0
+skipped=0
+# the highest --dimension of the tools under test (the build's MESHLESS_MAX_DIMENSION)
+max_dimension="${MESHLESS_MAX_DIMENSION:-6}"
 
 pass() { echo "PASS  $1"; passed=$((passed + 1)); }
+# a case that needs what this build leaves out (MESHLESS_MAX_DIMENSION)
+skip() { echo "SKIP  $1: this build handles R^3 to R^$max_dimension only"; skipped=$((skipped + 1)); }
 fail() {
   echo "FAIL  $1: $2"
   failed=$((failed + 1))
@@ -178,7 +183,9 @@ else
   fail "--threads" "the outputs differ or a run failed: $(head -c 300 "$work/stderr")"
 fi
 
-if run "$work/sphere4.xyz" "$work/out4.xyz" --dimension 4 --oracle sphere; then
+if [ "$max_dimension" -lt 4 ]; then
+  skip "--dimension 4 on 1500 random points of S^3"
+elif run "$work/sphere4.xyz" "$work/out4.xyz" --dimension 4 --oracle sphere; then
   bad=$(awk '{ r = sqrt($1 * $1 + $2 * $2 + $3 * $3 + $4 * $4); d = r - 1; if (d < 0) d = -d;
                if (NF != 4 || d > 1e-9) b++ } END { print b + 0 }' "$work/out4.xyz")
   lines=$(wc -l < "$work/out4.xyz")
@@ -356,7 +363,11 @@ expect_refusal "text that is not numbers" 2 "line 3" "$work/text.xyz" "$o"
 expect_refusal "text that is not numbers names the token" 2 "'abc'" "$work/text.xyz" "$o"
 expect_refusal "a line with 2 numbers" 2 "line 9" "$work/short.xyz" "$o"
 expect_refusal "fewer than m+1 points" 2 "at least 4" "$work/few.xyz" "$o"
-expect_refusal "fewer than m+1 points in R^4" 2 "at least 5" "$work/few4.xyz" "$o" --dimension 4
+if [ "$max_dimension" -ge 4 ]; then
+  expect_refusal "fewer than m+1 points in R^4" 2 "at least 5" "$work/few4.xyz" "$o" --dimension 4
+else
+  expect_refusal "--dimension 4 in a build up to R^3" 2 "MESHLESS_MAX_DIMENSION=3" "$work/few4.xyz" "$o" --dimension 4
+fi
 expect_refusal "NaN" 2 "NaN" "$work/nan.xyz" "$o"
 expect_refusal "NaN names the line" 2 "line 5" "$work/nan.xyz" "$o"
 expect_refusal "inf" 2 "infinite" "$work/inf.xyz" "$o"
@@ -396,7 +407,11 @@ expect_refusal "--grid-spacing 1e-6: beyond the memory budget" 2 "GiB" "$work/sp
 grep -q -e '--grid-spacing' "$work/stderr" && grep -q -e '--memory-budget' "$work/stderr" &&
   pass "the memory refusal names --memory-budget and --grid-spacing" ||
   fail "the memory refusal" "$(grep error: "$work/stderr" | head -c 400)"
-expect_refusal "a 3D file read in R^4" 2 "line 1" "$work/sphere.xyz" "$o" --dimension 4
+if [ "$max_dimension" -ge 4 ]; then
+  expect_refusal "a 3D file read in R^4" 2 "line 1" "$work/sphere.xyz" "$o" --dimension 4
+else
+  skip "a 3D file read in R^4"
+fi
 expect_refusal "too many iterations for the memory" 2 "fewer iterations" "$work/sphere.xyz" "$o" --iterations 40
 
 # a failure while computing: on the octahedron the refinement neighbourhood of
@@ -709,6 +724,48 @@ fi
 tool="$bin/meshless_subdivide"
 
 # ---------------------------------------------------------------------------
+# Outliers: the 2144-point sphere with 21 points (1%) scattered 10 to 100
+# radii away, inserted among the others.  They are set aside with a warning:
+# the sphere comes out exactly as without them (the same lines, in the same
+# order), and the outliers are copied after it unchanged; --drop-outliers
+# leaves them out; --keep-outliers keeps them in the band, which is refused.
+
+awk 'BEGIN { srand(20261218); pi = atan2(0, -1);
+             for (k = 0; k < 21; k++) {
+               z = 2 * rand() - 1; t = 2 * pi * rand(); r = 10 + 90 * rand(); s = sqrt(1 - z * z);
+               printf "%.17g %.17g %.17g\n", r * s * cos(t), r * s * sin(t), r * z } }' > "$work/outliers.xyz"
+awk 'NR == FNR { o[FNR] = $0; next } { print } FNR % 100 == 50 && k < 21 { print o[++k] }' \
+  "$work/outliers.xyz" "$work/sphere2144.xyz" > "$work/sphere_outliers.xyz"
+if run "$work/sphere2144.xyz" "$work/clean.xyz" -q &&
+   run "$work/sphere_outliers.xyz" "$work/dirty.xyz"; then
+  clean=$(wc -l < "$work/clean.xyz")
+  dirty=$(wc -l < "$work/dirty.xyz")
+  same=$(head -n "$clean" "$work/dirty.xyz" | cmp -s - "$work/clean.xyz" && echo yes || echo no)
+  copied=$(tail -n 21 "$work/dirty.xyz" | awk 'NR == FNR { x[FNR] = $1; y[FNR] = $2; z[FNR] = $3; next }
+             { d = ($1 - x[FNR]) ^ 2 + ($2 - y[FNR]) ^ 2 + ($3 - z[FNR]) ^ 2; if (d > 1e-20) b++ }
+             END { print b + 0 }' "$work/outliers.xyz" -)
+  if [ "$dirty" = $((clean + 21)) ] && [ "$same" = yes ] && [ "$copied" = 0 ] &&
+     awk -v c="$clean" 'BEGIN { d = c - 8570; if (d < 0) d = -d; exit !(d <= 0.03 * 8570) }' &&
+     grep -q 'warning: set aside 21 isolated points (outliers; the first is point 50,' "$work/stderr"; then
+    pass "the sphere with 21 outliers: $clean sphere points as without them, the outliers copied unchanged, '$(grep -m 1 'set aside' "$work/stderr" | cut -c 1-90)'"
+  else
+    fail "the sphere with 21 outliers" "$dirty points (expected $clean + 21), sphere part the same: $same, outliers moved: $copied; $(grep -m 1 'set aside' "$work/stderr" | cut -c 1-200)"
+  fi
+  if run "$work/sphere_outliers.xyz" "$work/dropped.xyz" -q --drop-outliers &&
+     cmp -s "$work/dropped.xyz" "$work/clean.xyz" && grep -q 'set aside 21 isolated points' "$work/stderr"; then
+    pass "--drop-outliers: the output is that of the sphere alone, with the warning"
+  else
+    fail "--drop-outliers" "the output differs from the clean run's; $(head -c 300 "$work/stderr")"
+  fi
+else
+  fail "the sphere with 21 outliers" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+expect_refusal "--keep-outliers: the band must reach the outliers" 2 "band" "$work/sphere_outliers.xyz" "$o" \
+  --keep-outliers
+expect_refusal "--drop-outliers with --keep-outliers" 2 "contradict" "$work/sphere_outliers.xyz" "$o" \
+  --drop-outliers --keep-outliers
+
+# ---------------------------------------------------------------------------
 # Signals: SIGINT, SIGTERM, SIGHUP and SIGPIPE sent during the work, and
 # SIGXFSZ from the file-size limit while writing: a message, no output, no
 # temporary file
@@ -747,5 +804,5 @@ else
   fail "the file-size limit while writing" "exit $rc; files: $(ls "$work" | grep limited); $(tail -c 300 "$work/stderr")"
 fi
 
-echo "$passed passed, $failed failed"
+echo "$passed passed, $failed failed${skipped:+, $skipped skipped}"
 [ "$failed" -eq 0 ]

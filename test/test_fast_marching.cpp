@@ -14,6 +14,7 @@
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/isolated_points.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
 
@@ -1349,6 +1350,83 @@ void check_sequential_and_parallel_agree() {
 TEST(Fast_marching_oracle, SequentialAndParallelAgree) {
   check_sequential_and_parallel_agree<Chart_centroids>();
   check_sequential_and_parallel_agree<Geodesic_centroids>();
+}
+
+// The output is covariant with the cloud's position and scale: a cloud moved
+// to UTM-like coordinates and scaled by 50, or scaled by 1e-4, gives the moved
+// and scaled output of the original, up to rounding (the band's lattice is
+// anchored at the cloud, every tolerance is relative to its spacing).
+TEST(Fast_marching_oracle, TranslatedAndScaledCloudsGiveTheTransformedOutput) {
+  const Point_vector<3> base = regular_sphere_points<3>(1000, 5);
+  auto run = [&](double s, const Vector<3>& t) {
+    Point_vector<3> pts = base;
+    for (auto& p : pts) p = p * s + t;
+    Fast_marching_oracle<3> oracle;
+    subdivide<CGAL::Sequential_tag>(pts, oracle, Natural_neighbour_masks<Uniform_weights>(),
+                                    CGAL::parameters::number_of_iterations(2));
+    for (auto& p : pts) p = (p - t) / s;
+    return pts;
+  };
+  const Point_vector<3> reference = run(1., Vector<3>::Zero());
+  ASSERT_GT(reference.size(), 15000u);
+  const double size = 2.;  // the unit sphere's diameter
+  for (const auto& [s, t] : {std::pair<double, Vector<3>>{50., Vector<3>(500000., 4000000., 100.)},
+                             std::pair<double, Vector<3>>{1e-4, Vector<3>::Zero()}}) {
+    const Point_vector<3> out = run(s, t);
+    ASSERT_EQ(out.size(), reference.size()) << "scale " << s;
+    double worst = 0.;
+    for (std::size_t i = 0; i < out.size(); ++i) worst = std::max(worst, (out[i] - reference[i]).norm());
+    EXPECT_LE(worst, 1e-6 * size) << "scale " << s;
+  }
+}
+
+// The outliers of a scan: 1% of the points scattered 10 to 100 radii away
+// from the 2144-point sphere, and a group of 5 points far from it, are found
+// exactly; the sphere alone, a torus, a flat torus in R^4 and a two-part cloud
+// have none; moving and scaling the cloud changes nothing.
+TEST(Isolated_points, FindsTheOutliersAndNothingElse) {
+  const Point_vector<3> sphere = regular_sphere_points<3>(2144, 1);
+  EXPECT_TRUE(find_isolated_points<3>(sphere).empty());
+  Point_vector<3> dirty;
+  std::vector<std::size_t> truth;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> radius(10., 100.);
+  for (std::size_t i = 0; i < sphere.size(); ++i) {
+    dirty.push_back(sphere[i]);
+    if (i % 100 == 50) {
+      truth.push_back(dirty.size());
+      const Vector<3> v(normal(rng), normal(rng), normal(rng));
+      dirty.push_back(radius(rng) * v.normalized());
+    }
+  }
+  for (int k = 0; k < 5; ++k) {  // a small group: linked to each other, too few for a neighbourhood
+    truth.push_back(dirty.size());
+    dirty.push_back(Vector<3>(30. + 0.01 * k, 0., 0.));
+  }
+  EXPECT_EQ(find_isolated_points<3>(dirty), truth);
+  Point_vector<3> moved = dirty;
+  for (auto& p : moved) p = 1e-3 * p + Vector<3>(500000., 4000000., 100.);
+  EXPECT_EQ(find_isolated_points<3>(moved), truth);
+  // a part of 18 points is kept: the fewest the oracle fits its tangent spaces to
+  Isolated_points_parameters smaller;
+  smaller.minimum_part_size = 5;
+  EXPECT_EQ(find_isolated_points<3>(dirty, smaller).size(), truth.size() - 5);
+  // two parts of the same spacing far apart: no outlier
+  Point_vector<3> two = sphere;
+  for (const auto& p : sphere) two.push_back(p + Vector<3>(10., 0., 0.));
+  EXPECT_TRUE(find_isolated_points<3>(two).empty());
+  EXPECT_TRUE(find_isolated_points<3>(torus_points(3000, 1., 0.35)).empty());
+  Point_vector<4> flat;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) {
+      const double a = 2. * M_PI * (i + 0.5 * (j % 2)) / 40, b = 2. * M_PI * j / 40;
+      flat.push_back(Vector<4>(std::cos(a), std::sin(a), std::cos(b), std::sin(b)));
+    }
+  EXPECT_TRUE(find_isolated_points<4>(flat).empty());
+  Isolated_points_parameters bad;
+  bad.link_factor = 0.5;
+  EXPECT_THROW(find_isolated_points<3>(sphere, bad), std::invalid_argument);
 }
 
 // The extrinsic oracle computes no local map on reset; its geodesic

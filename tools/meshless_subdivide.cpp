@@ -103,6 +103,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       ("threads", po::value<std::string>()->value_name("T"), "use at most T threads, T >= 1; 1 runs sequentially (default: all)")
       ("project-to-sphere", "sphere: project points off the unit sphere onto it (with a warning) instead of refusing them")
       ("merge-duplicates", "merge repeated points (keeping the first, with a warning) instead of refusing them")
+      ("drop-outliers", "fast-marching, extrinsic: leave the isolated points (outliers) out of OUTPUT; without it "
+       "they are set aside before the band is built (with a warning) and copied to the end of OUTPUT unchanged")
+      ("keep-outliers", "fast-marching, extrinsic: subdivide the isolated points with the rest instead of setting "
+       "them aside (the band then reaches them)")
       ("quiet,q", "do not report the phases on stderr")
       ("version", "print the version and the licence, and exit")
       ("help,h", "print this help and exit");
@@ -182,6 +186,12 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   o.ascii = vm.count("ascii") > 0;
   o.project_to_sphere = vm.count("project-to-sphere") > 0;
   o.merge_duplicates = vm.count("merge-duplicates") > 0;
+  if (vm.count("drop-outliers") && vm.count("keep-outliers"))
+    throw Bad_input("--drop-outliers and --keep-outliers contradict each other: pass one of them");
+  if ((vm.count("drop-outliers") || vm.count("keep-outliers")) && o.oracle == "sphere")
+    throw Bad_input("the sphere oracle sets no point aside: drop --drop-outliers and --keep-outliers, or choose "
+                    "--oracle fast-marching");
+  o.outliers = vm.count("drop-outliers") ? Outliers::drop : vm.count("keep-outliers") ? Outliers::keep : Outliers::copy;
   o.quiet = vm.count("quiet") > 0;
   o.normals = o.dimension == 3 && MS::internal::lower_extension(o.output) == ".ply" && !vm.count("no-normals") &&
               (o.oracle == "sphere" || o.band.manifold_dimension == 2);
@@ -214,11 +224,6 @@ void check_memory(const Options& o, std::size_t n) {
     throw Bad_input(os.str());
   }
 }
-
-/// A `DistanceOracle` that reports on stderr, after each reset, the band its
-/// fast-marching `Oracle` chose (unless quiet) and its warnings (always).
-/// A band beyond the memory budget, at any level, and bad input at the first
-/// reset (the input points) become `Bad_input`.
 
 template <int m>
 int run(const Options& o) {

@@ -40,6 +40,10 @@ const Oracle_entry oracle_table[] = {
      "without the descent to the geodesic one (the paper's Isis run): faster, close on dense samples, a baseline"},
 };
 
+/// what becomes of the isolated points (outliers) of the input: copied to
+/// the end of the output unchanged, dropped, or subdivided with the rest
+enum class Outliers { copy, drop, keep };
+
 struct Options {
   std::string input, output;
   int iterations = 1;
@@ -54,6 +58,7 @@ struct Options {
   int threads = 0;  // 0: as many as TBB likes
   bool project_to_sphere = false;
   bool merge_duplicates = false;
+  Outliers outliers = Outliers::copy;
   bool quiet = false;
   // the unit normals of the output points go to OUTPUT (m = 3, a PLY OUTPUT of a surface, not --no-normals)
   bool normals = false;

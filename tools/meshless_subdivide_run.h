@@ -15,6 +15,7 @@
 
 #include "meshless_runs.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <new>
@@ -211,22 +212,66 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points,
   subdivide_points<m>(o, report, points, meshless_runs::Oracle_kind::sphere, {}, normals);
 }
 
-/// the fast-marching and extrinsic oracles (`oracle`): the band of the input,
-/// then the subdivision.
+/// sets the isolated points of `points` aside (`MS::find_isolated_points()`,
+/// its groups too small for the oracle's neighbourhoods), with a warning,
+/// and returns them; none with --keep-outliers.  `merged`: duplicates were
+/// merged before, so that the indices are those after the merge.
+template <int m>
+MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::Point_vector<m>& points,
+                                       bool merged) {
+  if (o.outliers == Outliers::keep) return {};
+  const std::size_t part = 2 * (std::size_t(std::max(o.band.parameters().pca_neighbors, 3)) + 1);
+  const std::vector<std::size_t> isolated = meshless_runs::isolated_points<m>(points, part);
+  if (isolated.empty()) return {};
+  MS::Point_vector<m> outliers, rest;
+  outliers.reserve(isolated.size());
+  rest.reserve(points.size() - isolated.size());
+  for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
+    if (k < isolated.size() && isolated[k] == i) {
+      outliers.push_back(points[i]);
+      ++k;
+    } else {
+      rest.push_back(points[i]);
+    }
+  }
+  report.warn("set aside " + std::to_string(isolated.size()) + " isolated point" +
+              (isolated.size() == 1 ? "" : "s") + " (outliers; the first is point " + std::to_string(isolated[0]) +
+              ", counting from 0" + (merged ? " after merging the duplicates" : "") +
+              "): no chain of points each within 4 typical spacings joins them to a group of " +
+              std::to_string(part) + " points or more; " +
+              (o.outliers == Outliers::drop ? std::string("they are left out of the output (--drop-outliers)")
+                                            : std::string("they are copied to the end of the output unchanged "
+                                                          "(--drop-outliers leaves them out)")) +
+              "; --keep-outliers subdivides them with the rest");
+  points.swap(rest);
+  return outliers;
+}
+
+/// the fast-marching and extrinsic oracles (`oracle`): the outliers set
+/// aside, the band of the input, the subdivision, then the outliers copied
+/// to the end of the output (their normals 0).
 template <int m>
 void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals,
                      meshless_runs::Oracle_kind oracle) {
+  const std::size_t read = points.size();
   handle_duplicates<m>(o, report, points, "");
   try {
     meshless_runs::check_oracle<m>(oracle, o.band.parameters(), o.band.projection());
   } catch (const std::invalid_argument& e) {
     throw Bad_input(e.what());
   }
-  const std::vector<std::array<std::size_t, 2>> pairs = simplify_input<m>(o, report, points);
+  const MS::Point_vector<m> outliers = set_aside_outliers<m>(o, report, points, points.size() != read);
+  Options local = o;  // (--output-size counts the outliers copied to the output)
+  if (o.outliers == Outliers::copy && local.output_size) local.output_size -= outliers.size();
+  const std::vector<std::array<std::size_t, 2>> pairs = simplify_input<m>(local, report, points);
   report.say("natural neighbours of the " + std::string(o.simplify ? "base points" : "input") + ", " + o.oracle +
              " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
              std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
-  subdivide_points<m>(o, report, points, oracle, pairs, normals);
+  subdivide_points<m>(local, report, points, oracle, pairs, normals);
+  if (o.outliers == Outliers::copy && !outliers.empty()) {
+    points.insert(points.end(), outliers.begin(), outliers.end());
+    if (o.normals) normals.resize(points.size(), MS::Vector<m>::Zero());
+  }
 }
 
 template <int m>

@@ -528,16 +528,32 @@ int run_main(const char* name, const std::string& out_of_memory_hint, Body body)
   }
 }
 
+#ifndef MESHLESS_MAX_DIMENSION
+#define MESHLESS_MAX_DIMENSION 6
+#endif
+
 /// calls `f(std::integral_constant<int, m>())` for the ambient dimension
-/// `m` = `dimension` (3 to 6) and returns its exit code.
+/// `m` = `dimension` (3 to 6; up to the build's MESHLESS_MAX_DIMENSION) and
+/// returns its exit code.
 template <class F>
 int dispatch_dimension(int dimension, F f) {
+  if (dimension < 3 || dimension > 6) throw Bad_input("--dimension must be 3, 4, 5 or 6");
+  if (dimension > MESHLESS_MAX_DIMENSION)
+    throw Bad_input("this build handles --dimension 3 to " + std::to_string(MESHLESS_MAX_DIMENSION) +
+                    " only (configured with MESHLESS_MAX_DIMENSION=" + std::to_string(MESHLESS_MAX_DIMENSION) +
+                    "); rebuild with a higher MESHLESS_MAX_DIMENSION, up to 6");
   switch (dimension) {
     case 3: return f(std::integral_constant<int, 3>());
+#if MESHLESS_MAX_DIMENSION >= 4
     case 4: return f(std::integral_constant<int, 4>());
+#endif
+#if MESHLESS_MAX_DIMENSION >= 5
     case 5: return f(std::integral_constant<int, 5>());
+#endif
+#if MESHLESS_MAX_DIMENSION >= 6
     case 6: return f(std::integral_constant<int, 6>());
-    default: throw Bad_input("--dimension must be 3, 4, 5 or 6");
+#endif
+    default: throw Bad_input("--dimension " + std::to_string(dimension) + " is not built");
   }
 }
 

@@ -312,6 +312,31 @@ class Arguments(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "normals are defined on hypersurfaces only"):
             ms.subdivide(sphere_points(400, 4), 1, manifold_dimension=2, normals=True)
 
+    def test_outliers(self):
+        points = sphere_points(800)
+        rng = np.random.default_rng(20261218)
+        far = rng.normal(size=(8, 3))
+        far *= (10.0 + 90.0 * rng.random((8, 1))) / np.linalg.norm(far, axis=1, keepdims=True)
+        dirty = np.insert(points, [100 * k + 50 for k in range(8)], far, axis=0)
+        clean = ms.subdivide(points, 1)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            out = ms.subdivide(dirty, 1)
+        # the sphere as without them, the outliers copied unchanged after it
+        self.assertTrue(np.array_equal(out[:len(clean)], clean))
+        self.assertTrue(np.array_equal(out[len(clean):], far))
+        self.assertTrue(any("set aside 8 isolated points (outliers; the first is point 50" in str(w.message)
+                            for w in caught))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            self.assertTrue(np.array_equal(ms.subdivide(dirty, 1, outliers="drop"), clean))
+            fine, normals = ms.subdivide(dirty, 1, normals=True)
+        self.assertTrue(np.array_equal(normals[len(clean):], np.zeros((8, 3))))
+        with self.assertRaisesRegex(ValueError, "band"):
+            ms.subdivide(dirty, 1, outliers="keep")
+        with self.assertRaisesRegex(ValueError, "unknown outliers 'some'"):
+            ms.subdivide(dirty, 1, outliers="some")
+
     def test_threads_do_not_change_the_result(self):
         points = sphere_points(300)
         self.assertTrue(np.array_equal(ms.subdivide(points, oracle="extrinsic", threads=1),

@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Isolated points (outliers) of a point cloud: the points of the small
+// groups that lie far from the rest, found from the cloud's own spacing, so
+// that a front end can set them aside before the band is built.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_ISOLATED_POINTS_H
+#define CGAL_MESHLESS_SUBDIVISION_ISOLATED_POINTS_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// The criterion of `find_isolated_points()`.
+struct Isolated_points_parameters {
+  /// the typical spacing of the cloud is this quantile of the distances of
+  /// the points to their nearest neighbours (0.9: a sampling whose density
+  /// varies across the cloud is measured at its sparse end, and up to 10% of
+  /// the points may be outliers without moving it)
+  double spacing_quantile = 0.9;
+  /// two points are linked when they are within this many typical spacings
+  double link_factor = 4.;
+  /// a group of linked points with fewer points than this is isolated: 18 is
+  /// the fewest points the fast-marching oracle can fit its tangent spaces to
+  /// with its default `pca_neighbors` 8 (2 (pca_neighbors + 1))
+  std::size_t minimum_part_size = 18;
+};
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// returns the indices (increasing) of the isolated points of `points`: the
+/// points of the groups of fewer than `minimum_part_size` points that no
+/// chain of links joins to the rest, two points being linked when they are
+/// within `link_factor` times the cloud's typical spacing (the
+/// `spacing_quantile` of the nearest-neighbour distances).  Scans have such
+/// outliers; left in, they force a band wide enough to reach them.  The
+/// criterion is relative to the cloud's spacing: it does not change when the
+/// cloud is moved or scaled.  Returns nothing when every part is large
+/// enough, when none is, when the cloud has fewer than
+/// `2 minimum_part_size` points, or when its spacing is 0 or its squared
+/// distances overflow (the oracle refuses such clouds with its own message).
+/// O(n log n) for a cloud sampling a manifold.
+/// Throws `std::invalid_argument` if a coordinate is NaN or infinite, or a
+/// parameter is out of range.
+template <int m>
+std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
+                                              const Isolated_points_parameters& parameters = {}) {
+  if (!(parameters.spacing_quantile > 0. && parameters.spacing_quantile <= 1.))
+    throw std::invalid_argument("spacing_quantile must be in (0, 1], got " +
+                                std::to_string(parameters.spacing_quantile));
+  if (!(parameters.link_factor >= 1. && std::isfinite(parameters.link_factor)))
+    throw std::invalid_argument("link_factor must be at least 1, got " + std::to_string(parameters.link_factor));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].allFinite())
+      throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
+  const std::size_t n = points.size();
+  if (parameters.minimum_part_size < 2 || n < 2 * parameters.minimum_part_size) return {};
+
+  internal::K_nearest_neighbors<m> nearest;
+  nearest.compute(points, 1);
+  std::vector<double> d = nearest.distance;
+  const std::size_t q = std::min(n - 1, std::size_t(std::floor(parameters.spacing_quantile * double(n - 1))));
+  std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
+  const double spacing = d[q];
+  const double link = parameters.link_factor * spacing;
+  // (exact duplicates, or coordinates whose squared distances overflow: the caller's to refuse)
+  if (!(spacing > 0.) || !std::isfinite(link * link)) return {};
+
+  // the parts: union-find over the links, by a hash grid of cells the link's length
+  internal::Point_hash_grid<m> grid;
+  grid.build(points, link);
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto root = [&parent](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    grid.for_each_in_ball(points[i], link, [&](std::size_t j, double) {
+      const std::size_t a = root(i), b = root(j);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    });
+  std::vector<std::size_t> size(n, 0);
+  for (std::size_t i = 0; i < n; ++i) ++size[root(i)];
+  std::vector<std::size_t> isolated;
+  for (std::size_t i = 0; i < n; ++i)
+    if (size[root(i)] < parameters.minimum_part_size) isolated.push_back(i);
+  if (isolated.size() == n) return {};  // no part large enough: nothing to set apart from
+  return isolated;
+}
+
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_ISOLATED_POINTS_H
