@@ -11,8 +11,10 @@
 
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle_parameters.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/Implicit_surface.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 
 #include <CGAL/tags.h>
@@ -49,23 +51,6 @@ struct Phase_timer {
 #else
     (void)what;
 #endif
-  }
-};
-
-/// A union-find over indices.
-struct Union_find {
-  std::vector<std::size_t> parent;
-  explicit Union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), std::size_t(0)); }
-  std::size_t find(std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
   }
 };
 
@@ -240,7 +225,7 @@ class Offset_band {
     // a band that cannot connect the points: the union of balls is connected
     // iff every edge of the Euclidean minimum spanning tree is shorter than
     // the sum of the radii of its ends
-    const double mst = longest_mst_edge(knn);
+    const double mst = longest_mst_edge<m>(points_, knn);
     connecting_radius_ = 0.5 * mst * 1.1 + 2. * dx_;
     if (parameters_.expect_connected) {
       Union_find uf(n);
@@ -251,30 +236,14 @@ class Offset_band {
           const std::size_t q = knn.index[i * k + j];
           if (knn.distance[i * k + j] < radii_[i] + radii_[q] && uf.unite(i, q)) --comps;
         }
-      if (comps > 1 && !balls_connected(uf, comps)) throw_disconnected("the balls of the band", connecting_radius_);
+      if (comps > 1 && !balls_connected<m>(points_, radii_, uf, comps))
+        throw_disconnected("the balls of the band", connecting_radius_);
     }
 
     timer("knn");
-    // per-point normal-space projectors by local PCA
-    normal_projectors_.assign(n, Matrix::Zero());
-    std::vector<double> pca_residuals(n, 0.);
-    parallel_for<ConcurrencyTag>(0, n, [&](std::size_t i) {
-      Vector c = points_[i];
-      for (std::size_t j = 0; j < k; ++j) c += points_[knn.index[i * k + j]];
-      c /= double(k + 1);
-      Matrix cov = (points_[i] - c) * (points_[i] - c).transpose();
-      for (std::size_t j = 0; j < k; ++j) {
-        const Vector e = points_[knn.index[i * k + j]] - c;
-        cov.noalias() += e * e.transpose();
-      }
-      Eigen::SelfAdjointEigenSolver<Matrix> es(cov);
-      const auto nrm = es.eigenvectors().leftCols(m - d);
-      normal_projectors_[i] = nrm * nrm.transpose();
-      // the RMS distance of the neighbourhood to its tangent plane: noise (and curvature)
-      pca_residuals[i] = std::sqrt(std::max(0., es.eigenvalues().head(m - d).sum()) / double(k + 1));
-    });
-    h_surface_ = parameters_.surface_bandwidth_factor * mean_nn;
-    surface_grid_.build(points_, 3. * h_surface_);
+    // per-point normal-space projectors by local PCA, and the implicit surface
+    const std::vector<double> pca_residuals = surface_.template build<ConcurrencyTag>(
+        points_, knn, d, parameters_.surface_bandwidth_factor * mean_nn);
 
     // the noise: how far the points are from their implicit surface
     double noise = 0.;
@@ -356,12 +325,12 @@ class Offset_band {
           [&](const Vector& centre, double reach) {
             // the points that can matter anywhere within reach of the centre
             std::vector<std::size_t> near;
-            surface_grid_.for_each_in_ball(centre, 3. * h_surface_ + reach,
-                                           [&](std::size_t j, double) { near.push_back(j); });
+            surface_.grid().for_each_in_ball(centre, 3. * surface_.bandwidth() + reach,
+                                              [&](std::size_t j, double) { near.push_back(j); });
             // (the block test takes the smooth estimate alone: the distance to
             // the nearest point's plane jumps where the nearest point changes)
             return [this, near](const Vector& x, bool lipschitz_part = false) {
-              return surface_distance(x, near, lipschitz_part);
+              return surface_.surface_distance(x, near, lipschitz_part);
             };
           },
           w);
@@ -399,81 +368,16 @@ class Offset_band {
   /// minimum spanning tree).
   double connecting_radius() const { return connecting_radius_; }
   /// returns the hash grid of the points, of cell 3 h.
-  const Point_hash_grid<m>& point_grid() const { return surface_grid_; }
+  const Point_hash_grid<m>& point_grid() const { return surface_.grid(); }
   /// returns the warnings of the last `estimate_surface()`.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   /// returns the estimated distance from `x` to the implicit surface of the
   /// points (see `Fast_marching_oracle`; infinity far from the points).
-  double surface_distance(const Vector& x) const {
-    thread_local std::vector<std::size_t> near;
-    near.clear();
-    surface_grid_.for_each_in_ball(x, 3. * h_surface_, [&](std::size_t j, double) { near.push_back(j); });
-    return surface_distance(x, near);
-  }
+  double surface_distance(const Vector& x) const { return surface_.surface_distance(x); }
 
-  // the component of v in the tangent space at g (the m-d largest
-  // eigenvectors of the averaged normal projector span the normal space)
-  Vector tangent(const Vector& g, const Vector& v) const {
-    Vector a;
-    Matrix p;
-    if (!surface_frame(g, a, p)) return v;
-    Eigen::SelfAdjointEigenSolver<Matrix> es(p);
-    const auto nrm = es.eigenvectors().rightCols(m - parameters_.manifold_dimension);
-    return v - nrm * (nrm.transpose() * v);
-  }
-
-  // The sums behind the implicit surface at x: over the points p_j within
-  // the support 3 h of x, the Gaussian weights w_j = exp(-|p_j - x|^2 / h^2),
-  // their sums of w_j p_j and of w_j P_j (the normal-space projectors), and
-  // the nearest point (the smallest index among equally near ones).
-  struct Surface_sums {
-    double weight = 0.;
-    Vector a = Vector::Zero();
-    Matrix p = Matrix::Zero();
-    std::size_t nearest = std::numeric_limits<std::size_t>::max();
-    double nearest_d2 = std::numeric_limits<double>::infinity();
-  };
-
-  // adds point j, at squared distance d2 from x, to the sums (nothing beyond the support)
-  void add_to_surface_sums(Surface_sums& s, std::size_t j, double d2) const {
-    if (d2 > 9. * h_surface_ * h_surface_) return;
-    const double inv_h2 = 1. / (h_surface_ * h_surface_);
-    const double w = std::exp(-d2 * inv_h2);
-    s.weight += w;
-    s.a += w * points_[j];
-    s.p += w * normal_projectors_[j];
-    if (d2 < s.nearest_d2 || (d2 == s.nearest_d2 && j < s.nearest)) {
-      s.nearest_d2 = d2;
-      s.nearest = j;
-    }
-  }
-
-  // a(x) and the averaged normal projector P(x); false far from the points
-  bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
-    Surface_sums s;
-    surface_grid_.for_each_in_ball(x, 3. * h_surface_,
-                                   [&](std::size_t j, double d2) { add_to_surface_sums(s, j, d2); });
-    if (!(s.weight > 0.)) return false;
-    a = s.a / s.weight;
-    p = s.p / s.weight;
-    return true;
-  }
-
-  // surface_distance(x) over the candidate points `near` (a superset of
-  // the points within the support of x); with `smooth_only`, the first
-  // estimate alone, sqrt((x-a)^T P (x-a)), a lower bound that varies
-  // continuously with x
-  double surface_distance(const Vector& x, const std::vector<std::size_t>& near, bool smooth_only = false) const {
-    Surface_sums s;
-    for (std::size_t j : near) add_to_surface_sums(s, j, (points_[j] - x).squaredNorm());
-    if (!(s.weight > 0.)) return std::numeric_limits<double>::infinity();
-    const Vector e = x - s.a * (1. / s.weight);
-    const double smooth = std::max(0., e.dot(s.p * e) / s.weight);
-    if (smooth_only) return std::sqrt(smooth);
-    const Vector f = x - points_[s.nearest];
-    return std::sqrt(std::max(smooth, f.dot(normal_projectors_[s.nearest] * f)));
-  }
+  // the component of v in the tangent space at g (see Implicit_surface)
+  Vector tangent(const Vector& g, const Vector& v) const { return surface_.tangent(g, v); }
 
 
   /// throws `std::invalid_argument`: the band of `what` does not connect
@@ -489,58 +393,10 @@ class Offset_band {
   }
 
  private:
-  double longest_mst_edge(const K_nearest_neighbors<m>& knn) const {
-    const std::size_t n = points_.size(), k = knn.k;
-    std::vector<std::pair<double, std::array<std::size_t, 2>>> edges;
-    edges.reserve(n * k);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = 0; j < k; ++j) edges.push_back({knn.distance[i * k + j], {i, knn.index[i * k + j]}});
-    std::sort(edges.begin(), edges.end());
-    Union_find uf(n);
-    std::size_t comps = n;
-    double longest = 0.;
-    for (const auto& e : edges)
-      if (uf.unite(e.second[0], e.second[1])) {
-        longest = std::max(longest, e.first);
-        --comps;
-      }
-    if (comps == 1) return longest;
-    // the k-nearest-neighbour graph falls apart: Prim's algorithm on all pairs
-    std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    std::vector<bool> in(n, false);
-    best[0] = 0.;
-    longest = 0.;
-    for (std::size_t it = 0; it < n; ++it) {
-      std::size_t u = n;
-      for (std::size_t i = 0; i < n; ++i)
-        if (!in[i] && (u == n || best[i] < best[u])) u = i;
-      in[u] = true;
-      longest = std::max(longest, best[u]);
-      for (std::size_t i = 0; i < n; ++i)
-        if (!in[i]) best[i] = std::min(best[i], (points_[i] - points_[u]).norm());
-    }
-    return longest;
-  }
-
-  // whether the union of balls is connected, given the components of the
-  // k-nearest-neighbour pairs whose balls meet (exact, by all pairs between components)
-  bool balls_connected(Union_find& uf, std::size_t comps) const {
-    const std::size_t n = points_.size();
-    for (std::size_t i = 0; i < n && comps > 1; ++i)
-      for (std::size_t j = i + 1; j < n && comps > 1; ++j)
-        if (uf.find(i) != uf.find(j) && (points_[i] - points_[j]).norm() < radii_[i] + radii_[j] && uf.unite(i, j))
-          --comps;
-    return comps == 1;
-  }
-
-  // the connected components of the natural-neighbour graph: each point's
-
   Fast_marching_oracle_parameters parameters_;
   Point_vector<m> points_;
   std::vector<double> radii_;
-  std::vector<Matrix, Eigen::aligned_allocator<Matrix>> normal_projectors_;
-  Point_hash_grid<m> surface_grid_;
-  double h_surface_ = 0.;
+  Implicit_surface<m> surface_;
   double surface_band_half_width_ = 0.;
   double noise_amplitude_ = 0.;
   double mean_nn_ = 0.;

@@ -12,6 +12,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
+#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
 
 #include <algorithm>
