@@ -1,0 +1,135 @@
+// Copyright (c) 2026 The Meshless subdivision authors.
+// SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
+//
+// The blocks of the sparse band grid (Sparse_band_grid.h): their layout,
+// the grid's origin, the blocks that a ball meets and the memory estimate
+// of a band, counted before it is allocated.
+
+#ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_BAND_BLOCKS_H
+#define CGAL_MESHLESS_SUBDIVISION_INTERNAL_BAND_BLOCKS_H
+
+#include <CGAL/Meshless_subdivision/Point_traits.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Meshless_subdivision {
+namespace internal {
+
+/// The memory a sparse band grid and its fast-marching workspace need per
+/// vertex slot (allocated vertex of a block), in bytes: the band flag (1),
+/// the tentative and the finalised distance (4 + 4, single precision), the
+/// state (1) and the label (4).
+constexpr double fast_marching_bytes_per_slot = 14.;
+
+/// The blocks of a sparse band grid of R^m (see `Sparse_band_grid`): cubes
+/// of 4^m vertices, addressed by integer block coordinates of `key_bits`
+/// bits each.
+template <int m>
+struct Band_blocks {
+  /// the side of a block, in vertices
+  static constexpr int block_side = 4;
+  /// the number of vertices of a block, 4^m
+  static constexpr std::uint32_t block_size = 1u << (2 * m);
+  /// the bits of a block coordinate in a hash key
+  static constexpr int key_bits = 64 / m;
+
+  // The memory estimate of a band: per candidate block (one that meets a
+  // ball: its flags and its hash-map entry) and per block kept
+  // (`band_fraction` of the candidates: the workspace's slots, the entry
+  // and the neighbour table).  `single_ball` is positive when one ball
+  // alone would exceed `stop_bytes` (counted without storing its blocks:
+  // a ball fills about half its box of blocks, or more): then the
+  // estimate, extrapolated to all the points.  Counting stops after
+  // `stop_blocks` candidates, which exceed `stop_bytes`.
+  struct Estimate {
+    double per_candidate = double(block_size) * 1. + 64.;
+    double per_block = double(block_size) * fast_marching_bytes_per_slot + 48. + 8. * m;
+    double band_fraction;
+    double single_ball = 0.;
+    std::size_t stop_blocks;
+    Estimate(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double fraction,
+             double stop_bytes)
+        : band_fraction(fraction) {
+      const double side = dx * block_side;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        double in_box = 1.;
+        for (int k = 0; k < m; ++k) in_box *= std::floor(2. * radii[i] / side) + 2.;
+        if (bytes(in_box * 0.5) > stop_bytes) {
+          single_ball = bytes(in_box * 0.5) * std::max(1., double(points.size()) / 8.);
+          break;
+        }
+      }
+      stop_blocks = std::size_t(stop_bytes / (per_candidate + band_fraction * per_block)) + 1;
+    }
+    double bytes(double blocks) const { return blocks * per_candidate + blocks * band_fraction * per_block; }
+  };
+
+  // the grid's origin: below the balls of `radii` around `points`, a multiple
+  // of dx; throws `std::length_error` when an axis has too many blocks for a key
+  static Vector<m> make_origin(const Point_vector<m>& points, const std::vector<double>& radii, double dx) {
+    Vector<m> lo = Vector<m>::Constant(std::numeric_limits<double>::infinity());
+    Vector<m> hi = -lo;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      lo = lo.cwiseMin(points[i] - Vector<m>::Constant(radii[i]));
+      hi = hi.cwiseMax(points[i] + Vector<m>::Constant(radii[i]));
+    }
+    for (int k = 0; k < m; ++k) {
+      lo[k] = dx * std::floor(lo[k] / dx) - 2. * dx;  // a multiple of dx: the grid does not move with the data
+      if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
+        std::ostringstream os;
+        os << "the grid of spacing " << dx << " has more than " << (std::int64_t(1) << key_bits) * block_side
+           << " vertices along axis " << k << " (the points, widened by the band radius "
+           << *std::max_element(radii.begin(), radii.end()) << ", span " << hi[k] - lo[k]
+           << "); increase grid_spacing or reduce band_radius";
+        throw std::length_error(os.str());
+      }
+    }
+    return lo;
+  }
+
+  // calls `f(b)` for the block coordinates b of every block whose vertices'
+  // box meets the ball of centre p and radius r (origin `org`, spacing dx)
+  template <class F>
+  static void for_each_block_meeting_ball(const Vector<m>& org, double dx, const Vector<m>& p, double r,
+                                          const F& f) {
+    const double side = dx * block_side;
+    std::array<std::int64_t, m> lo, hi, b;
+    for (int i = 0; i < m; ++i) {
+      lo[i] = std::max<std::int64_t>(0, std::int64_t(std::floor((p[i] - r - org[i]) / side)));
+      hi[i] = std::int64_t(std::floor((p[i] + r - org[i]) / side));
+    }
+    b = lo;
+    const double r2 = r * r;
+    for (;;) {
+      // the squared distance from p to the box of the block's vertices
+      double d2 = 0.;
+      for (int i = 0; i < m; ++i) {
+        const double a = org[i] + side * double(b[i]), e = a + dx * (block_side - 1);
+        const double t = p[i] < a ? a - p[i] : (p[i] > e ? p[i] - e : 0.);
+        d2 += t * t;
+      }
+      if (d2 <= r2) f(b);
+      int i = 0;
+      for (; i < m; ++i) {
+        if (++b[i] <= hi[i]) break;
+        b[i] = lo[i];
+      }
+      if (i == m) return;
+    }
+  }
+};
+
+}  // namespace internal
+}  // namespace Meshless_subdivision
+}  // namespace CGAL
+
+#endif  // CGAL_MESHLESS_SUBDIVISION_INTERNAL_BAND_BLOCKS_H
