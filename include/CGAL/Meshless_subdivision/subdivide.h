@@ -15,7 +15,7 @@
 #include <CGAL/Meshless_subdivision/internal/output_normals.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 #include <CGAL/Meshless_subdivision/internal/point_range.h>
-#include <CGAL/Meshless_subdivision/internal/point_order.h>
+#include <CGAL/Meshless_subdivision/internal/subdivision_levels.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -86,77 +86,6 @@ struct Default_subdivision_visitor {
   template <class Oracle>
   void after_reset(const Oracle&, const Progress&) {}
 };
-
-namespace internal {
-
-/// removes from `points[first, end)` the points equal to an earlier point
-/// of `points`, keeping the order of the rest; returns how many it removed.
-template <int m>
-std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first) {
-  return remove_points_if_not<m>(points, [first](std::size_t i, std::size_t f) { return i < first || f == i; });
-}
-
-// whether `Oracle` has reset(points, Centroid_use)
-template <class Oracle, class = void>
-struct has_reset_for_use : std::false_type {};
-template <class Oracle>
-struct has_reset_for_use<Oracle, decltype(void(std::declval<Oracle&>().reset(
-                                     std::declval<const Point_vector<Oracle::dimension>&>(), Centroid_use::any)))>
-    : std::true_type {};
-
-// whether `Oracle` has reset(points, natural_neighbor_pairs)
-template <class Oracle, class = void>
-struct has_reset_with_pairs : std::false_type {};
-template <class Oracle>
-struct has_reset_with_pairs<Oracle, decltype(void(std::declval<Oracle&>().reset(
-                                        std::declval<const Point_vector<Oracle::dimension>&>(),
-                                        std::declval<const std::vector<std::array<std::size_t, 2>>&>())))>
-    : std::true_type {};
-
-// the object a named parameter given by value or by std::ref() refers to
-template <class T>
-T& unwrap_reference(T& t) {
-  return t;
-}
-template <class T>
-T& unwrap_reference(std::reference_wrapper<T>& t) {
-  return t.get();
-}
-
-// whether the averaging masks of `Masks` are one-ring masks (N_p or {p} ∪ N_p):
-// the optional `one_ring_averaging` of `SubdivisionMasks`, false when absent
-template <class Masks, class = void>
-struct has_one_ring_averaging : std::false_type {};
-template <class Masks>
-struct has_one_ring_averaging<Masks, typename std::enable_if<Masks::one_ring_averaging>::type> : std::true_type {};
-
-// resets `oracle` on `points` before the averaging: telling it so when it
-// can use it and the masks' averaging masks are one-ring masks
-template <class Oracle, class Masks>
-void reset_for_averaging(Oracle& oracle, const Point_vector<Oracle::dimension>& points, const Masks&) {
-  if constexpr (has_reset_for_use<Oracle>::value && has_one_ring_averaging<Masks>::value)
-    oracle.reset(points, Centroid_use::averaging);
-  else
-    oracle.reset(points);
-}
-
-// resets `oracle` on the input points, with their natural-neighbour pairs when given
-template <class Oracle>
-void reset_on_input(Oracle& oracle, const Point_vector<Oracle::dimension>& points,
-                    const std::vector<std::array<std::size_t, 2>>& pairs) {
-  if (pairs.empty()) {
-    oracle.reset(points);
-    return;
-  }
-  if constexpr (has_reset_with_pairs<Oracle>::value)
-    oracle.reset(points, pairs);
-  else
-    throw std::invalid_argument(
-        "natural_neighbor_pairs were given, but this oracle computes its own natural neighbours "
-        "(it has no reset(points, pairs)): leave natural_neighbor_pairs empty");
-}
-
-}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
@@ -234,43 +163,6 @@ bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, cons
   points.swap(moved);
   return true;
 }
-
-namespace internal {
-
-// chooses `count` of the natural-neighbour pairs `pairs` of the oracle's
-// points, spread evenly over the surface: by decreasing geodesic length
-// (ties: the order of `pairs`), in passes that each take a pair only when
-// neither of its points is in a pair taken before in the pass; returns the
-// chosen pairs in the order of `pairs`.
-template <class Oracle>
-std::vector<std::array<std::size_t, 2>> longest_spread_pairs(const Oracle& oracle,
-                                                             const std::vector<std::array<std::size_t, 2>>& pairs,
-                                                             std::size_t count) {
-  std::vector<double> length(pairs.size());
-  for (std::size_t e = 0; e < pairs.size(); ++e) length[e] = oracle.geodesic_distance(pairs[e][0], pairs[e][1]);
-  std::vector<std::size_t> order(pairs.size());
-  for (std::size_t e = 0; e < order.size(); ++e) order[e] = e;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return length[a] > length[b]; });
-  std::vector<char> taken(pairs.size(), 0);
-  std::vector<std::size_t> pass(oracle.number_of_points(), 0);
-  std::size_t chosen = 0;
-  for (std::size_t round = 1; chosen < count; ++round) {
-    for (std::size_t e : order) {
-      if (chosen == count) break;
-      if (taken[e] || pass[pairs[e][0]] == round || pass[pairs[e][1]] == round) continue;
-      taken[e] = 1;
-      pass[pairs[e][0]] = pass[pairs[e][1]] = round;
-      ++chosen;
-    }
-  }
-  std::vector<std::array<std::size_t, 2>> out;
-  out.reserve(count);
-  for (std::size_t e = 0; e < pairs.size(); ++e)
-    if (taken[e]) out.push_back(pairs[e]);
-  return out;
-}
-
-}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// runs meshless subdivision (Algorithm 1) on `points`, in the engine's own
