@@ -697,7 +697,10 @@ TEST(Fast_marching_oracle, AveragingGridFindsTheNaturalNeighbours) {
 
 // Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood
 // (the lattice's 10th neighbour is 0.2 away), farther than the band of
-// radius 0.09: no natural neighbour across them.
+// radius 0.07: no natural neighbour across them.  (The bands' balls leave a
+// gap of 0.05, two grid spacings, wherever the lattice falls; a radius of
+// 0.09 leaves 0.01, under one spacing, and whether the bands' grids meet
+// then depends on where the lattice cuts the gap.)
 TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
   Point_vector<3> pts = sheet(20, 0.1, 0.);
   const std::size_t half = pts.size();
@@ -711,7 +714,7 @@ TEST(Fast_marching_oracle, IntrinsicSeparationOfParallelSheets) {
       if ((i < half) != (knn.index[i * 10 + j] < half)) ++crossing;
   EXPECT_GT(crossing, pts.size() / 2);
   Fast_marching_oracle_parameters prm;
-  prm.band_radius = 0.09;
+  prm.band_radius = 0.07;
   prm.expect_connected = false;
   Parallel_oracle<3> o(prm);
   o.reset(pts);
@@ -1029,7 +1032,7 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
     if (pts[j].dot(pts[0]) < pts[q].dot(pts[0])) q = j;
   ASSERT_LT(pts[q].dot(pts[0]), -0.99);
   const std::vector<std::size_t> mask = {0, o.natural_neighbors(0).front(), q, o.natural_neighbors(q).front()};
-  const std::vector<double> w = {0.3, 0.2, 0.25, 0.25};
+  const std::vector<double> w = {0.35, 0.2, 0.25, 0.2};  // (p's side weighs 0.55)
   Vector<3> e = Vector<3>::Zero();
   for (std::size_t k = 0; k < mask.size(); ++k) e += w[k] * pts[mask[k]];
   ASSERT_LT(e.norm(), 0.2);  // far inside: beyond the projector's reach
@@ -1038,7 +1041,7 @@ TEST(Fast_marching_oracle, CentroidOfAMaskAroundAThinPart) {
   const Vector<3> g = o.weighted_centroid(mask, w);
   EXPECT_EQ(o.statistics().far_starts, 1u);
   EXPECT_NEAR(g.norm(), 1., 2e-3);
-  // the nearest mask point to e is p (weight 0.3 pulls e towards it): g stays on p's side
+  // the nearest mask point to e is on p's side (weights 0.55 against 0.45): g stays on that side
   EXPECT_GT(g.dot(pts[0]), 0.9);
   Extrinsic_oracle<3, Alexa_adamson_projector<3>, CGAL::Parallel_tag> x;
   x.reset(pts);

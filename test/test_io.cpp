@@ -522,7 +522,8 @@ TEST_F(IO_test, ANameTooLongForItsTemporaryFileIsRefusedBeforeWriting) {
   const std::size_t suffix = std::strlen(".tmp-XXXXXX");
   const std::string too_long = std::string(static_cast<std::size_t>(name_max) - suffix - 3, 'a') + ".xyz";
   const std::string longest = std::string(static_cast<std::size_t>(name_max) - suffix - 4, 'a') + ".xyz";
-  EXPECT_REFUSED(MS::check_output_path<3>(path(too_long)), "temporary", std::to_string(name_max).c_str());
+  const std::string name_max_text = std::to_string(name_max);  // (outlives the macro's list of keys)
+  EXPECT_REFUSED(MS::check_output_path<3>(path(too_long)), "temporary", name_max_text.c_str());
   EXPECT_TRUE(files(dir_).empty());
   const auto p = awkward_points<3>(20);
   MS::check_output_path<3>(path(longest));

@@ -82,11 +82,13 @@ struct Band_blocks {
       lo = lo.cwiseMin(points[i] - Vector<m>::Constant(radii[i]));
       hi = hi.cwiseMax(points[i] + Vector<m>::Constant(radii[i]));
     }
-    // The lattice is anchored at the first point: it moves with the cloud, so that a translated cloud
-    // is marched on the translated grid (a lattice anchored at the coordinates' origin would cut a
-    // translated cloud differently), and it is the same for a refinement, whose first points are
-    // the previous points.
-    const Vector<m> anchor = points.empty() ? Vector<m>::Zero() : Vector<m>(points[0]);
+    // The lattice is anchored half a cell from the first point along every axis: it moves with
+    // the cloud, so that a translated cloud is marched on the translated grid (a lattice anchored
+    // at the coordinates' origin would cut a translated cloud differently); it is the same for a
+    // refinement, whose first points are the previous points; and the rotations of the cube map
+    // it to the lattice of the rotated cloud (-dx/2 and dx/2 are a cell apart).
+    const Vector<m> anchor =
+        points.empty() ? Vector<m>::Zero() : Vector<m>(points[0] + Vector<m>::Constant(0.5 * dx));
     for (int k = 0; k < m; ++k) {
       lo[k] = anchor[k] + dx * std::floor((lo[k] - anchor[k]) / dx) - 2. * dx;
       if ((hi[k] - lo[k]) / dx / block_side + 2. >= double(std::int64_t(1) << key_bits)) {
