@@ -34,5 +34,6 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   cxx="${CXX:-$(command -v clang++ || true)}"
   [ -n "$cxx" ] && compiler=(-DCMAKE_CXX_COMPILER="$cxx")
 fi
-cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release "${compiler[@]}" >/dev/null
+# (MESHLESS_CMAKE_ARGS: more cache settings, e.g. those of scripts/sanitize.sh)
+cmake -S "$repo" -B "$build" -DCMAKE_BUILD_TYPE=Release "${compiler[@]}" ${MESHLESS_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build" -j"$(nproc)" ${MESHLESS_BUILD_TARGETS:+--target $MESHLESS_BUILD_TARGETS}
