@@ -117,6 +117,12 @@ template <int m>
 MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
                                                          const MS::Farthest_point_simplification_parameters& parameters);
 
+/// the part of each point of `points` (`MS::find_point_parts<m>(points)`
+/// with the default criterion), numbered from 0 in the order of the parts'
+/// first points.
+template <int m>
+std::vector<std::size_t> point_parts(const MS::Point_vector<m>& points);
+
 /// `MS::find_isolated_points<m>(points)` with the default criterion and the
 /// given `minimum_part_size` (the indices of the outliers, increasing).
 template <int m>

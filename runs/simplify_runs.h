@@ -25,6 +25,11 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
 }
 
 template <int m>
+std::vector<std::size_t> point_parts(const MS::Point_vector<m>& points) {
+  return MS::find_point_parts<m>(points).part;
+}
+
+template <int m>
 std::vector<std::size_t> isolated_points(const MS::Point_vector<m>& points, std::size_t minimum_part_size) {
   MS::Isolated_points_parameters parameters;
   parameters.minimum_part_size = minimum_part_size;

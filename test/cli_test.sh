@@ -765,6 +765,38 @@ expect_refusal "--keep-outliers: the band must reach the outliers" 2 "band" "$wo
 expect_refusal "--drop-outliers with --keep-outliers" 2 "contradict" "$work/sphere_outliers.xyz" "$o" \
   --drop-outliers --keep-outliers
 
+# Clouds in parts: two copies of the nf-point sphere, 3 apart.  Each part is
+# subdivided on its own: the first part's output is the lone sphere's, line
+# for line, and the second's is it moved by (3, 0, 0) up to rounding;
+# --expect-connected refuses the cloud.
+cp "$work/sphere_fm.xyz" "$work/two_spheres.xyz"
+awk '{ printf "%.17g %s %s\n", $1 + 3, $2, $3 }' "$work/sphere_fm.xyz" >> "$work/two_spheres.xyz"
+if run "$work/sphere_fm.xyz" "$work/one.xyz" -q && run "$work/two_spheres.xyz" "$work/two.xyz"; then
+  one=$(wc -l < "$work/one.xyz")
+  two=$(wc -l < "$work/two.xyz")
+  same=$(head -n "$one" "$work/two.xyz" | cmp -s - "$work/one.xyz" && echo yes || echo no)
+  moved=$(tail -n +"$((one + 1))" "$work/two.xyz" | awk 'NR == FNR { x[FNR] = $1; y[FNR] = $2; z[FNR] = $3; next }
+            { d = ($1 - 3 - x[FNR]) ^ 2 + ($2 - y[FNR]) ^ 2 + ($3 - z[FNR]) ^ 2; if (d > w) w = d }
+            END { printf "%.3g\n", sqrt(w) }' "$work/one.xyz" -)
+  if [ "$two" = $((2 * one)) ] && [ "$same" = yes ] && awk -v w="$moved" 'BEGIN { exit !(w < 1e-9) }' &&
+     grep -q "the cloud has 2 separate parts ($nf, $nf points)" "$work/stderr" &&
+     awk -v v="$one" -v t=$((4 * nf - 6)) 'BEGIN { d = v - t; if (d < 0) d = -d; exit !(d <= 0.03 * t) }'; then
+    pass "two spheres 3 apart: each subdivided on its own, $one points each (4n-6 = $((4 * nf - 6))), the second the first moved (largest difference $moved)"
+  else
+    fail "two spheres 3 apart" "$two points (expected 2 x $one), first part the lone sphere's: $same, second moved by (3, 0, 0) within $moved; $(grep -m 1 'parts' "$work/stderr")"
+  fi
+else
+  fail "two spheres 3 apart" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+expect_refusal "two spheres 3 apart with --expect-connected" 2 "--expect-connected" "$work/two_spheres.xyz" "$o" \
+  --expect-connected --band-radius 0.2
+if run "$work/two_spheres.xyz" "$work/two_sized.xyz" -q --output-size 3000 &&
+   [ "$(wc -l < "$work/two_sized.xyz")" = 3000 ]; then
+  pass "two spheres, --output-size 3000: 3000 points, shared between the parts"
+else
+  fail "two spheres, --output-size 3000" "$(wc -l < "$work/two_sized.xyz" 2> /dev/null) points; $(head -c 300 "$work/stderr")"
+fi
+
 # ---------------------------------------------------------------------------
 # Signals: SIGINT, SIGTERM, SIGHUP and SIGPIPE sent during the work, and
 # SIGXFSZ from the file-size limit while writing: a message, no output, no

@@ -1386,7 +1386,8 @@ TEST(Fast_marching_oracle, TranslatedAndScaledCloudsGiveTheTransformedOutput) {
 // The outliers of a scan: 1% of the points scattered 10 to 100 radii away
 // from the 2144-point sphere, and a group of 5 points far from it, are found
 // exactly; the sphere alone, a torus, a flat torus in R^4 and a two-part cloud
-// have none; moving and scaling the cloud changes nothing.
+// have none; moving and scaling the cloud changes nothing.  Two spheres
+// far apart are two parts, in the order of their first points.
 TEST(Isolated_points, FindsTheOutliersAndNothingElse) {
   const Point_vector<3> sphere = regular_sphere_points<3>(2144, 1);
   EXPECT_TRUE(find_isolated_points<3>(sphere).empty());
@@ -1419,6 +1420,11 @@ TEST(Isolated_points, FindsTheOutliersAndNothingElse) {
   Point_vector<3> two = sphere;
   for (const auto& p : sphere) two.push_back(p + Vector<3>(10., 0., 0.));
   EXPECT_TRUE(find_isolated_points<3>(two).empty());
+  const Point_parts parts = find_point_parts<3>(two);
+  ASSERT_EQ(parts.size, (std::vector<std::size_t>{sphere.size(), sphere.size()}));
+  for (std::size_t i = 0; i < two.size(); ++i) EXPECT_EQ(parts.part[i], i < sphere.size() ? 0u : 1u);
+  EXPECT_EQ(find_point_parts<3>(sphere).size, std::vector<std::size_t>{sphere.size()});
+  EXPECT_EQ(find_point_parts<3>(dirty).size.size(), 1u + 21u + 1u);  // the sphere, 21 outliers, the group of 5
   EXPECT_TRUE(find_isolated_points<3>(torus_points(3000, 1., 0.35)).empty());
   Point_vector<4> flat;
   for (int i = 0; i < 40; ++i)

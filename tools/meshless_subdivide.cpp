@@ -107,6 +107,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
        "they are set aside before the band is built (with a warning) and copied to the end of OUTPUT unchanged")
       ("keep-outliers", "fast-marching, extrinsic: subdivide the isolated points with the rest instead of setting "
        "them aside (the band then reaches them)")
+      ("expect-connected", "fast-marching, extrinsic: refuse a cloud of several separate parts; without it each "
+       "part is subdivided on its own and the outputs follow each other in OUTPUT")
       ("quiet,q", "do not report the phases on stderr")
       ("version", "print the version and the licence, and exit")
       ("help,h", "print this help and exit");
@@ -192,6 +194,10 @@ bool parse_command_line(int argc, char** argv, Options& o) {
     throw Bad_input("the sphere oracle sets no point aside: drop --drop-outliers and --keep-outliers, or choose "
                     "--oracle fast-marching");
   o.outliers = vm.count("drop-outliers") ? Outliers::drop : vm.count("keep-outliers") ? Outliers::keep : Outliers::copy;
+  o.expect_connected = vm.count("expect-connected") > 0;
+  if (o.expect_connected && o.oracle == "sphere")
+    throw Bad_input("the sphere oracle has no band and no parts: drop --expect-connected, or choose --oracle "
+                    "fast-marching");
   o.quiet = vm.count("quiet") > 0;
   o.normals = o.dimension == 3 && MS::internal::lower_extension(o.output) == ".ply" && !vm.count("no-normals") &&
               (o.oracle == "sphere" || o.band.manifold_dimension == 2);

@@ -59,6 +59,8 @@ struct Options {
   bool project_to_sphere = false;
   bool merge_duplicates = false;
   Outliers outliers = Outliers::copy;
+  // refuse a cloud of several separate parts instead of subdividing each on its own
+  bool expect_connected = false;
   bool quiet = false;
   // the unit normals of the output points go to OUTPUT (m = 3, a PLY OUTPUT of a surface, not --no-normals)
   bool normals = false;

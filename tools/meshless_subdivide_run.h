@@ -212,18 +212,32 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points,
   subdivide_points<m>(o, report, points, meshless_runs::Oracle_kind::sphere, {}, normals);
 }
 
-/// sets the isolated points of `points` aside (`MS::find_isolated_points()`,
-/// its groups too small for the oracle's neighbourhoods), with a warning,
-/// and returns them; none with --keep-outliers.  `merged`: duplicates were
-/// merged before, so that the indices are those after the merge.
+/// the fewest points of a part the oracle can subdivide: 2 (pca_neighbors + 1)
+inline std::size_t smallest_part(const Options& o) {
+  return 2 * (std::size_t(std::max(o.band.parameters().pca_neighbors, 3)) + 1);
+}
+
+/// sets the isolated points of `points` aside (the points of its parts,
+/// `part`, too small for the oracle's neighbourhoods), with a warning, and
+/// returns them; none with --keep-outliers.  Removes them from `part` too.
+/// `merged`: duplicates were merged before, so that the indices are those
+/// after the merge.
 template <int m>
 MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::Point_vector<m>& points,
-                                       bool merged) {
+                                       std::vector<std::size_t>& part, bool merged) {
   if (o.outliers == Outliers::keep) return {};
-  const std::size_t part = 2 * (std::size_t(std::max(o.band.parameters().pca_neighbors, 3)) + 1);
-  const std::vector<std::size_t> isolated = meshless_runs::isolated_points<m>(points, part);
-  if (isolated.empty()) return {};
+  const std::size_t smallest = smallest_part(o);
+  std::vector<std::size_t> size;
+  for (std::size_t k : part) {
+    if (k >= size.size()) size.resize(k + 1, 0);
+    ++size[k];
+  }
+  std::vector<std::size_t> isolated;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (size[part[i]] < smallest) isolated.push_back(i);
+  if (isolated.empty() || isolated.size() == points.size() || points.size() < 2 * smallest) return {};
   MS::Point_vector<m> outliers, rest;
+  std::vector<std::size_t> rest_part;
   outliers.reserve(isolated.size());
   rest.reserve(points.size() - isolated.size());
   for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
@@ -232,24 +246,42 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
       ++k;
     } else {
       rest.push_back(points[i]);
+      rest_part.push_back(part[i]);
     }
   }
   report.warn("set aside " + std::to_string(isolated.size()) + " isolated point" +
               (isolated.size() == 1 ? "" : "s") + " (outliers; the first is point " + std::to_string(isolated[0]) +
               ", counting from 0" + (merged ? " after merging the duplicates" : "") +
               "): no chain of points each within 4 typical spacings joins them to a group of " +
-              std::to_string(part) + " points or more; " +
+              std::to_string(smallest) + " points or more; " +
               (o.outliers == Outliers::drop ? std::string("they are left out of the output (--drop-outliers)")
                                             : std::string("they are copied to the end of the output unchanged "
                                                           "(--drop-outliers leaves them out)")) +
               "; --keep-outliers subdivides them with the rest");
   points.swap(rest);
+  part.swap(rest_part);
   return outliers;
 }
 
+/// subdivides the points of one part (or of the whole cloud) after its
+/// simplification, when asked for.
+template <int m>
+void subdivide_part(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals,
+                    meshless_runs::Oracle_kind oracle) {
+  const std::vector<std::array<std::size_t, 2>> pairs = simplify_input<m>(o, report, points);
+  report.say("natural neighbours of the " + std::string(o.simplify ? "base points" : "input") + ", " + o.oracle +
+             " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
+             std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
+  subdivide_points<m>(o, report, points, oracle, pairs, normals);
+}
+
 /// the fast-marching and extrinsic oracles (`oracle`): the outliers set
-/// aside, the band of the input, the subdivision, then the outliers copied
-/// to the end of the output (their normals 0).
+/// aside; each separate part (`MS::find_point_parts()`) subdivided on its
+/// own, unless --expect-connected or --keep-outliers (the band must then
+/// join them); the outliers copied to the end of the output (their normals
+/// 0).  The parts' outputs follow each other in the order of their first
+/// points; --simplify and --output-size are shared among the parts in
+/// proportion to their points.
 template <int m>
 void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals,
                      meshless_runs::Oracle_kind oracle) {
@@ -260,14 +292,66 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   } catch (const std::invalid_argument& e) {
     throw Bad_input(e.what());
   }
-  const MS::Point_vector<m> outliers = set_aside_outliers<m>(o, report, points, points.size() != read);
+  std::vector<std::size_t> part;
+  if (o.outliers == Outliers::keep)
+    part.assign(points.size(), 0);
+  else
+    part = meshless_runs::point_parts<m>(points);
+  const MS::Point_vector<m> outliers = set_aside_outliers<m>(o, report, points, part, points.size() != read);
   Options local = o;  // (--output-size counts the outliers copied to the output)
   if (o.outliers == Outliers::copy && local.output_size) local.output_size -= outliers.size();
-  const std::vector<std::array<std::size_t, 2>> pairs = simplify_input<m>(local, report, points);
-  report.say("natural neighbours of the " + std::string(o.simplify ? "base points" : "input") + ", " + o.oracle +
-             " oracle (manifold dimension " + std::to_string(o.band.manifold_dimension) + " in R^" +
-             std::to_string(m) + ")" + (o.simplify ? ", from the simplification's Voronoi diagram" : ""));
-  subdivide_points<m>(local, report, points, oracle, pairs, normals);
+
+  // the parts left, renumbered in the order of their first points
+  std::vector<std::size_t> number, size;
+  for (std::size_t& k : part) {
+    if (k >= number.size()) number.resize(k + 1, std::size_t(-1));
+    if (number[k] == std::size_t(-1)) {
+      number[k] = size.size();
+      size.push_back(0);
+    }
+    k = number[k];
+    ++size[k];
+  }
+  if (size.size() <= 1 || o.expect_connected) {
+    subdivide_part<m>(local, report, points, normals, oracle);
+  } else {
+    std::string sizes;
+    for (std::size_t k = 0; k < size.size() && k < 8; ++k) sizes += (k ? ", " : "") + std::to_string(size[k]);
+    if (size.size() > 8) sizes += ", ...";
+    report.say("the cloud has " + std::to_string(size.size()) + " separate parts (" + sizes +
+               " points): each is subdivided on its own (--expect-connected refuses such a cloud)");
+    const std::size_t n = points.size();
+    MS::Point_vector<m> all, all_normals;
+    std::size_t done = 0, simplified = 0, output = 0;
+    for (std::size_t k = 0; k < size.size(); ++k) {
+      MS::Point_vector<m> piece, piece_normals;
+      piece.reserve(size[k]);
+      for (std::size_t i = 0; i < n; ++i)
+        if (part[i] == k) piece.push_back(points[i]);
+      done += size[k];
+      Options one = local;
+      const bool last = k + 1 == size.size();
+      if (local.simplify) {  // the base points shared in proportion, the last part taking the rest
+        const std::size_t share = last ? local.simplify - std::min(local.simplify, simplified)
+                                       : std::size_t(double(local.simplify) * double(done) / double(n)) - simplified;
+        one.simplify = std::min(size[k], std::max<std::size_t>(share, 3));
+        simplified += share;
+      }
+      if (local.output_size) {
+        const std::size_t share = last ? local.output_size - output
+                                       : std::size_t(double(local.output_size) * double(done) / double(n)) - output;
+        one.output_size = std::max(share, one.simplify ? one.simplify : size[k]);
+        output += share;
+      }
+      report.say("part " + std::to_string(k + 1) + " of " + std::to_string(size.size()) + ": " +
+                 std::to_string(size[k]) + " points");
+      subdivide_part<m>(one, report, piece, piece_normals, oracle);
+      all.insert(all.end(), piece.begin(), piece.end());
+      all_normals.insert(all_normals.end(), piece_normals.begin(), piece_normals.end());
+    }
+    points.swap(all);
+    normals.swap(all_normals);
+  }
   if (o.outliers == Outliers::copy && !outliers.empty()) {
     points.insert(points.end(), outliers.begin(), outliers.end());
     if (o.normals) normals.resize(points.size(), MS::Vector<m>::Zero());

@@ -59,6 +59,7 @@ inline std::string with_options(std::string text) {
       {"say so (its dimension m)", "say so (--dimension)"},
       {"read it as points of dimension 3", "read it with --dimension 3"},
       {"read it with that dimension m", "read it with --dimension m"},
+      {"set expect_connected to false", "drop --expect-connected"},
   };
   auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
   for (const auto& [name, option] : names) {

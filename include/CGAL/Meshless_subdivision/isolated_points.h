@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Meshless subdivision authors.
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
-// Isolated points (outliers) of a point cloud: the points of the small
-// groups that lie far from the rest, found from the cloud's own spacing, so
-// that a front end can set them aside before the band is built.
+// The parts of a point cloud, and its isolated points (outliers): the
+// points of the small parts, found from the cloud's own spacing, so that a
+// front end can set them aside before the band is built and subdivide each
+// part on its own.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_ISOLATED_POINTS_H
 #define CGAL_MESHLESS_SUBDIVISION_ISOLATED_POINTS_H
@@ -39,23 +40,30 @@ struct Isolated_points_parameters {
 };
 
 /// \ingroup PkgMeshlessSubdivisionIO
-/// returns the indices (increasing) of the isolated points of `points`: the
-/// points of the groups of fewer than `minimum_part_size` points that no
-/// chain of links joins to the rest, two points being linked when they are
-/// within `link_factor` times the cloud's typical spacing (the
-/// `spacing_quantile` of the nearest-neighbour distances).  Scans have such
-/// outliers; left in, they force a band wide enough to reach them.  The
-/// criterion is relative to the cloud's spacing: it does not change when the
-/// cloud is moved or scaled.  Returns nothing when every part is large
-/// enough, when none is, when the cloud has fewer than
-/// `2 minimum_part_size` points, or when its spacing is 0 or its squared
-/// distances overflow (the oracle refuses such clouds with its own message).
-/// O(n log n) for a cloud sampling a manifold.
-/// Throws `std::invalid_argument` if a coordinate is NaN or infinite, or a
-/// parameter is out of range.
+/// The parts of a point cloud (`find_point_parts()`).
+struct Point_parts {
+  /// the part of each point, parts numbered from 0 in the order of their first points
+  std::vector<std::size_t> part;
+  /// the number of points of each part
+  std::vector<std::size_t> size;
+  /// the typical spacing of the cloud (0 when the parts were not computed)
+  double spacing = 0.;
+  /// the length of the links (0 when the parts were not computed)
+  double link = 0.;
+};
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// returns the parts of `points`: the groups of points joined by chains of
+/// links, two points being linked when they are within `link_factor` times
+/// the cloud's typical spacing (the `spacing_quantile` of the
+/// nearest-neighbour distances).  Relative to the cloud's spacing: moving or
+/// scaling the cloud changes nothing.  One part (every point in it) when
+/// the spacing is 0 or the squared distances overflow (the oracle refuses
+/// such clouds with its own message).  O(n log n) for a cloud sampling a
+/// manifold.  Throws `std::invalid_argument` if a coordinate is NaN or
+/// infinite, or a parameter is out of range.
 template <int m>
-std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
-                                              const Isolated_points_parameters& parameters = {}) {
+Point_parts find_point_parts(const Point_vector<m>& points, const Isolated_points_parameters& parameters = {}) {
   if (!(parameters.spacing_quantile > 0. && parameters.spacing_quantile <= 1.))
     throw std::invalid_argument("spacing_quantile must be in (0, 1], got " +
                                 std::to_string(parameters.spacing_quantile));
@@ -65,8 +73,12 @@ std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
     if (!points[i].allFinite())
       throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
   const std::size_t n = points.size();
-  if (parameters.minimum_part_size < 2 || n < 2 * parameters.minimum_part_size) return {};
-
+  Point_parts parts;
+  parts.part.assign(n, 0);
+  if (n < 2) {
+    if (n == 1) parts.size.push_back(1);
+    return parts;
+  }
   internal::K_nearest_neighbors<m> nearest;
   nearest.compute(points, 1);
   std::vector<double> d = nearest.distance;
@@ -74,10 +86,13 @@ std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
   std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(q), d.end());
   const double spacing = d[q];
   const double link = parameters.link_factor * spacing;
-  // (exact duplicates, or coordinates whose squared distances overflow: the caller's to refuse)
-  if (!(spacing > 0.) || !std::isfinite(link * link)) return {};
-
-  // the parts: union-find over the links, by a hash grid of cells the link's length
+  if (!(spacing > 0.) || !std::isfinite(link * link)) {
+    parts.size.push_back(n);
+    return parts;
+  }
+  parts.spacing = spacing;
+  parts.link = link;
+  // union-find over the links, by a hash grid of cells the link's length
   internal::Point_hash_grid<m> grid;
   grid.build(points, link);
   std::vector<std::size_t> parent(n);
@@ -91,11 +106,37 @@ std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
       const std::size_t a = root(i), b = root(j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     });
-  std::vector<std::size_t> size(n, 0);
-  for (std::size_t i = 0; i < n; ++i) ++size[root(i)];
+  std::vector<std::size_t> number(n, n);  // the part of each root
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t r = root(i);
+    if (number[r] == n) {
+      number[r] = parts.size.size();
+      parts.size.push_back(0);
+    }
+    parts.part[i] = number[r];
+    ++parts.size[number[r]];
+  }
+  return parts;
+}
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// returns the indices (increasing) of the isolated points of `points`: the
+/// points of the parts (`find_point_parts()`) of fewer than
+/// `minimum_part_size` points.  Scans have such outliers; left in, they
+/// force a band wide enough to reach them.  Relative to the cloud's
+/// spacing: moving or scaling the cloud changes nothing.  Returns nothing
+/// when every part is large enough, when none is, or when the cloud has
+/// fewer than `2 minimum_part_size` points.  Throws what
+/// `find_point_parts()` throws.
+template <int m>
+std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
+                                              const Isolated_points_parameters& parameters = {}) {
+  const Point_parts parts = find_point_parts<m>(points, parameters);
+  const std::size_t n = points.size();
+  if (parameters.minimum_part_size < 2 || n < 2 * parameters.minimum_part_size) return {};
   std::vector<std::size_t> isolated;
   for (std::size_t i = 0; i < n; ++i)
-    if (size[root(i)] < parameters.minimum_part_size) isolated.push_back(i);
+    if (parts.size[parts.part[i]] < parameters.minimum_part_size) isolated.push_back(i);
   if (isolated.size() == n) return {};  // no part large enough: nothing to set apart from
   return isolated;
 }
