@@ -18,7 +18,9 @@ manifold M onto M.  It is the template parameter `Projector` of
 - The default centroid policy (`Chart_centroids`) computes the Karcher mean
   on the local chart when the projector has the optional `tangent_basis()`
   (else every centroid takes the descent), projecting each step with the
-  optional `project_nearby()` when there is one (else `project()`).
+  optional `project_nearby()` when there is one (else `project()`), and
+  takes the tangent space at the projection from its three-argument form
+  when there is one (else from `tangent_basis()`).
 - The descent of the fast-marching oracle projects each trial point
   g - t V(g) back onto M.
 - `project()` is called concurrently from the threads of the engine
@@ -80,4 +82,12 @@ public:
   /// it fails (the chart then hands the centroid to the descent).  Thread-safe.
   bool project_nearby(const CGAL::Meshless_subdivision::Vector<dimension>& x,
                       CGAL::Meshless_subdivision::Vector<dimension>& y) const;
+
+  /// optional: as `project_nearby(x, y)`, and sets `tangent` as
+  /// `tangent_basis(y, tangent)` would, from the work of the projection
+  /// (the chart centroids then need no separate `tangent_basis()` call per
+  /// step).  Thread-safe.
+  bool project_nearby(const CGAL::Meshless_subdivision::Vector<dimension>& x,
+                      CGAL::Meshless_subdivision::Vector<dimension>& y,
+                      Eigen::Matrix<double, dimension, Eigen::Dynamic>& tangent) const;
 };

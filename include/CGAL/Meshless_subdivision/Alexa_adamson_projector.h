@@ -212,26 +212,11 @@ class Alexa_adamson_projector {
   /// when fewer than d+1 points are within the support.  Any manifold
   /// dimension.  Thread-safe.
   bool tangent_basis(const Vector& x, Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
-    const int d = parameters_.manifold_dimension, c = m - d;
     Frame f;
     if (!frame(x, f)) return false;
-    const auto n = f.basis.leftCols(c);
-    const auto t = f.basis.rightCols(d);
     Coefficients coef;
-    if (!quadric().fit_quadric(f, coef)) {
-      tangent = t;
-      return true;
-    }
-    // the surface a + t u + n H(u) has the tangent vectors t_i + n dH/du_i
-    Small_matrix jac(c, d);
-    quadric().quadric_jacobian(coef, Small_vector(t.transpose() * (x - f.a)), jac);
-    Eigen::Matrix<double, m, Eigen::Dynamic> span = t + n * jac;
-    // Gram-Schmidt (d <= m - 1 columns, nearly orthonormal already)
-    for (int i = 0; i < d; ++i) {
-      for (int l = 0; l < i; ++l) span.col(i) -= span.col(l).dot(span.col(i)) * span.col(l);
-      span.col(i).normalize();
-    }
-    tangent = span;
+    const bool fitted = quadric().fit_quadric(f, coef);
+    tangent_of(f, fitted ? &coef : nullptr, x, tangent);
     return true;
   }
 
@@ -248,6 +233,25 @@ class Alexa_adamson_projector {
     } catch (const std::runtime_error&) {
       return false;
     }
+    if (!(parameters_.reach > 0.)) return true;
+    const double reach = parameters_.reach * spacing_;
+    return nearest_distance(y, reach) <= reach;
+  }
+
+  /// as `project_nearby(x, y)`, and sets the d columns of `tangent` to an
+  /// orthonormal basis of the tangent space at `y` of the quadric fitted in
+  /// the iteration's last frame: what `tangent_basis(y, tangent)` gives, to
+  /// the iteration's tolerance, without fitting it again.  Thread-safe.
+  bool project_nearby(const Vector& x, Vector& y, Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
+    if (parameters_.step == Projection_step::plane)  // (no quadric in the iteration)
+      return project_nearby(x, y) && tangent_basis(y, tangent);
+    Last_fit last;
+    try {
+      y = iterate(x, parameters_.step, true, &last);
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+    tangent_of(last.frame, last.fitted ? &last.coef : nullptr, y, tangent);
     if (!(parameters_.reach > 0.)) return true;
     const double reach = parameters_.reach * spacing_;
     return nearest_distance(y, reach) <= reach;
@@ -315,9 +319,42 @@ class Alexa_adamson_projector {
 
   // Algorithm 3, with the changes of the parameters and the step `step`,
   // from x (from_x: started at x itself)
-  Vector iterate(const Vector& x, Projection_step step, bool from_x = false) const {
+  // the frame and the quadric of an iteration's last step
+  struct Last_fit {
+    Frame frame;
+    Coefficients coef;
+    bool fitted = false;
+  };
+
+  // sets `tangent` to an orthonormal basis of the tangent space at x of the
+  // quadric `coef` fitted in frame f (of f's tangent space without one)
+  void tangent_of(const Frame& f, const Coefficients* coef, const Vector& x,
+                  Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
     const int d = parameters_.manifold_dimension, c = m - d;
-    Frame f;
+    const auto n = f.basis.leftCols(c);
+    const auto t = f.basis.rightCols(d);
+    if (!coef) {
+      tangent = t;
+      return;
+    }
+    // the surface a + t u + n H(u) has the tangent vectors t_i + n dH/du_i
+    Small_matrix jac(c, d);
+    quadric().quadric_jacobian(*coef, Small_vector(t.transpose() * (x - f.a)), jac);
+    Eigen::Matrix<double, m, Eigen::Dynamic> span = t + n * jac;
+    // Gram-Schmidt (d <= m - 1 columns, nearly orthonormal already)
+    for (int i = 0; i < d; ++i) {
+      for (int l = 0; l < i; ++l) span.col(i) -= span.col(l).dot(span.col(i)) * span.col(l);
+      span.col(i).normalize();
+    }
+    tangent = span;
+  }
+
+  // Algorithm 3 from x (from a(x), or the point nearest to it, unless
+  // from_x); `last`, when given, gets the frame and fit of the last step
+  Vector iterate(const Vector& x, Projection_step step, bool from_x = false, Last_fit* last = nullptr) const {
+    const int d = parameters_.manifold_dimension, c = m - d;
+    Frame local;
+    Frame& f = last ? last->frame : local;
     Vector y = x;
     if (!from_x) {
       if (!frame(x, f)) throw_far(x);
@@ -334,8 +371,11 @@ class Alexa_adamson_projector {
         continue;
       }
       Vector s;
-      Coefficients coef;
-      if (!quadric().fit_quadric(f, coef))  // too few points for the quadric: the plane
+      Coefficients local_coef;
+      Coefficients& coef = last ? last->coef : local_coef;
+      const bool fitted = quadric().fit_quadric(f, coef);
+      if (last) last->fitted = fitted;
+      if (!fitted)  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
       else
         s = step == Projection_step::nearest_point_on_quadric ? quadric().nearest_on_quadric(f, coef, x, y)

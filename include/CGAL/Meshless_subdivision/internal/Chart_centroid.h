@@ -89,11 +89,11 @@ bool chart_centroid(const Projector& projector, const Point_vector<m>& points,
   typedef Eigen::Matrix<double, Eigen::Dynamic, 1, 0, m, 1> Small;
   Vector<m> euclidean = Vector<m>::Zero();
   for (std::size_t k = 0; k < indices.size(); ++k) euclidean += weights[k] * points[indices[k]];
-  if (!project_nearby<m>(projector, euclidean, g)) return false;
+  // (each projection gives the tangent space at its end, from its last fit)
   Eigen::Matrix<double, m, Eigen::Dynamic> tangent;
+  if (!project_nearby_with_tangent<m>(projector, euclidean, g, tangent)) return false;
   Small u, log, v;
   for (int step = 0; step < settings.max_steps; ++step) {
-    if (!projector.tangent_basis(g, tangent)) return false;
     v = Small::Zero(tangent.cols());
     double bend = 0.;
     for (std::size_t k = 0; k < indices.size(); ++k) {
@@ -105,7 +105,7 @@ bool chart_centroid(const Projector& projector, const Point_vector<m>& points,
     const double length = v.norm();
     if (!std::isfinite(length)) return false;
     if (!(length >= settings.tolerance)) return true;
-    if (!project_nearby<m>(projector, Vector<m>(g + tangent * v), g)) return false;
+    if (!project_nearby_with_tangent<m>(projector, Vector<m>(g + tangent * v), g, tangent)) return false;
     if (length * bend * bend < settings.tolerance) return true;
   }
   return false;

@@ -51,6 +51,27 @@ bool project_nearby(const Projector& projector, const Vector<m>& x, Vector<m>& y
   }
 }
 
+// whether a projector has `project_nearby(x, y, T)` (see Alexa_adamson_projector)
+template <class Projector, int m, class = void>
+struct Has_project_nearby_with_tangent : std::false_type {};
+template <class Projector, int m>
+struct Has_project_nearby_with_tangent<
+    Projector, m,
+    std::void_t<decltype(std::declval<const Projector&>().project_nearby(
+        std::declval<const Vector<m>&>(), std::declval<Vector<m>&>(),
+        std::declval<Eigen::Matrix<double, m, Eigen::Dynamic>&>()))>> : std::true_type {};
+
+// y = the projection of x, a point near the surface, and `tangent` a basis
+// of the tangent space there (`tangent_basis(y, tangent)`); false when either fails
+template <int m, class Projector>
+bool project_nearby_with_tangent(const Projector& projector, const Vector<m>& x, Vector<m>& y,
+                                 Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) {
+  if constexpr (Has_project_nearby_with_tangent<Projector, m>::value)
+    return projector.project_nearby(x, y, tangent);
+  else
+    return project_nearby<m>(projector, x, y) && projector.tangent_basis(y, tangent);
+}
+
 // whether a projector has `tangent_basis(x, T)` (an optional member of the
 // `Projector` concept, which the chart centroids need)
 template <class Projector, int m, class = void>
