@@ -11,6 +11,7 @@
 // std::exception RuntimeError.
 
 #include "bindings.h"
+#include "take_out.h"
 
 #include <CGAL/Meshless_subdivision/duplicate_points.h>
 #include <CGAL/Meshless_subdivision/version.h>
@@ -276,16 +277,7 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
             2 * (std::size_t(std::max(MS::Fast_marching_oracle_parameters().pca_neighbors, 3)) + 1);
         const std::vector<std::size_t> found = meshless_runs::isolated_points<M>(points, part);
         if (!found.empty()) {
-          MS::Point_vector<M> rest;
-          for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
-            if (k < found.size() && found[k] == i) {
-              isolated.push_back(points[i]);
-              ++k;
-            } else {
-              rest.push_back(points[i]);
-            }
-          }
-          points.swap(rest);
+          isolated = meshless_runs::take_out(points, found);
           warnings.push_back("set aside " + std::to_string(found.size()) + " isolated point" +
                              (found.size() == 1 ? "" : "s") + " (outliers; the first is point " +
                              std::to_string(found[0]) + ", counting from 0" +

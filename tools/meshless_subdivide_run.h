@@ -14,6 +14,7 @@
 #include "meshless_subdivide.h"
 
 #include "meshless_runs.h"
+#include "take_out.h"
 
 #include <algorithm>
 #include <array>
@@ -236,19 +237,8 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
   for (std::size_t i = 0; i < points.size(); ++i)
     if (size[part[i]] < smallest) isolated.push_back(i);
   if (isolated.empty() || isolated.size() == points.size() || points.size() < 2 * smallest) return {};
-  MS::Point_vector<m> outliers, rest;
-  std::vector<std::size_t> rest_part;
-  outliers.reserve(isolated.size());
-  rest.reserve(points.size() - isolated.size());
-  for (std::size_t i = 0, k = 0; i < points.size(); ++i) {
-    if (k < isolated.size() && isolated[k] == i) {
-      outliers.push_back(points[i]);
-      ++k;
-    } else {
-      rest.push_back(points[i]);
-      rest_part.push_back(part[i]);
-    }
-  }
+  MS::Point_vector<m> outliers = meshless_runs::take_out(points, isolated);
+  meshless_runs::take_out(part, isolated);
   report.warn("set aside " + std::to_string(isolated.size()) + " isolated point" +
               (isolated.size() == 1 ? "" : "s") + " (outliers; the first is point " + std::to_string(isolated[0]) +
               ", counting from 0" + (merged ? " after merging the duplicates" : "") +
@@ -258,8 +248,6 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
                                             : std::string("they are copied to the end of the output unchanged "
                                                           "(--drop-outliers leaves them out)")) +
               "; --keep-outliers subdivides them with the rest");
-  points.swap(rest);
-  part.swap(rest_part);
   return outliers;
 }
 
