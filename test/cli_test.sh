@@ -72,6 +72,15 @@ sphere4_points() {
   }'
 }
 
+# the largest distance between the points of FILE, moved by (SHIFT, 0, 0),
+# and those of standard input, line by line (x y z columns):
+#   largest_distance FILE SHIFT
+largest_distance() {
+  awk -v shift="$2" 'NR == FNR { x[FNR] = $1; y[FNR] = $2; z[FNR] = $3; next }
+       { d = ($1 - shift - x[FNR]) ^ 2 + ($2 - y[FNR]) ^ 2 + ($3 - z[FNR]) ^ 2; if (d > w) w = d }
+       END { printf "%.3g\n", sqrt(w) }' "$1" -
+}
+
 # the vertex count of a PLY header
 ply_vertices() { awk '/^end_header/ { exit } $1 == "element" && $2 == "vertex" { print $3 }' "$1"; }
 
@@ -741,15 +750,13 @@ if run "$work/sphere2144.xyz" "$work/clean.xyz" -q &&
   clean=$(wc -l < "$work/clean.xyz")
   dirty=$(wc -l < "$work/dirty.xyz")
   same=$(head -n "$clean" "$work/dirty.xyz" | cmp -s - "$work/clean.xyz" && echo yes || echo no)
-  copied=$(tail -n 21 "$work/dirty.xyz" | awk 'NR == FNR { x[FNR] = $1; y[FNR] = $2; z[FNR] = $3; next }
-             { d = ($1 - x[FNR]) ^ 2 + ($2 - y[FNR]) ^ 2 + ($3 - z[FNR]) ^ 2; if (d > 1e-20) b++ }
-             END { print b + 0 }' "$work/outliers.xyz" -)
+  copied=$(tail -n 21 "$work/dirty.xyz" | largest_distance "$work/outliers.xyz" 0)
   if [ "$dirty" = $((clean + 21)) ] && [ "$same" = yes ] && [ "$copied" = 0 ] &&
      awk -v c="$clean" 'BEGIN { d = c - 8570; if (d < 0) d = -d; exit !(d <= 0.03 * 8570) }' &&
      grep -q 'warning: set aside 21 isolated points (outliers; the first is point 50,' "$work/stderr"; then
     pass "the sphere with 21 outliers: $clean sphere points as without them, the outliers copied unchanged, '$(grep -m 1 'set aside' "$work/stderr" | cut -c 1-90)'"
   else
-    fail "the sphere with 21 outliers" "$dirty points (expected $clean + 21), sphere part the same: $same, outliers moved: $copied; $(grep -m 1 'set aside' "$work/stderr" | cut -c 1-200)"
+    fail "the sphere with 21 outliers" "$dirty points (expected $clean + 21), sphere part the same: $same, outliers moved by up to $copied; $(grep -m 1 'set aside' "$work/stderr" | cut -c 1-200)"
   fi
   if run "$work/sphere_outliers.xyz" "$work/dropped.xyz" -q --drop-outliers &&
      cmp -s "$work/dropped.xyz" "$work/clean.xyz" && grep -q 'set aside 21 isolated points' "$work/stderr"; then
@@ -775,9 +782,7 @@ if run "$work/sphere_fm.xyz" "$work/one.xyz" -q && run "$work/two_spheres.xyz" "
   one=$(wc -l < "$work/one.xyz")
   two=$(wc -l < "$work/two.xyz")
   same=$(head -n "$one" "$work/two.xyz" | cmp -s - "$work/one.xyz" && echo yes || echo no)
-  moved=$(tail -n +"$((one + 1))" "$work/two.xyz" | awk 'NR == FNR { x[FNR] = $1; y[FNR] = $2; z[FNR] = $3; next }
-            { d = ($1 - 3 - x[FNR]) ^ 2 + ($2 - y[FNR]) ^ 2 + ($3 - z[FNR]) ^ 2; if (d > w) w = d }
-            END { printf "%.3g\n", sqrt(w) }' "$work/one.xyz" -)
+  moved=$(tail -n +"$((one + 1))" "$work/two.xyz" | largest_distance "$work/one.xyz" 3)
   if [ "$two" = $((2 * one)) ] && [ "$same" = yes ] && awk -v w="$moved" 'BEGIN { exit !(w < 1e-9) }' &&
      grep -q "the cloud has 2 separate parts ($nf, $nf points)" "$work/stderr" &&
      awk -v v="$one" -v t=$((4 * nf - 6)) 'BEGIN { d = v - t; if (d < 0) d = -d; exit !(d <= 0.03 * t) }'; then

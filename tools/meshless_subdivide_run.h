@@ -218,6 +218,22 @@ inline std::size_t smallest_part(const Options& o) {
   return 2 * (std::size_t(std::max(o.band.parameters().pca_neighbors, 3)) + 1);
 }
 
+/// renumbers the parts of the points, `part`, from 0 in the order of their
+/// first points, and returns the number of points of each.
+inline std::vector<std::size_t> renumber_parts(std::vector<std::size_t>& part) {
+  std::vector<std::size_t> number, size;
+  for (std::size_t& k : part) {
+    if (k >= number.size()) number.resize(k + 1, std::size_t(-1));
+    if (number[k] == std::size_t(-1)) {
+      number[k] = size.size();
+      size.push_back(0);
+    }
+    k = number[k];
+    ++size[k];
+  }
+  return size;
+}
+
 /// sets the isolated points of `points` aside (the points of its parts,
 /// `part`, too small for the oracle's neighbourhoods), with a warning, and
 /// returns them; none with --keep-outliers.  Removes them from `part` too.
@@ -228,11 +244,7 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
                                        std::vector<std::size_t>& part, bool merged) {
   if (o.outliers == Outliers::keep) return {};
   const std::size_t smallest = smallest_part(o);
-  std::vector<std::size_t> size;
-  for (std::size_t k : part) {
-    if (k >= size.size()) size.resize(k + 1, 0);
-    ++size[k];
-  }
+  const std::vector<std::size_t> size = renumber_parts(part);
   std::vector<std::size_t> isolated;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (size[part[i]] < smallest) isolated.push_back(i);
@@ -289,17 +301,7 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   Options local = o;  // (--output-size counts the outliers copied to the output)
   if (o.outliers == Outliers::copy && local.output_size) local.output_size -= outliers.size();
 
-  // the parts left, renumbered in the order of their first points
-  std::vector<std::size_t> number, size;
-  for (std::size_t& k : part) {
-    if (k >= number.size()) number.resize(k + 1, std::size_t(-1));
-    if (number[k] == std::size_t(-1)) {
-      number[k] = size.size();
-      size.push_back(0);
-    }
-    k = number[k];
-    ++size[k];
-  }
+  const std::vector<std::size_t> size = renumber_parts(part);  // (the parts left)
   if (size.size() <= 1 || o.expect_connected) {
     subdivide_part<m>(local, report, points, normals, oracle);
   } else {

@@ -11,11 +11,11 @@
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
+#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -92,23 +92,17 @@ Point_parts find_point_parts(const Point_vector<m>& points, const Isolated_point
   }
   parts.spacing = spacing;
   parts.link = link;
-  // union-find over the links, by a hash grid of cells the link's length
+  // the links, each pair once, by a hash grid of cells the link's length
   internal::Point_hash_grid<m> grid;
   grid.build(points, link);
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto root = [&parent](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  internal::Union_find linked(n);
   for (std::size_t i = 0; i < n; ++i)
     grid.for_each_in_ball(points[i], link, [&](std::size_t j, double) {
-      const std::size_t a = root(i), b = root(j);
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      if (j > i) linked.unite(i, j);
     });
   std::vector<std::size_t> number(n, n);  // the part of each root
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t r = root(i);
+    const std::size_t r = linked.find(i);
     if (number[r] == n) {
       number[r] = parts.size.size();
       parts.size.push_back(0);
