@@ -11,6 +11,7 @@
 // std::exception RuntimeError.
 
 #include "bindings.h"
+#include "parts.h"
 #include "take_out.h"
 
 #include <CGAL/Meshless_subdivision/duplicate_points.h>
@@ -272,18 +273,25 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
       }
       // the isolated points set aside (oracles with a band), copied to the end of the output unchanged
       MS::Point_vector<M> isolated;
+      std::vector<std::size_t> part;  // (the separate parts, each subdivided on its own; none: empty)
       if (oracle != "sphere" && outliers != "keep") {
-        const std::size_t part =
+        const std::size_t smallest =
             2 * (std::size_t(std::max(MS::Fast_marching_oracle_parameters().pca_neighbors, 3)) + 1);
-        const std::vector<std::size_t> found = meshless_runs::isolated_points<M>(points, part);
+        part = meshless_runs::point_parts<M>(points);
+        const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);
+        std::vector<std::size_t> found;
+        for (std::size_t i = 0; i < points.size(); ++i)
+          if (size[part[i]] < smallest) found.push_back(i);
+        if (found.size() == points.size() || points.size() < 2 * smallest) found.clear();
         if (!found.empty()) {
           isolated = meshless_runs::take_out(points, found);
+          meshless_runs::take_out(part, found);
           warnings.push_back("set aside " + std::to_string(found.size()) + " isolated point" +
                              (found.size() == 1 ? "" : "s") + " (outliers; the first is point " +
                              std::to_string(found[0]) + ", counting from 0" +
                              (merge_duplicates ? " after merging the duplicates" : "") +
                              "): no chain of points each within 4 typical spacings joins them to a group of " +
-                             std::to_string(part) + " points or more; " +
+                             std::to_string(smallest) + " points or more; " +
                              (outliers == "drop" ? "they are left out of the output (outliers=\"drop\")"
                                                  : "they are copied to the end of the output unchanged") +
                              "; outliers=\"keep\" subdivides them with the rest");
@@ -291,29 +299,53 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
           if (s.output_size) s.output_size -= std::min(s.output_size, isolated.size());
         }
       }
-      Pairs pairs;
-      if (simplify > 0) {
-        if (static_cast<std::size_t>(simplify) > points.size())
-          throw std::invalid_argument("simplify=" + std::to_string(simplify) + " asks for more points than the " +
-                                      std::to_string(points.size()) + " given: give fewer, or drop simplify");
-        Simplification r = meshless_python::simplify<M>(points, static_cast<std::size_t>(simplify), 0., 0, s.band);
-        for (std::string& w : r.warnings) warnings.push_back(std::move(w));
-        MS::Point_vector<M> base;
-        base.reserve(r.indices.size());
-        for (std::size_t i : r.indices) base.push_back(points[i]);
-        points.swap(base);
-        pairs = std::move(r.natural_neighbor_pairs);
+      if (simplify > 0 && static_cast<std::size_t>(simplify) > points.size())
+        throw std::invalid_argument("simplify=" + std::to_string(simplify) + " asks for more points than the " +
+                                    std::to_string(points.size()) + " given: give fewer, or drop simplify");
+      // one part (or the whole cloud): simplified when asked, then subdivided
+      auto subdivide_part = [&](MS::Point_vector<M>& pts, const Subdivide_settings& settings, std::size_t base,
+                                MS::Point_vector<M>& pts_normals) {
+        Pairs pairs;
+        if (base > 0) {
+          Simplification r = meshless_python::simplify<M>(pts, base, 0., 0, settings.band);
+          for (std::string& w : r.warnings) warnings.push_back(std::move(w));
+          MS::Point_vector<M> chosen;
+          chosen.reserve(r.indices.size());
+          for (std::size_t i : r.indices) chosen.push_back(pts[i]);
+          pts.swap(chosen);
+          pairs = std::move(r.natural_neighbor_pairs);
+        }
+        if (settings.output_size && settings.output_size < pts.size())
+          throw std::invalid_argument("output_size=" + std::to_string(settings.output_size) + " is below the " +
+                                      std::to_string(pts.size()) +
+                                      " input points: subdivision only adds points (simplify reduces them)");
+        if (oracle == "sphere")
+          subdivide_sphere<M>(pts, settings, warnings, pts_normals);
+        else if (oracle == "fast-marching")
+          subdivide_fast_marching<M>(pts, settings, pairs, warnings, pts_normals);
+        else
+          subdivide_extrinsic<M>(pts, settings, pairs, warnings, pts_normals);
+      };
+      const std::vector<std::size_t> size = part.empty() ? std::vector<std::size_t>() : meshless_runs::renumber_parts(part);
+      if (size.size() <= 1) {
+        subdivide_part(points, s, static_cast<std::size_t>(simplify), point_normals);
+      } else {
+        warnings.push_back("the cloud has " + std::to_string(size.size()) +
+                           " separate parts: each is subdivided on its own");
+        const std::vector<meshless_runs::Part_share> shares =
+            meshless_runs::part_shares(size, static_cast<std::size_t>(simplify), s.output_size);
+        MS::Point_vector<M> all, all_normals;
+        for (std::size_t k = 0; k < size.size(); ++k) {
+          MS::Point_vector<M> piece = meshless_runs::part_of(points, part, k), piece_normals;
+          Subdivide_settings one = s;
+          one.output_size = shares[k].output_size;
+          subdivide_part(piece, one, shares[k].simplify, piece_normals);
+          all.insert(all.end(), piece.begin(), piece.end());
+          all_normals.insert(all_normals.end(), piece_normals.begin(), piece_normals.end());
+        }
+        points.swap(all);
+        point_normals.swap(all_normals);
       }
-      if (s.output_size && s.output_size < points.size())
-        throw std::invalid_argument("output_size=" + std::to_string(s.output_size) + " is below the " +
-                                    std::to_string(points.size()) +
-                                    " input points: subdivision only adds points (simplify reduces them)");
-      if (oracle == "sphere")
-        subdivide_sphere<M>(points, s, warnings, point_normals);
-      else if (oracle == "fast-marching")
-        subdivide_fast_marching<M>(points, s, pairs, warnings, point_normals);
-      else
-        subdivide_extrinsic<M>(points, s, pairs, warnings, point_normals);
       points.insert(points.end(), isolated.begin(), isolated.end());
       if (normals) point_normals.resize(points.size(), MS::Vector<M>::Zero());
     }

@@ -66,6 +66,10 @@ struct Subdivision_settings {
   /// whether to compute the oriented unit normals of the output
   /// (`MS::internal::output_normals()` from the oracle's last level)
   bool normals = false;
+  /// values carried along with the points (`MS::subdivide_carrying()`):
+  /// `channels` per point, replaced by those of the output; none when null
+  std::vector<double>* values = nullptr;
+  std::size_t channels = 0;
 };
 
 /// What the hooks learn of a reset of the oracle.

@@ -81,7 +81,10 @@ bool subdivide_with(MS::Point_vector<m>& points, Oracle& oracle, const Masks& ma
                       .visitor(std::ref(visitor));
   bool cancelled = false;
   try {
-    cancelled = MS::subdivide<Concurrency>(points, oracle, masks, np, sp).cancelled;
+    cancelled = s.values && s.channels > 0
+                    ? MS::subdivide_carrying<Concurrency>(points, *s.values, s.channels, oracle, masks, np, sp)
+                          .cancelled
+                    : MS::subdivide<Concurrency>(points, oracle, masks, np, sp).cancelled;
   } catch (...) {
     if (hooks.failed) hooks.failed(summary_of(oracle, false));
     throw;

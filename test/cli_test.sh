@@ -272,6 +272,49 @@ else
   fail "the default oracle (fast-marching)" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 
+# the input's per-point properties carried to the output: an ASCII PLY of the
+# 400 sphere points with normals, colours red = 127.5 (z + 1), green =
+# 127.5 (x + 1), blue = 7 (uchar) and intensity = z (float); each output
+# point's values are the weighted averages of its neighbourhood's, so they
+# follow the linear functions at the neighbourhood's Euclidean centroid,
+# which lies inside the sphere by about the chord's sagitta (1 - cos 0.18 =
+# 0.016 a rule at this spacing): red and green within 6 (mean within 2),
+# intensity within 0.05; blue stays 7; the normals are the output's own
+awk 'BEGIN { print "ply\nformat ascii 1.0\nelement vertex '"$nf"'";
+             print "property double x\nproperty double y\nproperty double z";
+             print "property float nx\nproperty float ny\nproperty float nz";
+             print "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty float intensity";
+             print "end_header" }
+     { printf "%s %s %s %s %s %s %d %d 7 %.9g\n", $1, $2, $3, $1, $2, $3, int(127.5 * ($3 + 1) + 0.5),
+              int(127.5 * ($1 + 1) + 0.5), $3 }' "$work/sphere_fm.xyz" > "$work/coloured.ply"
+if run "$work/coloured.ply" "$work/coloured_out.ply" --ascii; then
+  bad="$(awk 'BEGIN { body = 0; props = "" }
+       !body { if ($1 == "property") props = props " " $3; if ($1 == "end_header") body = 1; next }
+       { n++; dr = $7 - 127.5 * ($3 + 1); dg = $8 - 127.5 * ($1 + 1); di = $10 - $3;
+         if (dr < 0) dr = -dr; if (dg < 0) dg = -dg; if (di < 0) di = -di;
+         sr += dr; if (NF != 10 || dr > 6 || dg > 6 || $9 != 7 || di > 0.05 || $7 != int($7)) b++ }
+       END { if (sr > 2 * n) b++;
+             if (props != " x y z nx ny nz red green blue intensity") print "properties" props; else print b + 0, n }' \
+       "$work/coloured_out.ply")"
+  normals_bad="$(awk '!body { if ($1 == "end_header") body = 1; next }
+       { r = sqrt($1 * $1 + $2 * $2 + $3 * $3); l = sqrt($4 * $4 + $5 * $5 + $6 * $6);
+         if ((($1 * $4 + $2 * $5 + $3 * $6) / (r * l)) < cos(atan2(1, 1) / 45)) b++ }
+       END { print b + 0 }' "$work/coloured_out.ply")"
+  if [ "${bad%% *}" = 0 ] && [ "${bad#* }" = "$(ply_vertices "$work/coloured_out.ply")" ] && [ "$normals_bad" = 0 ] &&
+     grep -q "carrying 4 properties" "$work/stderr"; then
+    pass "a PLY with normals and colours gives normals and colours out: ${bad#* } points, colours within 6 of the input's linear colouring (mean within 2), blue kept"
+  else
+    fail "properties carried to the output" "$bad; normals off: $normals_bad; $(head -c 300 "$work/stderr")"
+  fi
+else
+  fail "properties carried to the output" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+if run "$work/coloured.ply" "$work/coloured_out.xyz" && grep -q "red, green, blue, intensity) are not written" "$work/stderr"; then
+  pass "an .xyz OUTPUT of a coloured input says that the properties are not written"
+else
+  fail "properties to an .xyz output" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+
 if run "$work/sphere_fm.xyz" "$work/ex.ply" --ascii --oracle extrinsic -q; then
   check_sphere_run "--oracle extrinsic, 1 iteration on $nf sphere points" "$work/ex.ply"
 else

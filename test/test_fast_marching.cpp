@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -1486,4 +1487,59 @@ TEST(Fast_marching_oracle, NoiseWarning) {
   EXPECT_GT(o.statistics().noise_amplitude, o.statistics().band_radius);
   ASSERT_FALSE(o.warnings().empty());
   EXPECT_NE(o.warnings()[0].find("noise"), std::string::npos);
+}
+
+// The neighbour phase (the oracle's reset) reports its progress through the
+// engine's callback, more than 10 times on the 2144-point sphere, in order
+// from 0 to 1; a callback that returns false there cancels at once (no call
+// after it), leaves the points unchanged, and the oracle resets again as new.
+TEST(Fast_marching_oracle, NeighbourPhaseReportsProgressAndCancels) {
+  using Clock = std::chrono::steady_clock;
+  const Point_vector<3>& pts = sphere_2144();
+  for (int step : {0, 2}) {  // the reset on the input, and the one before the averaging
+    std::vector<double> seen;
+    auto watch = [&](const Progress& p) {
+      if (std::string(p.phase) == "neighbours" && p.step == step) seen.push_back(p.fraction);
+      return true;
+    };
+    Point_vector<3> a = pts;
+    Parallel_oracle<3> oracle;
+    ASSERT_FALSE(subdivide<CGAL::Parallel_tag>(a, oracle, CGAL::parameters::callback(watch)).cancelled);
+    ASSERT_GE(seen.size(), 10u) << "step " << step;
+    EXPECT_EQ(seen.front(), 0.);
+    EXPECT_EQ(seen.back(), 1.);
+    EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end())) << "step " << step;
+
+    // cancelled at the middle call of the phase
+    const std::size_t stop_at = seen.size() / 2;
+    std::size_t calls = 0, after = 0;
+    bool stopped = false;
+    Clock::time_point when;
+    auto cancel = [&](const Progress& p) {
+      if (stopped) {
+        ++after;
+        return false;
+      }
+      if (std::string(p.phase) == "neighbours" && p.step == step && calls++ == stop_at) {
+        stopped = true;
+        when = Clock::now();
+        return false;
+      }
+      return true;
+    };
+    Point_vector<3> b = pts;
+    Parallel_oracle<3> cancelled_oracle;
+    EXPECT_TRUE(subdivide<CGAL::Parallel_tag>(b, cancelled_oracle, CGAL::parameters::callback(cancel)).cancelled);
+    const double latency = std::chrono::duration<double>(Clock::now() - when).count();
+    ASSERT_TRUE(stopped);
+    EXPECT_EQ(after, 0u);
+    EXPECT_EQ(b, pts);
+    std::cout << "step " << step << ": " << seen.size() << " progress calls in the neighbour phase; cancelled at call "
+              << stop_at << ", returned " << latency << " s later\n";
+
+    // the cancelled oracle resets again as a new one (no progress left set)
+    cancelled_oracle.reset(pts);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      ASSERT_EQ(cancelled_oracle.natural_neighbors(i), oracle_2144().natural_neighbors(i));
+  }
 }

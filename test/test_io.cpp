@@ -217,6 +217,65 @@ TEST_F(IO_test, PlyFromOtherWritersIsRead) {
   for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(g[k], p[k]);
 }
 
+// The per-point properties besides coordinates and normals: read from the
+// vertex element of ASCII, binary and big-endian files, in the file's order;
+// list properties named, not read; written back in their own types (integers
+// rounded and clamped) and read again.
+TEST_F(IO_test, PointPropertiesRoundTrip) {
+  write_text("f.ply",
+             "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+             "property float nx\nproperty uchar red\nproperty list uchar int idx\nproperty short t\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+             "1 0 0 0 255 2 7 8 -3\n0 1 0 0 0 0 4\n0 0 1 0 0 1 5 0\n0.5 0.5 0.5 0 1 0 -32768\n3 0 1 2\n");
+  MS::Point_properties f = MS::read_point_properties<3>(path("f.ply"));
+  EXPECT_EQ(f.names, (std::vector<std::string>{"red", "t"}));
+  EXPECT_EQ(f.types, (std::vector<std::string>{"uchar", "short"}));
+  EXPECT_EQ(f.not_read, (std::vector<std::string>{"idx"}));
+  EXPECT_EQ(f.values, (std::vector<double>{255, -3, 0, 4, 0, 0, 1, -32768}));
+  // big endian: a double x y z, a ushort and a float
+  std::string be = "ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+                   "property double z\nproperty ushort u\nproperty float w\nend_header\n";
+  for (int k = 0; k < 2; ++k) {
+    for (int c = 0; c < 3; ++c) be += std::string(8, '\0');
+    const unsigned u = k == 0 ? 513u : 65535u;
+    be += static_cast<char>(u >> 8);
+    be += static_cast<char>(u & 0xFF);
+    const float w = k == 0 ? 0.25f : -1.5f;
+    std::uint32_t b;
+    std::memcpy(&b, &w, 4);
+    for (int i = 3; i >= 0; --i) be += static_cast<char>((b >> (8 * i)) & 0xFF);
+  }
+  write_text("be.ply", be);
+  const MS::Point_properties g = MS::read_point_properties<3>(path("be.ply"));
+  EXPECT_EQ(g.names, (std::vector<std::string>{"u", "w"}));
+  EXPECT_EQ(g.values, (std::vector<double>{513, 0.25, 65535, -1.5}));
+  // written and read again, ASCII and binary, with normals and without
+  const auto p = awkward_points<3>(50);
+  MS::Point_vector<3> normals(p.size(), MS::Vector<3>(0., 0., 1.));
+  MS::Point_properties q;
+  q.names = {"red", "intensity", "label", "weight"};
+  q.types = {"uchar", "float", "short", "double"};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    q.values.insert(q.values.end(), {300. - 7. * double(i), 0.1 * double(i), -40000. + 1999.6 * double(i), p[i][0]});
+  for (bool ascii : {false, true})
+    for (bool with_normals : {false, true}) {
+      MS::write_points_with_properties<3>(path("q.ply"), p, with_normals ? normals : MS::Point_vector<3>(), q, ascii);
+      expect_bitwise_equal<3>(p, MS::read_points<3>(path("q.ply")));
+      const MS::Point_properties r = MS::read_point_properties<3>(path("q.ply"));
+      ASSERT_EQ(r.names, q.names);
+      ASSERT_EQ(r.types, q.types);
+      ASSERT_EQ(r.values.size(), q.values.size());
+      for (std::size_t k = 0; k < q.values.size(); ++k)
+        ASSERT_EQ(r.values[k], MS::internal::ply_stored_value(q.values[k], q.types[k % 4])) << k;
+    }
+  EXPECT_EQ(MS::internal::ply_stored_value(300., "uchar"), 255.);
+  EXPECT_EQ(MS::internal::ply_stored_value(-2., "uchar"), 0.);
+  EXPECT_EQ(MS::internal::ply_stored_value(127.5, "uchar"), 128.);
+  // formats without properties
+  MS::write_points<3>(path("p.xyz"), p);
+  EXPECT_EQ(MS::read_point_properties<3>(path("p.xyz")).size(), 0u);
+}
+
 // ---------------------------------------------------------------------------
 // Refused input
 

@@ -339,3 +339,46 @@ TEST(SphereEngine, MidpointMasksInsertMidpointsAndAverageTowardsFartherNeighbour
   }
   EXPECT_THROW(Midpoint_masks(0.), std::invalid_argument);
 }
+
+// Values carried along (subdivide_carrying): the points are those of
+// subdivide(); a constant channel stays constant (the weights sum to 1); the
+// carried input coordinates, averaged with the centroids' weights, land next
+// to the point they belong to (a row out of place would land a spacing away);
+// a cancelled run leaves points and values unchanged; a wrong size is refused.
+TEST(SphereEngine, CarriedValuesFollowThePoints) {
+  for (int iterations : {1, 2}) {
+    Point_vector<3> plain = base_2144(), pts = base_2144();
+    std::vector<double> values;
+    for (const auto& p : pts) values.insert(values.end(), {p[0], p[1], p[2], 1.});
+    Exact_sphere_oracle<3> o1, o2;
+    ASSERT_FALSE(subdivide(plain, o1, CGAL::parameters::number_of_iterations(iterations)).cancelled);
+    ASSERT_FALSE(
+        subdivide_carrying(pts, values, 4, o2, Natural_neighbour_masks<>(),
+                           CGAL::parameters::number_of_iterations(iterations))
+            .cancelled);
+    ASSERT_EQ(pts, plain);
+    ASSERT_EQ(values.size(), 4 * pts.size());
+    double worst = 0., constant = 0.;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const Vector<3> c(values[4 * i], values[4 * i + 1], values[4 * i + 2]);
+      worst = std::max(worst, (c.normalized() - pts[i]).norm());
+      constant = std::max(constant, std::abs(values[4 * i + 3] - 1.));
+    }
+    std::cout << iterations << " iteration(s): carried coordinates within " << worst << " of their points\n";
+    EXPECT_LT(worst, 1e-3);  // (the mean spacing of the input is about 0.077)
+    EXPECT_LT(constant, 1e-12);
+  }
+  Point_vector<3> pts = base_2144();
+  std::vector<double> values(pts.size(), 2.);
+  const Point_vector<3> before = pts;
+  Exact_sphere_oracle<3> oracle;
+  int calls = 0;
+  auto cancel = [&](const Progress&) { return ++calls < 3; };
+  EXPECT_TRUE(subdivide_carrying(pts, values, 1, oracle, Natural_neighbour_masks<>(),
+                                 CGAL::parameters::callback(cancel))
+                  .cancelled);
+  EXPECT_EQ(pts, before);
+  EXPECT_EQ(values, std::vector<double>(before.size(), 2.));
+  values.pop_back();
+  EXPECT_THROW(subdivide_carrying(pts, values, 1, oracle), std::invalid_argument);
+}

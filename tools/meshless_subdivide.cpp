@@ -255,22 +255,57 @@ int run(const Options& o) {
   report.say("read " + std::to_string(points.size()) + " points of R^" + std::to_string(m) + " from '" + o.input +
              "' (" + format_seconds(seconds_since(t)) + ")");
   check_memory<m>(o, o.simplify ? std::min(o.simplify, points.size()) : points.size());
+  // the input's per-point properties (PLY: colours, intensities, ...), carried to a PLY output
+  Options with = o;
+  Property_store store;
+  MS::Point_properties properties;
+  try {
+    properties = MS::read_point_properties<m>(o.input);
+  } catch (const std::exception& e) {
+    throw Bad_input(e.what());
+  }
+  if (properties.size() > 0 && MS::internal::lower_extension(o.output) != ".ply") {
+    std::string names;
+    for (const std::string& name : properties.names) names += (names.empty() ? "" : ", ") + name;
+    report.warn("the per-point properties of '" + o.input + "' (" + names + ") are not written to '" + o.output +
+                "', whose format holds coordinates and normals only; write a .ply to keep them");
+  } else {
+    if (!properties.not_read.empty()) {
+      std::string names;
+      for (const std::string& name : properties.not_read) names += (names.empty() ? "'" : ", '") + name + "'";
+      report.warn("the vertex propert" + std::string(properties.not_read.size() == 1 ? "y " : "ies ") + names +
+                  " of '" + o.input + "' " + (properties.not_read.size() == 1 ? "is a list" : "are lists") +
+                  ", which cannot be averaged: left out of the output");
+    }
+    if (properties.size() > 0) {
+      std::string names;
+      for (const std::string& name : properties.names) names += (names.empty() ? "" : ", ") + name;
+      report.say("carrying " + std::to_string(properties.size()) + " propert" +
+                 (properties.size() == 1 ? "y" : "ies") + " of the input to the output (" + names +
+                 "): each new point takes the weighted average of its neighbourhood's, with the centroid's weights");
+      store = Property_store(points, std::move(properties));
+      with.properties = &store;
+    }
+  }
 
   // Each oracle prepares the points its own way, then subdivides them.
   MS::Point_vector<m> normals;
   if (o.oracle == "sphere") {
-    run_sphere<m>(o, report, points, normals);
+    run_sphere<m>(with, report, points, normals);
   } else if (o.oracle == "fast-marching") {
-    run_fast_marching<m>(o, report, points, normals);
+    run_fast_marching<m>(with, report, points, normals);
   } else if (o.oracle == "extrinsic") {
-    run_extrinsic<m>(o, report, points, normals);
+    run_extrinsic<m>(with, report, points, normals);
   } else {
     throw Bad_input("unknown oracle '" + o.oracle + "'; choose sphere, fast-marching or extrinsic");
   }
 
   t = Clock::now();
   try {
-    if (o.normals)
+    if (!store.empty())
+      MS::write_points_with_properties<m>(o.output, points, o.normals ? normals : MS::Point_vector<m>(),
+                                          store.output<m>(points), o.ascii);
+    else if (o.normals)
       MS::write_points_with_normals<m>(o.output, points, normals, o.ascii);
     else
       MS::write_points<m>(o.output, points, o.ascii);
@@ -281,7 +316,8 @@ int run(const Options& o) {
   }
   std::error_code ec;
   const auto size = fs::file_size(o.output, ec);
-  report.say("wrote " + std::to_string(points.size()) + " points" + (o.normals ? " with normals" : "") + " to '" +
+  report.say("wrote " + std::to_string(points.size()) + " points" + (o.normals ? " with normals" : "") +
+             (store.empty() ? "" : std::string(o.normals ? " and " : " with ") + "properties") + " to '" +
              o.output + "'" +
              (ec ? std::string() : ", " + format_bytes(static_cast<double>(size))) + " (" +
              format_seconds(seconds_since(t)) + ")");

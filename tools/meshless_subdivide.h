@@ -8,6 +8,7 @@
 #ifndef MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_H
 #define MESHLESS_SUBDIVISION_TOOLS_MESHLESS_SUBDIVIDE_H
 
+#include "tool_properties.h"
 #include "tool_support.h"
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
@@ -68,6 +69,8 @@ struct Options {
   Band_options band;
   // the intrinsic farthest point simplification run first (0: none)
   std::size_t simplify = 0;
+  // the input's per-point properties, carried to the output (none: null)
+  Property_store* properties = nullptr;
 };
 
 /// Reports the phases of the subdivision on a progress bar, unless quiet; warnings always.
@@ -85,8 +88,7 @@ class Reporter {
       iterations_ = p.iterations;
       phase_ = p.phase;
       const std::string name = phase_ == "neighbours" ? "natural neighbours" : phase_;
-      bar_.start("  iteration " + std::to_string(iteration_) + "/" + std::to_string(iterations_) + ": " + name,
-                 phase_ != "neighbours");
+      bar_.start("  iteration " + std::to_string(iteration_) + "/" + std::to_string(iterations_) + ": " + name);
     }
     bar_.update(p.fraction);
     return true;

@@ -14,6 +14,7 @@
 #include "meshless_subdivide.h"
 
 #include "meshless_runs.h"
+#include "parts.h"
 #include "take_out.h"
 
 #include <algorithm>
@@ -100,6 +101,12 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
                       MS::Point_vector<m>& normals) {
   meshless_runs::Subdivision_settings settings = subdivision_settings(o, oracle);
   settings.natural_neighbor_pairs = pairs;
+  std::vector<double> rows;  // (the properties of the points, carried along)
+  if (o.properties && !o.properties->empty()) {
+    rows = o.properties->rows_of<m>(points);
+    settings.values = &rows;
+    settings.channels = o.properties->channels();
+  }
   Reporting_visitor visitor(report, o);
   const std::size_t n = points.size();
   const auto start = Clock::now();
@@ -135,6 +142,7 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
     if (o.threads > 1) report.warn("this build has no TBB: running on one thread");
 #endif
     meshless_runs::subdivide_points<m>(points, settings, hooks, normals);
+    if (settings.values) o.properties->record<m>(points, std::move(rows));
   } catch (const std::exception& e) {
     if (subdivided)
       throw Failure(std::string("computing the normals of the output failed: ") + e.what() +
@@ -194,6 +202,7 @@ template <int m>
 void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals) {
   const double tolerance = 1e-9;  // the oracle's default
   std::size_t projected = 0;
+  const MS::Point_vector<m> read = o.properties && !o.properties->empty() ? points : MS::Point_vector<m>();
   if (o.project_to_sphere) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const double r = points[i].norm();
@@ -207,6 +216,7 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points,
     if (projected > 0)
       report.warn("projected " + std::to_string(projected) + " of " + std::to_string(points.size()) +
                   " points onto the unit sphere (--project-to-sphere)");
+    if (!read.empty()) o.properties->alias<m>(read, points);
   }
   handle_duplicates<m>(o, report, points, projected > 0 ? " after the projection onto the sphere" : "");
   simplify_input<m>(o, report, points);  // (the exact oracle computes its own neighbours)
@@ -216,22 +226,6 @@ void run_sphere(const Options& o, Reporter& report, MS::Point_vector<m>& points,
 /// the fewest points of a part the oracle can subdivide: 2 (pca_neighbors + 1)
 inline std::size_t smallest_part(const Options& o) {
   return 2 * (std::size_t(std::max(o.band.parameters().pca_neighbors, 3)) + 1);
-}
-
-/// renumbers the parts of the points, `part`, from 0 in the order of their
-/// first points, and returns the number of points of each.
-inline std::vector<std::size_t> renumber_parts(std::vector<std::size_t>& part) {
-  std::vector<std::size_t> number, size;
-  for (std::size_t& k : part) {
-    if (k >= number.size()) number.resize(k + 1, std::size_t(-1));
-    if (number[k] == std::size_t(-1)) {
-      number[k] = size.size();
-      size.push_back(0);
-    }
-    k = number[k];
-    ++size[k];
-  }
-  return size;
 }
 
 /// sets the isolated points of `points` aside (the points of its parts,
@@ -244,7 +238,7 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
                                        std::vector<std::size_t>& part, bool merged) {
   if (o.outliers == Outliers::keep) return {};
   const std::size_t smallest = smallest_part(o);
-  const std::vector<std::size_t> size = renumber_parts(part);
+  const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);
   std::vector<std::size_t> isolated;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (size[part[i]] < smallest) isolated.push_back(i);
@@ -301,7 +295,7 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
   Options local = o;  // (--output-size counts the outliers copied to the output)
   if (o.outliers == Outliers::copy && local.output_size) local.output_size -= outliers.size();
 
-  const std::vector<std::size_t> size = renumber_parts(part);  // (the parts left)
+  const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);  // (the parts left)
   if (size.size() <= 1 || o.expect_connected) {
     subdivide_part<m>(local, report, points, normals, oracle);
   } else {
@@ -310,29 +304,14 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
     if (size.size() > 8) sizes += ", ...";
     report.say("the cloud has " + std::to_string(size.size()) + " separate parts (" + sizes +
                " points): each is subdivided on its own (--expect-connected refuses such a cloud)");
-    const std::size_t n = points.size();
+    const std::vector<meshless_runs::Part_share> shares =
+        meshless_runs::part_shares(size, local.simplify, local.output_size);
     MS::Point_vector<m> all, all_normals;
-    std::size_t done = 0, simplified = 0, output = 0;
     for (std::size_t k = 0; k < size.size(); ++k) {
-      MS::Point_vector<m> piece, piece_normals;
-      piece.reserve(size[k]);
-      for (std::size_t i = 0; i < n; ++i)
-        if (part[i] == k) piece.push_back(points[i]);
-      done += size[k];
+      MS::Point_vector<m> piece = meshless_runs::part_of(points, part, k), piece_normals;
       Options one = local;
-      const bool last = k + 1 == size.size();
-      if (local.simplify) {  // the base points shared in proportion, the last part taking the rest
-        const std::size_t share = last ? local.simplify - std::min(local.simplify, simplified)
-                                       : std::size_t(double(local.simplify) * double(done) / double(n)) - simplified;
-        one.simplify = std::min(size[k], std::max<std::size_t>(share, 3));
-        simplified += share;
-      }
-      if (local.output_size) {
-        const std::size_t share = last ? local.output_size - output
-                                       : std::size_t(double(local.output_size) * double(done) / double(n)) - output;
-        one.output_size = std::max(share, one.simplify ? one.simplify : size[k]);
-        output += share;
-      }
+      one.simplify = shares[k].simplify;
+      one.output_size = shares[k].output_size;
       report.say("part " + std::to_string(k + 1) + " of " + std::to_string(size.size()) + ": " +
                  std::to_string(size[k]) + " points");
       subdivide_part<m>(one, report, piece, piece_normals, oracle);

@@ -96,6 +96,12 @@ class Matches_the_tools(unittest.TestCase):
         points = sphere_points(400)
         self.subdivide_both(points, dict(iterations=1, threads=2), ["--threads", "2"])
 
+    def test_two_parts(self):
+        points = sphere_points(400)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            self.subdivide_both(np.vstack([points, points + [3.0, 0.0, 0.0]]), dict(threads=2), ["--threads", "2"])
+
     def test_extrinsic_oracle_reciprocal_weights(self):
         self.subdivide_both(sphere_points(400), dict(oracle="extrinsic", weights="reciprocal"),
                             ["--oracle", "extrinsic", "--weights", "reciprocal"])
@@ -336,6 +342,22 @@ class Arguments(unittest.TestCase):
             ms.subdivide(dirty, 1, outliers="keep")
         with self.assertRaisesRegex(ValueError, "unknown outliers 'some'"):
             ms.subdivide(dirty, 1, outliers="some")
+
+    def test_two_parts(self):
+        # two spheres 3 apart: each subdivided on its own, as if alone
+        points = sphere_points(400)
+        one = ms.subdivide(points, 1)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            two = ms.subdivide(np.vstack([points, points + [3.0, 0.0, 0.0]]), 1)
+        self.assertTrue(any("2 separate parts" in str(w.message) for w in caught))
+        self.assertEqual(two.shape, (2 * len(one), 3))
+        self.assertTrue(np.array_equal(two[:len(one)], one))
+        self.assertLess(np.max(np.abs(two[len(one):] - [3.0, 0.0, 0.0] - one)), 1e-12)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            self.assertEqual(len(ms.subdivide(np.vstack([points, points + [3.0, 0.0, 0.0]]), output_size=3000)),
+                             3000)
 
     def test_threads_do_not_change_the_result(self):
         points = sphere_points(300)

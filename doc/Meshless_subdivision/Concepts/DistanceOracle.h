@@ -64,6 +64,16 @@ public:
   void reset(const CGAL::Meshless_subdivision::Point_vector<dimension>& points,
              CGAL::Meshless_subdivision::Centroid_use use);
 
+  /// optional: sets the function that the following resets call, on the
+  /// calling thread, with the fraction of the reset done (in [0, 1]); when it
+  /// returns false, the reset stops and throws
+  /// `CGAL::Meshless_subdivision::Cancelled`.  An empty function reports
+  /// nothing.  When the expression is valid, the engine sets it before each
+  /// reset to its own `callback` (phase "neighbours", the fraction of the
+  /// reset), clears it after, and returns a cancelled report when the reset
+  /// throws `Cancelled`.
+  void set_progress(std::function<bool(double)> progress);
+
   /// returns the number of points of the last reset.
   std::size_t number_of_points() const;
 

@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -148,14 +149,16 @@ class Fast_marching_oracle {
   /// counts these.
   void reset(const Point_vector<m>& points, Centroid_use use = Centroid_use::any) {
     warnings_.clear();
+    const internal::Stage_progress progress(&progress_);
     std::vector<std::string> widened;
     double width = band_.parameters().surface_band_width;
-    band_.estimate_surface(points, use == Centroid_use::averaging);
+    band_.estimate_surface(points, use == Centroid_use::averaging, progress.sub(0., 0.05));
     for (int attempt = 0;; ++attempt) {
-      maps_.clear();            // (their workspaces hold the slots of the previous grid)
-      band_.build_grid(width);  // a retry keeps the surface estimate: only the grid changes
+      maps_.clear();  // (their workspaces hold the slots of the previous grid)
+      // (a retry keeps the surface estimate: only the grid changes)
+      band_.build_grid(width, progress.sub(0.05, 0.55));
       neighbors_.clear(points.size());
-      neighbors_.compute(band_);
+      neighbors_.compute(band_, progress.sub(0.55, 0.9));
       const std::size_t small = Neighbors::attached_component_size;
       const std::size_t parts =
           band_.parameters().expect_connected && width > 0. ? neighbors_.components().larger_than(small) : 1;
@@ -176,7 +179,7 @@ class Fast_marching_oracle {
       widened.push_back(os.str());
     }
     warnings_ = widened;
-    finish_reset(use);
+    finish_reset(use, progress.sub(0.9, 1.));
   }
 
   /// the same as `reset(points)` with the natural neighbours given rather than
@@ -187,15 +190,27 @@ class Fast_marching_oracle {
   void reset(const Point_vector<m>& points, const std::vector<std::array<std::size_t, 2>>& natural_neighbor_pairs) {
     warnings_.clear();
     maps_.clear();
-    band_.build(points);
+    const internal::Stage_progress progress(&progress_);
+    band_.build(points, progress.sub(0., 0.9));
     for (const auto& e : natural_neighbor_pairs)
       if (e[0] >= points.size() || e[1] >= points.size() || e[0] == e[1])
         throw std::invalid_argument("a natural-neighbour pair {" + std::to_string(e[0]) + ", " +
                                     std::to_string(e[1]) + "} is not a pair of two of the " +
                                     std::to_string(points.size()) + " points");
     neighbors_.assign(points.size(), natural_neighbor_pairs);
-    finish_reset(Centroid_use::any);
+    finish_reset(Centroid_use::any, progress.sub(0.9, 1.));
   }
+
+  /// sets the function that the resets call with the fraction of the reset
+  /// done, in [0, 1], on the calling thread: at the start and the end of each
+  /// stage, between chunks of its parallel loops and every 65536 vertices of
+  /// the Voronoi march (on the 2144-point sphere, about 40 times a reset).
+  /// The fraction goes back when the band is built again thicker.  When
+  /// `progress` returns false, the reset stops and throws `Cancelled`; the
+  /// oracle must then be reset again before any query.  An empty function
+  /// (the default) reports nothing.  The engine sets it for each reset to
+  /// its own callback (phase "neighbours").
+  void set_progress(std::function<bool(double)> progress) { progress_ = std::move(progress); }
 
   /// returns the number of points of the current set.
   std::size_t number_of_points() const { return band_.points().size(); }
@@ -270,10 +285,11 @@ class Fast_marching_oracle {
 
   // the rest of both resets: the band's warnings, the repair and the checks
   // of the natural-neighbour graph, the local distance maps, the projector
-  void finish_reset(Centroid_use use) {
+  void finish_reset(Centroid_use use, const internal::Stage_progress& progress) {
     warnings_.insert(warnings_.end(), band_.warnings().begin(), band_.warnings().end());
+    progress(0.);
     neighbors_.repair(band_, warnings_);
-    maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset);
+    maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset, progress.sub(0.1, 0.9));
     // the band has measured the points' mean nearest-neighbour distance:
     // a projector that takes it runs no neighbour search of its own
     if constexpr (internal::Takes_mean_spacing<Projector, m>::value)
@@ -283,6 +299,7 @@ class Fast_marching_oracle {
     descent_.clear_counts();
     chart_centroids_ = 0;
     chart_fallbacks_ = 0;
+    progress(1.);
   }
 
   // the centroid on the local chart from g (see Chart_centroids), counted
@@ -308,6 +325,7 @@ class Fast_marching_oracle {
   Maps maps_;
   Descent descent_;
   std::vector<std::string> warnings_;
+  std::function<bool(double)> progress_;
   mutable internal::Atomic_counter chart_centroids_, chart_fallbacks_;
 };
 

@@ -48,8 +48,10 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/point_file_readers.h>
 #include <CGAL/Meshless_subdivision/internal/point_file_writers.h>
+#include <CGAL/Meshless_subdivision/internal/ply_properties.h>
 
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <sstream>
@@ -199,6 +201,54 @@ void write_points_with_normals(const std::string& path, const Point_vector<m>& p
     internal::write_atomically(path, [&](std::ostream& os) { internal::write_ply<m>(os, points, ascii, &normals); });
   else
     internal::write_atomically(path, [&](std::ostream& os) { internal::write_columns<m>(os, points, &normals); });
+}
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// reads the per-point properties of the point file `path` besides the
+/// coordinates and the normals: for a regular `.ply` file, every scalar vertex
+/// property other than x, y, z and nx, ny, nz (x0 .. x{m-1} and nx0 ..
+/// nx{m-1} for m != 3), in the order of the file, as doubles; the list
+/// properties are named in `not_read`.  Other formats, and a `.ply` that is
+/// not a regular file (a pipe cannot be read twice), have none.  Call it
+/// after `read_points()` has accepted the file; throws
+/// `std::invalid_argument` for a property value that is not a number.
+template <int m>
+Point_properties read_point_properties(const std::string& path) {
+  std::error_code ec;
+  if (internal::lower_extension(path) != ".ply" || !std::filesystem::is_regular_file(path, ec))
+    return Point_properties();
+  return internal::read_ply_properties<m>(path);
+}
+
+/// \ingroup PkgMeshlessSubdivisionIO
+/// writes `points`, their normals `normals` (as many, or none) and their
+/// properties `properties` (`properties.size()` values per point) to `path`,
+/// as `write_points_with_normals()` does; in a `.ply` file each property
+/// follows the coordinates and normals in its own PLY type (integer types
+/// rounded to the nearest value in their range: an averaged colour stays a
+/// colour); `.xyz` / `.txt` files, which hold no properties, get the points
+/// and normals alone.  Throws as `write_points_with_normals()` does, and
+/// `std::invalid_argument` when the sizes do not match.
+template <int m>
+void write_points_with_properties(const std::string& path, const Point_vector<m>& points,
+                                  const Point_vector<m>& normals, const Point_properties& properties,
+                                  bool ascii = false) {
+  if (!normals.empty() && normals.size() != points.size())
+    throw std::invalid_argument("cannot write " + internal::file_name(path) + ": " + std::to_string(points.size()) +
+                                " points but " + std::to_string(normals.size()) + " normals");
+  if (properties.values.size() != properties.size() * points.size() ||
+      properties.types.size() != properties.size())
+    throw std::invalid_argument("cannot write " + internal::file_name(path) + ": " +
+                                std::to_string(properties.values.size()) + " property values for " +
+                                std::to_string(points.size()) + " points of " +
+                                std::to_string(properties.size()) + " properties");
+  check_output_path<m>(path);
+  const Point_vector<m>* n = normals.empty() ? nullptr : &normals;
+  if (internal::lower_extension(path) == ".ply")
+    internal::write_atomically(path,
+                               [&](std::ostream& os) { internal::write_ply<m>(os, points, ascii, n, &properties); });
+  else
+    internal::write_atomically(path, [&](std::ostream& os) { internal::write_columns<m>(os, points, n); });
 }
 
 /// \ingroup PkgMeshlessSubdivisionIO

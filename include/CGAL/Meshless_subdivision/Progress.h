@@ -7,6 +7,8 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_PROGRESS_H
 #define CGAL_MESHLESS_SUBDIVISION_PROGRESS_H
 
+#include <stdexcept>
+
 namespace CGAL {
 namespace Meshless_subdivision {
 
@@ -30,6 +32,15 @@ struct Progress {
   }
   /// the same as `overall()`
   operator double() const { return overall(); }
+};
+
+/// \ingroup PkgMeshlessSubdivisionEngine
+/// Thrown by an oracle's `reset()` when the progress function given to its
+/// `set_progress()` returned false.  The oracle must then be reset again
+/// before any query.  The engine catches it: `subdivide()` then returns a
+/// report with `cancelled` set and the points unchanged.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled by the progress function") {}
 };
 
 }  // namespace Meshless_subdivision

@@ -11,6 +11,7 @@
 #include <CGAL/Meshless_subdivision/Masks.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Progress.h>
+#include <CGAL/Meshless_subdivision/Subdivision_parameters.h>
 #include <CGAL/Meshless_subdivision/Weights.h>
 #include <CGAL/Meshless_subdivision/internal/output_normals.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
@@ -38,56 +39,6 @@ namespace CGAL {
 namespace Meshless_subdivision {
 
 /// \ingroup PkgMeshlessSubdivisionEngine
-/// What `subdivide()` and `subdivide_point_set()` return: the sizes and
-/// counts of every level, and whether the callback cancelled the run.
-struct Subdivision_report {
-  /// true when the callback cancelled the subdivision (the points are then unchanged)
-  bool cancelled = false;
-  /// the number of points before the first iteration and after each one
-  std::vector<std::size_t> sizes;
-  /// per iteration, the number of natural-neighbour pairs (= inserted points)
-  std::vector<std::size_t> pairs;
-  /// per iteration, the refinement points that coincided exactly with an
-  /// earlier one and were merged into it.  The paper's rule with uniform
-  /// weights gives two pairs the same point when their joint neighbourhoods
-  /// N_p ∪ N_q are the same set (it happens around adjacent points of valence 4).
-  /// Points that the averaging moves to the same spot (the same averaging
-  /// neighbourhood, seen on unevenly sampled real shapes) are merged too and
-  /// counted here.
-  std::vector<std::size_t> merged;
-};
-
-/// \ingroup PkgMeshlessSubdivisionEngine
-/// The package's own settings of the engine.  CGAL's named parameters
-/// (`number_of_iterations`, `callback`, `visitor`, `point_map`,
-/// `geom_traits`) carry the rest: CGAL's chain of named parameters has a
-/// fixed set of tags that a package outside CGAL cannot extend.
-struct Subdivision_parameters {
-  /// how many times the averaging rule runs after each refinement (the paper
-  /// runs it once; its Sec. 7 suggests more); each run recomputes the
-  /// natural neighbours of the current positions first
-  int averaging_steps = 1;
-  /// the natural-neighbour pairs {a, b} of the input points, when a stage
-  /// before the subdivision computed them (`farthest_point_simplification()`
-  /// gives those of its base set); the first iteration then resets the oracle
-  /// with them (`oracle.reset(points, pairs)`) instead of computing them.
-  /// Empty (the default): the oracle computes them.
-  std::vector<std::array<std::size_t, 2>> natural_neighbor_pairs;
-};
-
-/// \ingroup PkgMeshlessSubdivisionEngine
-/// \cgalModels `SubdivisionVisitor`
-/// The visitor that does nothing: the default of the named parameter `visitor`.
-struct Default_subdivision_visitor {
-  /// called before each reset of the oracle on the points of a level
-  template <class Oracle>
-  void before_reset(const Oracle&, const Progress&) {}
-  /// called after each reset of the oracle, once its natural neighbours are known
-  template <class Oracle>
-  void after_reset(const Oracle&, const Progress&) {}
-};
-
-/// \ingroup PkgMeshlessSubdivisionEngine
 /// returns the unordered natural-neighbour pairs {p, q} (p < q) of the
 /// oracle's current point set, in increasing order.
 template <class Oracle>
@@ -101,7 +52,8 @@ std::vector<std::array<std::size_t, 2>> neighbour_pairs(const Oracle& oracle) {
 
 template <class ConcurrencyTag, class Oracle, class Masks, class ProgressFn>
 bool refine_pairs(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
-                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress);
+                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress,
+                  const internal::Carried_rows& carried = internal::Carried_rows());
 
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// applies the refinement rule to the oracle's current point set: appends to
@@ -121,20 +73,25 @@ bool refine(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// the same as `refine()` for the natural-neighbour pairs `pairs` only
 /// (pairs of `neighbour_pairs(oracle)`): appends one point per pair, in their order.
+/// (`carried`: rows of values appended alike, see `subdivide_carrying()`.)
 /// \pre `oracle.reset(points)` was called.
 /// \tparam Masks a model of `SubdivisionMasks`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
 bool refine_pairs(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
-                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress) {
+                  const std::vector<std::array<std::size_t, 2>>& pairs, const ProgressFn& progress,
+                  const internal::Carried_rows& carried) {
   Point_vector<Oracle::dimension> inserted(pairs.size());
+  std::vector<double> rows(carried ? pairs.size() * carried.channels : 0);
   auto body = [&](std::size_t e) {
     std::vector<std::size_t> indices;
     std::vector<double> w;
     masks.refinement_mask(oracle, pairs[e][0], pairs[e][1], indices, w);
     inserted[e] = oracle.weighted_centroid(indices, w);
+    if (carried) carried.weighted_row(indices, w, rows.data() + e * carried.channels);
   };
   if (!internal::parallel_for_with_progress<ConcurrencyTag>(pairs.size(), body, progress)) return false;
   points.insert(points.end(), inserted.begin(), inserted.end());
+  if (carried) carried.values->insert(carried.values->end(), rows.begin(), rows.end());
   return true;
 }
 
@@ -142,27 +99,133 @@ bool refine_pairs(Point_vector<Oracle::dimension>& points, const Oracle& oracle,
 /// applies the averaging rule: every point p moves to the weighted geodesic
 /// centroid of the masks' averaging neighbourhood (for the paper's masks N_p,
 /// p excluded), all computed from the positions before the step.  Returns
-/// false if `progress` cancelled (then `points` is unchanged).
+/// false if `progress` cancelled (then `points` is unchanged).  (`carried`:
+/// rows of values averaged alike, see `subdivide_carrying()`.)
 /// \pre `oracle.reset(points)` was called.
 /// \tparam Masks a model of `SubdivisionMasks`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks, class ProgressFn>
 bool average(Point_vector<Oracle::dimension>& points, const Oracle& oracle, const Masks& masks,
-             const ProgressFn& progress) {
+             const ProgressFn& progress, const internal::Carried_rows& carried = internal::Carried_rows()) {
   Point_vector<Oracle::dimension> moved(points.size());
+  std::vector<double> rows(carried ? carried.values->size() : 0);
   auto body = [&](std::size_t p) {
-    if (oracle.natural_neighbors(p).empty()) {
-      moved[p] = oracle.points()[p];  // an isolated point has nothing to average with
-      return;
-    }
     std::vector<std::size_t> indices;
     std::vector<double> w;
-    masks.averaging_mask(oracle, p, indices, w);
-    moved[p] = oracle.weighted_centroid(indices, w);
+    if (oracle.natural_neighbors(p).empty()) {
+      moved[p] = oracle.points()[p];  // an isolated point has nothing to average with
+      indices.assign(1, p);
+      w.assign(1, 1.);
+    } else {
+      masks.averaging_mask(oracle, p, indices, w);
+      moved[p] = oracle.weighted_centroid(indices, w);
+    }
+    if (carried) carried.weighted_row(indices, w, rows.data() + p * carried.channels);
   };
   if (!internal::parallel_for_with_progress<ConcurrencyTag>(points.size(), body, progress)) return false;
   points.swap(moved);
+  if (carried) carried.values->swap(rows);
   return true;
 }
+
+namespace internal {
+
+// subdivide() (see there), carrying the rows of `values` along when given
+template <class ConcurrencyTag, class Oracle, class Masks, class NamedParameters>
+Subdivision_report run_subdivision(Point_vector<Oracle::dimension>& points, Oracle& oracle, const Masks& masks,
+                                   const NamedParameters& np, const Subdivision_parameters& parameters,
+                                   const Carried_rows* values) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  static_assert(is_named_parameters<NamedParameters>::value,
+                "the fourth argument of subdivide() must be CGAL named parameters (CGAL::parameters::...)");
+  constexpr bool has_iterations =
+      has_named_parameter<NamedParameters, internal_np::number_of_iterations_t>::value;
+  const std::size_t target =
+      std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_output_points), std::size_t(0)));
+  const bool has_target = target > 0;
+  int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  if (has_target) {
+    if (target < points.size())
+      throw std::invalid_argument("asked for " + std::to_string(target) + " output points, fewer than the " +
+                                  std::to_string(points.size()) +
+                                  " input points: the subdivision only adds points; ask for at least " +
+                                  std::to_string(points.size()));
+    // the iterations of about 4n points each that reach the target, for the
+    // progress, at most number_of_iterations when given
+    int needed = 0;
+    for (double n = double(points.size()); n < double(target); n = 4. * n - 6.) ++needed;
+    iterations = has_iterations ? std::min(iterations, needed) : needed;
+  }
+  const auto callback = choose_parameter(get_parameter(np, internal_np::callback), [](const Progress&) { return true; });
+  typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NamedParameters,
+                                                       Default_subdivision_visitor>::type Visitor;
+  Visitor visitor_copy = choose_parameter<Visitor>(get_parameter(np, internal_np::visitor));
+  auto& visitor = unwrap_reference(visitor_copy);  // (std::ref(v) visits v itself)
+  if (iterations < 0) throw std::invalid_argument("the number of iterations must be >= 0");
+  if (parameters.averaging_steps < 0) throw std::invalid_argument("the number of averaging steps must be >= 0");
+
+  Subdivision_report levels;
+  Point_vector<Oracle::dimension> current = points;
+  std::vector<double> current_values;  // (the caller's values are changed only at the end)
+  if (values) current_values = *values->values;
+  const Carried_rows carried{values ? &current_values : nullptr, values ? values->channels : 0};
+  Progress info;
+  info.iterations = iterations;
+  info.steps = 2 * (1 + parameters.averaging_steps);  // each reset and each rule
+  auto report = [&](const char* phase, int step) {
+    return [&, phase, step](double f) {
+      info.phase = phase;
+      info.step = step;
+      info.fraction = f;
+      return bool(callback(static_cast<const Progress&>(info)));
+    };
+  };
+  auto reset = [&](int step, auto&& how) {
+    if (!report("neighbours", step)(0.)) return false;
+    visitor.before_reset(oracle, info);
+    if (!reset_reporting(oracle, report("neighbours", step), how)) return false;
+    visitor.after_reset(oracle, info);
+    return report("neighbours", step)(1.);
+  };
+  levels.sizes.push_back(current.size());
+  const int most = has_target && !has_iterations ? std::numeric_limits<int>::max() : iterations;
+  for (int it = 1; it <= most && (!has_target || current.size() < target); ++it) {
+    info.iteration = it;
+    info.iterations = std::max(info.iterations, it);
+    const bool input = it == 1;
+    if (!reset(0, [&] {
+          if (input)
+            reset_on_input(oracle, current, parameters.natural_neighbor_pairs);
+          else
+            oracle.reset(current);
+        }))
+      return Subdivision_report{true, {}, {}, {}};
+    const std::size_t before = current.size();
+    std::vector<std::array<std::size_t, 2>> pairs = neighbour_pairs(oracle);
+    const bool last = has_target && before + pairs.size() > target;  // a partial refinement, the last
+    if (last) pairs = longest_spread_pairs(oracle, pairs, target - before);
+    if (has_target && pairs.empty()) break;  // (no natural neighbours: nothing to insert)
+    if (!Meshless_subdivision::refine_pairs<ConcurrencyTag>(current, oracle, masks, pairs, report("refinement", 1), carried))
+      return Subdivision_report{true, {}, {}, {}};
+    levels.pairs.push_back(current.size() - before);
+    levels.merged.push_back(remove_coinciding_points<Oracle::dimension>(current, before, carried));
+    for (int s = 0; s < parameters.averaging_steps; ++s) {
+      if (!reset(2 + 2 * s, [&] { reset_for_averaging(oracle, current, masks); }))
+        return Subdivision_report{true, {}, {}, {}};
+      if (!Meshless_subdivision::average<ConcurrencyTag>(current, oracle, masks, report("averaging", 3 + 2 * s), carried))
+        return Subdivision_report{true, {}, {}, {}};
+      // two points with the same averaging neighbourhood move to the same spot
+      levels.merged.back() += remove_coinciding_points<Oracle::dimension>(current, 0, carried);
+    }
+    levels.sizes.push_back(current.size());
+    if (last) break;
+  }
+  points.swap(current);
+  if (values) values->values->swap(current_values);
+  return levels;
+}
+
+}  // namespace internal
 
 /// \ingroup PkgMeshlessSubdivisionEngine
 /// runs meshless subdivision (Algorithm 1) on `points`, in the engine's own
@@ -202,91 +265,34 @@ typename std::enable_if<internal::is_masks<Masks>::value, Subdivision_report>::t
     Point_vector<Oracle::dimension>& points, Oracle& oracle, const Masks& masks = Masks(),
     const NamedParameters& np = CGAL::parameters::default_values(),
     const Subdivision_parameters& parameters = Subdivision_parameters()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   static_assert(internal::is_named_parameters<NamedParameters>::value,
                 "the fourth argument of subdivide() must be CGAL named parameters (CGAL::parameters::...)");
-  constexpr bool has_iterations =
-      internal::has_named_parameter<NamedParameters, internal_np::number_of_iterations_t>::value;
-  const std::size_t target =
-      std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_output_points), std::size_t(0)));
-  const bool has_target = target > 0;
-  int iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
-  if (has_target) {
-    if (target < points.size())
-      throw std::invalid_argument("asked for " + std::to_string(target) + " output points, fewer than the " +
-                                  std::to_string(points.size()) +
-                                  " input points: the subdivision only adds points; ask for at least " +
-                                  std::to_string(points.size()));
-    // the iterations of about 4n points each that reach the target, for the
-    // progress, at most number_of_iterations when given
-    int needed = 0;
-    for (double n = double(points.size()); n < double(target); n = 4. * n - 6.) ++needed;
-    iterations = has_iterations ? std::min(iterations, needed) : needed;
-  }
-  const auto callback = choose_parameter(get_parameter(np, internal_np::callback), [](const Progress&) { return true; });
-  typedef typename internal_np::Lookup_named_param_def<internal_np::visitor_t, NamedParameters,
-                                                       Default_subdivision_visitor>::type Visitor;
-  Visitor visitor_copy = choose_parameter<Visitor>(get_parameter(np, internal_np::visitor));
-  auto& visitor = internal::unwrap_reference(visitor_copy);  // (std::ref(v) visits v itself)
-  if (iterations < 0) throw std::invalid_argument("the number of iterations must be >= 0");
-  if (parameters.averaging_steps < 0) throw std::invalid_argument("the number of averaging steps must be >= 0");
+  return internal::run_subdivision<ConcurrencyTag>(points, oracle, masks, np, parameters, nullptr);
+}
 
-  Subdivision_report levels;
-  Point_vector<Oracle::dimension> current = points;
-  Progress info;
-  info.iterations = iterations;
-  info.steps = 2 * (1 + parameters.averaging_steps);  // each reset and each rule
-  auto report = [&](const char* phase, int step) {
-    return [&, phase, step](double f) {
-      info.phase = phase;
-      info.step = step;
-      info.fraction = f;
-      return bool(callback(static_cast<const Progress&>(info)));
-    };
-  };
-  auto reset = [&](int step, auto&& how) {
-    if (!report("neighbours", step)(0.)) return false;
-    visitor.before_reset(oracle, info);
-    how();
-    visitor.after_reset(oracle, info);
-    return report("neighbours", step)(1.);
-  };
-  levels.sizes.push_back(current.size());
-  const int most = has_target && !has_iterations ? std::numeric_limits<int>::max() : iterations;
-  for (int it = 1; it <= most && (!has_target || current.size() < target); ++it) {
-    info.iteration = it;
-    info.iterations = std::max(info.iterations, it);
-    const bool input = it == 1;
-    if (!reset(0, [&] {
-          if (input)
-            internal::reset_on_input(oracle, current, parameters.natural_neighbor_pairs);
-          else
-            oracle.reset(current);
-        }))
-      return Subdivision_report{true, {}, {}, {}};
-    const std::size_t before = current.size();
-    std::vector<std::array<std::size_t, 2>> pairs = neighbour_pairs(oracle);
-    const bool last = has_target && before + pairs.size() > target;  // a partial refinement, the last
-    if (last) pairs = internal::longest_spread_pairs(oracle, pairs, target - before);
-    if (has_target && pairs.empty()) break;  // (no natural neighbours: nothing to insert)
-    if (!refine_pairs<ConcurrencyTag>(current, oracle, masks, pairs, report("refinement", 1)))
-      return Subdivision_report{true, {}, {}, {}};
-    levels.pairs.push_back(current.size() - before);
-    levels.merged.push_back(internal::remove_coinciding_points<Oracle::dimension>(current, before));
-    for (int s = 0; s < parameters.averaging_steps; ++s) {
-      if (!reset(2 + 2 * s, [&] { internal::reset_for_averaging(oracle, current, masks); }))
-        return Subdivision_report{true, {}, {}, {}};
-      if (!average<ConcurrencyTag>(current, oracle, masks, report("averaging", 3 + 2 * s)))
-        return Subdivision_report{true, {}, {}, {}};
-      // two points with the same averaging neighbourhood move to the same spot
-      levels.merged.back() += internal::remove_coinciding_points<Oracle::dimension>(current, 0);
-    }
-    levels.sizes.push_back(current.size());
-    if (last) break;
-  }
-  points.swap(current);
-  return levels;
+/// \ingroup PkgMeshlessSubdivisionEngine
+/// the same as `subdivide(points, oracle, masks, np, parameters)`, carrying
+/// per-point values (colours, intensities, any scalar per point) along:
+/// `values` holds `channels` numbers per point, point after point
+/// (`values.size() == channels * points.size()`).  Each inserted point takes
+/// the weighted average of the values of its refinement mask with the
+/// centroid's weights, each averaged point that of its averaging mask, and a
+/// merged point keeps the values of the point it merges into.  On return
+/// `values` holds `channels` numbers per output point, in the order of
+/// `points`; when cancelled, both are unchanged.
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Oracle, class Masks = Natural_neighbour_masks<>,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+Subdivision_report subdivide_carrying(Point_vector<Oracle::dimension>& points, std::vector<double>& values,
+                                      std::size_t channels, Oracle& oracle, const Masks& masks = Masks(),
+                                      const NamedParameters& np = CGAL::parameters::default_values(),
+                                      const Subdivision_parameters& parameters = Subdivision_parameters()) {
+  static_assert(internal::is_masks<Masks>::value, "the fifth argument of subdivide_carrying() must be masks");
+  if (channels == 0 ? !values.empty() : values.size() != channels * points.size())
+    throw std::invalid_argument("subdivide_carrying(): " + std::to_string(values.size()) + " values for " +
+                                std::to_string(points.size()) + " points of " + std::to_string(channels) +
+                                " values each; give channels values per point");
+  const internal::Carried_rows carried{&values, channels};
+  return internal::run_subdivision<ConcurrencyTag>(points, oracle, masks, np, parameters, &carried);
 }
 
 /// \ingroup PkgMeshlessSubdivisionEngine

@@ -210,6 +210,13 @@ class Fast_marching {
   /// values, labels and order are the same either way (the tests check it).
   void set_first_update_shortcut(bool on) { first_update_shortcut_ = on; }
 
+  /// reports the marches' progress to `progress` (the fraction of `expected`
+  /// vertices finalised, every 65536 vertices); an inactive one: none.
+  void set_progress(const Stage_progress& progress, std::size_t expected) {
+    progress_ = progress;
+    progress_expected_ = std::max<std::size_t>(1, expected);
+  }
+
   /// returns the bytes of the workspace per slot.
   double bytes_per_slot() const { return 4. + 4. + 1. + (with_labels_ ? 4. : 0.); }
 
@@ -257,6 +264,8 @@ class Fast_marching {
       state_[v] = finalised;
       known_[v] = key;
       accepted_.push_back(v);
+      if ((accepted_.size() & 0xFFFFu) == 0 && progress_.active())
+        progress_(double(accepted_.size()) / double(progress_expected_));
       g.neighbors(v, nb);
       for (int k = 0; k < 2 * m; ++k) {
         const std::uint32_t u = nb[k];
@@ -368,6 +377,8 @@ class Fast_marching {
   bool with_labels_;
   bool second_order_;
   bool first_update_shortcut_ = true;
+  Stage_progress progress_;
+  std::size_t progress_expected_ = 1;
   // Single precision: the values are distances of at most a few thousand dx,
   // stored to 6e-8 of their size, far below the error of the scheme, and
   // the workspaces (one per thread) take 8 bytes a slot less.

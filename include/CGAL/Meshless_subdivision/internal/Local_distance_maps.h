@@ -155,7 +155,8 @@ class Local_distance_maps {
   /// only the extents: `read_map()` then marches the map of a point (to its
   /// full extent) for each read that needs it, and no budget is checked.
   template <class Band>
-  void compute(const Band& band, const Neighbor_graph& graph, Centroid_use use, bool on_demand = false) {
+  void compute(const Band& band, const Neighbor_graph& graph, Centroid_use use, bool on_demand = false,
+               const Stage_progress& progress = Stage_progress()) {
     Phase_timer timer;
     const Fast_marching_oracle_parameters& parameters_ = band.parameters();
     const Point_vector<m>& points_ = band.points();
@@ -238,8 +239,9 @@ class Local_distance_maps {
     maps_.assign(n, Map());
     {
       std::unique_ptr<Marching> sequential;  // (without TBB the loop runs on this thread)
-      parallel_for<ConcurrencyTag>(
-          0, n, [&](std::size_t i) { march_map(band, workspace(band, sequential), i, extents_[i], maps_[i]); });
+      parallel_for_reporting<ConcurrencyTag>(
+          0, n, [&](std::size_t i) { march_map(band, workspace(band, sequential), i, extents_[i], maps_[i]); },
+          progress);
     }
     workspaces_.clear();  // (freed before the centroids: an extended map allocates its thread's again)
     timer("maps");

@@ -75,16 +75,18 @@ class Offset_band {
   }
 
   /// computes the band of `points` with the thin band of the settings.
-  void build(const Point_vector<m>& points) {
-    estimate_surface(points);
-    build_grid(parameters_.surface_band_width);
+  void build(const Point_vector<m>& points, const Stage_progress& progress = Stage_progress()) {
+    estimate_surface(points, false, progress.sub(0., 0.1));
+    build_grid(parameters_.surface_band_width, progress.sub(0.1, 1.));
   }
 
   /// the first part of the band: the checks of the points, the density, the
   /// defaults, the implicit surface (the local PCA) and the noise estimate;
   /// clears the warnings.  `averaging`: dx from `averaging_grid_spacing_factor`.
-  void estimate_surface(const Point_vector<m>& points, bool averaging = false) {
+  void estimate_surface(const Point_vector<m>& points, bool averaging = false,
+                        const Stage_progress& progress = Stage_progress()) {
     Phase_timer timer;
+    progress(0.);
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
     warnings_.clear();
@@ -304,11 +306,12 @@ class Offset_band {
       warnings_.push_back(os.str());
     }
     timer("surface");
+    progress(1.);
   }
 
   /// the second part of the band: the sparse grid of the union of balls,
   /// with a thin band of half-width `surface_band_width` dx (0: none)
-  void build_grid(double surface_band_width) {
+  void build_grid(double surface_band_width, const Stage_progress& progress = Stage_progress()) {
     Phase_timer timer;
     // The thin band keeps the vertices within w of the implicit surface; it
     // must hold every point with room for its source vertices, so noisy
@@ -333,11 +336,11 @@ class Offset_band {
               return surface_.surface_distance(x, near, lipschitz_part);
             };
           },
-          w);
+          w, progress);
     else
       grid_.template build<ConcurrencyTag>(
           points_, radii_, dx_, budget, fraction,
-          [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0.);
+          [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0., progress);
 
     timer("band");
   }

@@ -218,7 +218,8 @@ class Sparse_band_grid {
   /// as soon as it passes the budget.
   template <class ConcurrencyTag, class DistanceNear>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
-             double band_fraction, const DistanceNear& distance_near, double max_distance) {
+             double band_fraction, const DistanceNear& distance_near, double max_distance,
+             const Stage_progress& progress = Stage_progress()) {
     if (!(dx > 0.) || !std::isfinite(dx)) throw std::invalid_argument("the grid spacing must be positive and finite");
     double rmax = 0.;
     for (double r : radii) {
@@ -250,6 +251,7 @@ class Sparse_band_grid {
     const double pair_bytes = 12.;
     auto candidate_bytes = [&] { return e.bytes(double(block_coords_.size())) + pair_bytes * double(meets.size()); };
     for (std::size_t i = 0; i < points.size(); ++i) {
+      if ((i & 1023u) == 0) progress.sub(0., 0.2)(double(i) / double(points.size()));
       Blocks::for_each_block_meeting_ball(origin_, dx, points[i], radii[i], [&](const std::array<std::int64_t, m>& b) {
         if (block_coords_.size() > e.stop_blocks) return;
         auto ins = map_.emplace(pack(b), std::uint32_t(block_coords_.size()));
@@ -276,11 +278,14 @@ class Sparse_band_grid {
     // than the thin band, most candidate blocks are dropped.
     const double half_diagonal = 0.5 * dx * (block_side - 1) * std::sqrt(double(m));
     std::vector<std::uint8_t> keep(block_coords_.size(), 0);
-    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
-      const Vector<m> centre = block_centre(blk);
-      const auto distance = distance_near(centre, half_diagonal);
-      keep[blk] = distance(centre, true) > max_distance + 1.5 * half_diagonal ? 0 : 1;
-    });
+    parallel_for_reporting<ConcurrencyTag>(
+        0, block_coords_.size(),
+        [&](std::size_t blk) {
+          const Vector<m> centre = block_centre(blk);
+          const auto distance = distance_near(centre, half_diagonal);
+          keep[blk] = distance(centre, true) > max_distance + 1.5 * half_diagonal ? 0 : 1;
+        },
+        progress.sub(0.2, 0.3));
     flags_.assign(number_of_slots(), 0);
     // the union of balls, block by block (in parallel): the balls meeting
     // each block kept, listed by a counting sort of the pairs
@@ -295,7 +300,7 @@ class Sparse_band_grid {
         if (keep[bp[0]]) meeting[fill[bp[0]]++] = bp[1];
     }
     std::vector<std::array<std::uint32_t, 2>>().swap(meets);
-    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+    parallel_for_reporting<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
       const auto& bc = block_coords_[blk];
       std::uint32_t marked = 0;
       for (std::size_t k = first_meet[blk]; k < first_meet[blk + 1] && marked < block_size; ++k) {
@@ -330,9 +335,9 @@ class Sparse_band_grid {
           }
         }
       }
-    });
+    }, progress.sub(0.3, 0.45));
     // the filter of the vertices, block by block
-    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+    parallel_for_reporting<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
       const std::uint32_t first = std::uint32_t(blk) * block_size;
       if (!keep[blk] || std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
                             flags_.begin() + first + block_size)
@@ -342,7 +347,7 @@ class Sparse_band_grid {
         const std::uint32_t v = first + l;
         if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
       }
-    });
+    }, progress.sub(0.45, 1.));
     // drop the empty blocks
     std::vector<std::array<std::int32_t, m>> coords;
     std::vector<std::uint8_t> flags;

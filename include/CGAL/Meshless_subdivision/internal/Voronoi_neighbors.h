@@ -60,14 +60,16 @@ class Voronoi_neighbors {
   /// `resolve_crossing_pairs`); throws `std::invalid_argument` for a point
   /// without a band vertex within the source radius.
   template <class Band>
-  void compute(const Band& band) {
+  void compute(const Band& band, const Stage_progress& progress = Stage_progress()) {
     Phase_timer timer;
+    progress(0.);
     const Fast_marching_oracle_parameters& parameters = band.parameters();
     const Point_vector<m>& points = band.points();
     // the discrete geodesic Voronoi diagram
     const double source_radius = parameters.source_radius * band.dx();
     {
       Fast_marching<m> voronoi(band.grid(), true);
+      voronoi.set_progress(progress.sub(0., 0.85), band.grid().number_of_band_vertices());
       std::vector<std::size_t> missing;
       voronoi.run(points, source_radius, std::numeric_limits<double>::infinity(), &missing);
       if (!missing.empty()) {
@@ -79,10 +81,12 @@ class Voronoi_neighbors {
         throw std::invalid_argument(os.str());
       }
       // (from each pair with the number of band edges across which its labels meet)
+      progress(0.85);
       natural_neighbor_graph<m>(points, label_contacts(voronoi), parameters.min_contact_fraction,
                                 parameters.resolve_crossing_pairs, graph_);
     }
     timer("voronoi");
+    progress(1.);
   }
 
   /// returns the components of the graph.
@@ -99,7 +103,7 @@ class Voronoi_neighbors {
   }
 
   /// attaches the small components of the graph to their nearest point and
-  /// its natural neighbours (with a warning each, in `warnings`), then
+  /// its natural neighbours (with one warning for them all, in `warnings`), then
   /// throws `std::invalid_argument` for a point without natural neighbour,
   /// or several components when `expect_connected`.
   template <class Band>
@@ -122,6 +126,8 @@ class Voronoi_neighbors {
       const std::size_t largest = std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
       const std::size_t small = attached_component_size;  // at most this many points in a component so attached
       std::vector<std::array<std::size_t, 2>> extra;
+      std::size_t attached = 0;
+      std::string first;
       // (on one connected manifold, a few points cut off by the thin band,
       // e.g. where it breaks up around a thin part, are attached within the
       // band radius; otherwise only within 4 dx, so that separate parts stay
@@ -142,12 +148,23 @@ class Voronoi_neighbors {
         if (nearest == i) continue;
         extra.push_back({std::min(i, nearest), std::max(i, nearest)});
         for (std::size_t q : graph_.neighbors(nearest)) extra.push_back({std::min(i, q), std::max(i, q)});
-        std::ostringstream os;
-        os << "point " << i << " lies " << std::sqrt(best) << " from point " << nearest << " (grid spacing " << dx
-           << ") and its Voronoi cell " << (size[ci] == 1 ? "has no neighbour on the grid" : "is cut off from the others")
-           << ": it takes point " << nearest << " and its natural neighbours as its own";
-        warnings.push_back(os.str());
+        if (attached++ == 0) {
+          std::ostringstream os;
+          os << "point " << i << " lies " << std::sqrt(best) << " from point " << nearest << " (grid spacing " << dx
+             << ") and its Voronoi cell "
+             << (size[ci] == 1 ? "has no neighbour on the grid" : "is cut off from the others") << ": it takes point "
+             << nearest << " and its natural neighbours as its own";
+          first = os.str();
+        }
       }
+      // (one warning for them all: an unevenly sampled level can have hundreds)
+      if (attached == 1) warnings.push_back(first);
+      if (attached > 1)
+        warnings.push_back(std::to_string(attached) +
+                           " points lie so close to another point that their Voronoi cells have no neighbour on "
+                           "the grid or are cut off from the others; each takes its nearest point and that "
+                           "point's natural neighbours as its own (the first: " +
+                           first + ")");
       if (!extra.empty()) {
         for (std::size_t i = 0; i < n; ++i)
           for (std::size_t j : graph_.neighbors(i))

@@ -4,6 +4,7 @@
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_PARALLEL_H
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_PARALLEL_H
 
+#include <CGAL/Meshless_subdivision/Progress.h>
 #include <CGAL/tags.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <type_traits>
 
 namespace CGAL {
@@ -46,6 +48,49 @@ bool parallel_for_with_progress(std::size_t n, const F& f, const P& progress, st
     parallel_for<ConcurrencyTag>(b, std::min(n, b + block), f);
   }
   return progress(1.);
+}
+
+/// The progress of one stage of a long computation (an oracle's reset):
+/// `p(t)` reports that the fraction t of the stage is done, as the fraction
+/// a + (b - a) t of the whole, to the function given (none: nothing is
+/// reported), and throws `Cancelled` when that function returns false.
+/// `sub(s, t)` is the part [s, t] of the stage.  Called on the calling
+/// thread only, between the parallel loops' chunks.
+class Stage_progress {
+ public:
+  Stage_progress() = default;
+  explicit Stage_progress(const std::function<bool(double)>* f) : f_(f) {}
+  bool active() const { return f_ != nullptr && bool(*f_); }
+  Stage_progress sub(double s, double t) const {
+    Stage_progress r(*this);
+    r.a_ = a_ + (b_ - a_) * s;
+    r.b_ = a_ + (b_ - a_) * t;
+    return r;
+  }
+  void operator()(double t) const {
+    if (active() && !(*f_)(a_ + (b_ - a_) * std::min(1., std::max(0., t)))) throw Cancelled();
+  }
+
+ private:
+  const std::function<bool(double)>* f_ = nullptr;
+  double a_ = 0., b_ = 1.;
+};
+
+/// `parallel_for(begin, end, f)`, in `chunks` chunks with `progress` reported
+/// between them when it is active (else in one loop, as `parallel_for`).
+template <class ConcurrencyTag, class F>
+void parallel_for_reporting(std::size_t begin, std::size_t end, const F& f, const Stage_progress& progress,
+                            std::size_t chunks = 16) {
+  if (!progress.active() || end <= begin) {
+    parallel_for<ConcurrencyTag>(begin, end, f);
+    return;
+  }
+  const std::size_t n = end - begin, step = std::max<std::size_t>(1, (n + chunks - 1) / chunks);
+  for (std::size_t b = begin; b < end; b += step) {
+    progress(double(b - begin) / double(n));
+    parallel_for<ConcurrencyTag>(b, std::min(end, b + step), f);
+  }
+  progress(1.);
 }
 
 }  // namespace internal

@@ -10,6 +10,7 @@
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/file_names.h>
+#include <CGAL/Meshless_subdivision/internal/ply_properties.h>
 
 #include <fcntl.h>
 #include <stdlib.h>
@@ -282,9 +283,11 @@ inline void append_little_endian(std::string& out, double x) {
 }
 
 // the PLY file of `points`, with the normals `normals` (properties nx, ny,
-// nz for m = 3, nx0 .. nx{m-1} otherwise) when given
+// nz for m = 3, nx0 .. nx{m-1} otherwise) when given, then the properties
+// `properties` when given, each in its PLY type (see `ply_stored_value()`)
 template <int m>
-void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, const Point_vector<m>* normals = nullptr) {
+void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, const Point_vector<m>* normals = nullptr,
+               const Point_properties* properties = nullptr) {
   std::ostringstream header;
   header.imbue(std::locale::classic());
   header << "ply\nformat " << (ascii ? "ascii" : "binary_little_endian") << " 1.0\n"
@@ -295,6 +298,9 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, cons
   if (normals)
     for (int i = 0; i < m; ++i)
       header << "property double " << (m == 3 ? "n" + std::string(1, "xyz"[i]) : "nx" + std::to_string(i)) << "\n";
+  const std::size_t channels = properties ? properties->size() : 0;
+  for (std::size_t c = 0; c < channels; ++c)
+    header << "property " << properties->types[c] << " " << properties->names[c] << "\n";
   header << "end_header\n";
   os << header.str();
   std::string chunk;
@@ -311,6 +317,15 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, cons
   for (std::size_t k = 0; k < points.size(); ++k) {
     append(points[k], true);
     if (normals) append((*normals)[k], false);
+    for (std::size_t c = 0; c < channels; ++c) {
+      const double x = properties->values[k * channels + c];
+      if (ascii) {
+        chunk += ' ';
+        append_double(chunk, ply_stored_value(x, properties->types[c]));
+      } else {
+        append_ply_binary(chunk, x, properties->types[c]);
+      }
+    }
     if (ascii) chunk += '\n';
     flush_when_full(os, chunk);
   }

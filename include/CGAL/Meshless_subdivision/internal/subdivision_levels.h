@@ -9,6 +9,7 @@
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_SUBDIVISION_LEVELS_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Progress.h>
 #include <CGAL/Meshless_subdivision/internal/point_order.h>
 
 #include <algorithm>
@@ -31,6 +32,44 @@ std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first)
   return remove_points_if_not<m>(points, [first](std::size_t i, std::size_t f) { return i < first || f == i; });
 }
 
+/// Values carried along with the points (see `subdivide_carrying()`):
+/// `channels` numbers per point, point after point, in `values`.
+struct Carried_rows {
+  std::vector<double>* values = nullptr;
+  std::size_t channels = 0;
+  explicit operator bool() const { return values != nullptr && channels > 0; }
+  /// writes to `out` (channels numbers) the sum of the rows `indices` with weights `w`
+  void weighted_row(const std::vector<std::size_t>& indices, const std::vector<double>& w, double* out) const {
+    std::fill(out, out + channels, 0.);
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const double* row = values->data() + indices[k] * channels;
+      for (std::size_t c = 0; c < channels; ++c) out[c] += w[k] * row[c];
+    }
+  }
+};
+
+/// `remove_coinciding_points(points, first)`, removing the rows of the same
+/// points from `carried` too.
+template <int m>
+std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first, const Carried_rows& carried) {
+  if (!carried) return remove_coinciding_points<m>(points, first);
+  const std::vector<std::size_t> firsts = first_occurrences<m>(points);
+  std::vector<double>& v = *carried.values;
+  const std::size_t c = carried.channels;
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (i < first || firsts[i] == i) {
+      points[out] = points[i];
+      std::copy(v.begin() + std::ptrdiff_t(i * c), v.begin() + std::ptrdiff_t((i + 1) * c),
+                v.begin() + std::ptrdiff_t(out * c));
+      ++out;
+    }
+  const std::size_t removed = points.size() - out;
+  points.resize(out);
+  v.resize(out * c);
+  return removed;
+}
+
 // whether `Oracle` has reset(points, Centroid_use)
 template <class Oracle, class = void>
 struct has_reset_for_use : std::false_type {};
@@ -40,6 +79,35 @@ struct has_reset_for_use<Oracle, decltype(void(std::declval<Oracle&>().reset(
     : std::true_type {};
 
 // whether `Oracle` has reset(points, natural_neighbor_pairs)
+// whether the oracle has the optional `set_progress(std::function<bool(double)>)`
+template <class Oracle, class = void>
+struct has_set_progress : std::false_type {};
+template <class Oracle>
+struct has_set_progress<Oracle, decltype(void(std::declval<Oracle&>().set_progress(
+                                    std::function<bool(double)>())))> : std::true_type {};
+
+// runs `how()`, the reset of `oracle`, with its progress reported to
+// `progress` when the oracle takes a progress function; returns false when
+// `progress` cancelled it
+template <class Oracle, class How>
+bool reset_reporting(Oracle& oracle, const std::function<bool(double)>& progress, const How& how) {
+  if constexpr (has_set_progress<Oracle>::value) {
+    struct Clear {  // (the function refers to the caller's state: never left set)
+      Oracle& o;
+      ~Clear() { o.set_progress(std::function<bool(double)>()); }
+    } clear{oracle};
+    oracle.set_progress(progress);
+    try {
+      how();
+    } catch (const Cancelled&) {
+      return false;
+    }
+  } else {
+    how();
+  }
+  return true;
+}
+
 template <class Oracle, class = void>
 struct has_reset_with_pairs : std::false_type {};
 template <class Oracle>
