@@ -343,9 +343,33 @@ class Sparse_band_grid {
                             flags_.begin() + first + block_size)
         return;
       const auto distance = distance_near(block_centre(blk), half_diagonal);
+      // The block's 2^m cells of 2 vertices a side first, by the blocks' test
+      // at a cell's centre (beyond max_distance by 1.5 of the cell's
+      // half-diagonals: its vertices are dropped), then the vertices left one
+      // by one: on the 2144-point sphere, 2/3 of the vertices that the balls
+      // hold lie outside the thin band.
+      auto cell_of = [](std::uint32_t l) {
+        std::uint32_t c = 0;
+        for (int a = 0; a < m; ++a) c |= (((l >> (2 * a)) & 3u) >> 1) << a;
+        return c;
+      };
+      std::uint64_t dropped = 0;  // (a bit per cell)
+      if constexpr (m <= 6) {
+        std::uint64_t occupied = 0;
+        for (std::uint32_t l = 0; l < block_size; ++l)
+          if (flags_[first + l]) occupied |= std::uint64_t(1) << cell_of(l);
+        const double cell_limit = max_distance + 1.5 * 0.5 * dx_ * std::sqrt(double(m));
+        for (std::uint32_t c = 0; c < (1u << m); ++c) {
+          if (!((occupied >> c) & 1u)) continue;
+          Vector<m> centre;
+          for (int a = 0; a < m; ++a)
+            centre[a] = origin_[a] + dx_ * (double(block_coords_[blk][a]) * block_side + 2. * double((c >> a) & 1u) + 0.5);
+          if (distance(centre, true) > cell_limit) dropped |= std::uint64_t(1) << c;
+        }
+      }
       for (std::uint32_t l = 0; l < block_size; ++l) {
         const std::uint32_t v = first + l;
-        if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
+        if (flags_[v] && (((dropped >> cell_of(l)) & 1u) || !(distance(position(v)) <= max_distance))) flags_[v] = 0;
       }
     }, progress.sub(0.45, 1.));
     // drop the empty blocks
