@@ -57,8 +57,10 @@ struct Alexa_adamson_parameters {
   /// the m-d eigenvectors of smallest eigenvalue of the weighted covariance
   int manifold_dimension = 2;
   /// the iteration stops when |N^T (a(x') - x')| (or, with the quadric, the
-  /// step) is below tolerance * h
-  double tolerance = 1e-9;
+  /// step) is below tolerance * h.  The quadric steps contract by a factor
+  /// of 1e-5 to 2e-3 an iteration on the sampled sphere, so the point is
+  /// then within about 2e-10 h of the limit
+  double tolerance = 1e-7;
   /// the most iterations of Algorithm 3
   int max_iterations = 100;
   /// where each iteration steps (see `Projection_step`)

@@ -344,10 +344,11 @@ class Sparse_band_grid {
         return;
       const auto distance = distance_near(block_centre(blk), half_diagonal);
       // The block's 2^m cells of 2 vertices a side first, by the blocks' test
-      // at a cell's centre (beyond max_distance by 1.5 of the cell's
-      // half-diagonals: its vertices are dropped), then the vertices left one
-      // by one: on the 2144-point sphere, 2/3 of the vertices that the balls
-      // hold lie outside the thin band.
+      // at a cell's centre (an estimate there beyond max_distance by 1.5 of
+      // the cell's half-diagonals drops its vertices; an undefined one, no
+      // point within the estimate's support, leaves them to their own test),
+      // then the vertices left one by one: on the 2144-point sphere, 2/3 of
+      // the vertices that the balls hold lie outside the thin band.
       auto cell_of = [](std::uint32_t l) {
         std::uint32_t c = 0;
         for (int a = 0; a < m; ++a) c |= (((l >> (2 * a)) & 3u) >> 1) << a;
@@ -364,7 +365,9 @@ class Sparse_band_grid {
           Vector<m> centre;
           for (int a = 0; a < m; ++a)
             centre[a] = origin_[a] + dx_ * (double(block_coords_[blk][a]) * block_side + 2. * double((c >> a) & 1u) + 0.5);
-          if (distance(centre, true) > cell_limit) dropped |= std::uint64_t(1) << c;
+          const double estimate = distance(centre, true);
+          if (estimate > cell_limit && estimate < std::numeric_limits<double>::infinity())
+            dropped |= std::uint64_t(1) << c;
         }
       }
       for (std::uint32_t l = 0; l < block_size; ++l) {
