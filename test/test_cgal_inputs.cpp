@@ -10,6 +10,7 @@
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
+#include <CGAL/Meshless_subdivision/subdivide_point_set_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -19,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -277,4 +279,45 @@ TEST(OutputSize, WholeIterationTargetAndTooSmallATarget) {
   Point_vector<3> capped = base;
   subdivide(capped, oracle, CGAL::parameters::number_of_output_points(100000).number_of_iterations(1));
   EXPECT_TRUE(capped == whole);
+}
+
+// A Point_set_3 into a Point_set_3: the points of the plain-range call, the
+// normals outward (within 1 degree of x/|x| on the sphere), the colours
+// carried in their type: a constant (green 128) stays constant, a colour
+// linear in the position follows its position, a property of another type
+// is named as not carried.
+TEST(CgalInputs, PointSetIntoPointSetCarriesNormalsAndColours) {
+  Inputs in(regular_sphere_points<3>(600, 3));
+  // red, recoloured: linear in z
+  Point_set::Property_map<unsigned char> red = in.set.property_map<unsigned char>("red").first;
+  for (const auto i : in.set) red[i] = static_cast<unsigned char>(std::lround(127.5 * (in.set.point(i).z() + 1.)));
+  in.set.add_property_map<std::string>("label", "a");
+  Exact_sphere_oracle<3> o1, o2;
+  std::vector<Point> plain;
+  subdivide_point_set(in.plain, o1, std::back_inserter(plain));
+  Point_set out;
+  std::vector<std::string> not_carried;
+  ASSERT_FALSE(subdivide_point_set_3(in.set, o2, out, Natural_neighbour_masks<>(), CGAL::parameters::default_values(),
+                                     Subdivision_parameters(), &not_carried)
+                   .cancelled);
+  ASSERT_EQ(out.size(), plain.size());
+  EXPECT_EQ(not_carried, std::vector<std::string>{"label"});
+  ASSERT_TRUE(out.has_normal_map());
+  const auto out_red = out.property_map<unsigned char>("red");
+  const auto out_green = out.property_map<unsigned char>("green");
+  ASSERT_TRUE(out_red.second && out_green.second && out.property_map<unsigned char>("blue").second);
+  EXPECT_FALSE(out.property_map<std::string>("label").second);
+  double worst_angle = 0., worst_red = 0.;
+  std::size_t k = 0;
+  for (const auto i : out) {
+    ASSERT_EQ(out.point(i), plain[k++]);
+    const Normal x = out.point(i) - CGAL::ORIGIN;
+    worst_angle = std::max(worst_angle, angle_in_degrees(out.normal(i), x));
+    EXPECT_EQ(out_green.first[i], 128);
+    worst_red = std::max(worst_red, std::abs(double(out_red.first[i]) - 127.5 * (out.point(i).z() + 1.)));
+  }
+  std::cout << "normals within " << worst_angle << " degrees of x/|x|; red within " << worst_red
+            << " of 127.5 (z + 1)\n";
+  EXPECT_LT(worst_angle, 1.);
+  EXPECT_LT(worst_red, 6.);  // (the averaged colour follows the Euclidean centroid, inside the sphere)
 }

@@ -20,5 +20,6 @@
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
+#include <CGAL/Meshless_subdivision/subdivide_point_set_3.h>
 
 #endif  // CGAL_MESHLESS_SUBDIVISION_H
