@@ -309,6 +309,32 @@ if run "$work/coloured.ply" "$work/coloured_out.ply" --ascii; then
 else
   fail "properties carried to the output" "exit $?; $(head -c 300 "$work/stderr")"
 fi
+# properties through the parts, the outliers and the simplification: the
+# coloured sphere, the same moved by (3, 0, 0), and 3 outliers coloured
+# (1, 2, 3) far away, simplified to 600 base points: two parts subdivided,
+# every output point of the spheres coloured as the linear colouring of its
+# own position (within 12: at the base's spacing of about 0.2 the averaged
+# colour lags by up to 8.5 near the poles), the outliers copied last
+# with their own colours and intensities
+{ sed -n '1,/^end_header/p' "$work/coloured.ply" | sed "s/^element vertex .*/element vertex $((2 * nf + 3))/"
+  sed '1,/^end_header/d' "$work/coloured.ply"
+  sed '1,/^end_header/d' "$work/coloured.ply" | awk '{ $1 = sprintf("%.17g", $1 + 3); print }'
+  printf '40 40 40 0 0 1 1 2 3 0.5\n-40 40 40 0 0 1 1 2 3 0.5\n40 -40 -40 0 0 1 1 2 3 0.5\n'; } > "$work/coloured_parts.ply"
+if run "$work/coloured_parts.ply" "$work/coloured_parts_out.ply" --ascii --simplify 600; then
+  bad="$(awk '!body { if ($1 == "end_header") body = 1; next }
+       { n++; rows[n] = $0; r[n] = $7; g[n] = $8; b[n] = $9; z[n] = $3; x[n] = $1; it[n] = $10 }
+       END { for (k = 1; k <= n - 3; k++) { dr = r[k] - 127.5 * (z[k] + 1); if (dr < 0) dr = -dr;
+                                             if (dr > 12 || b[k] != 7) e++ }
+             for (k = n - 2; k <= n; k++) if (r[k] != 1 || g[k] != 2 || b[k] != 3 || it[k] != 0.5) e++;
+             print e + 0, n }' "$work/coloured_parts_out.ply")"
+  if [ "${bad%% *}" = 0 ] && grep -q "2 separate parts" "$work/stderr" && grep -q "set aside 3 isolated points" "$work/stderr"; then
+    pass "properties through two parts, 3 outliers and --simplify 600: ${bad#* } points, each coloured as its position, the outliers' colours kept"
+  else
+    fail "properties through parts, outliers and simplification" "$bad; $(head -c 400 "$work/stderr")"
+  fi
+else
+  fail "properties through parts, outliers and simplification" "exit $?; $(head -c 300 "$work/stderr")"
+fi
 if run "$work/coloured.ply" "$work/coloured_out.xyz" && grep -q "red, green, blue, intensity) are not written" "$work/stderr"; then
   pass "an .xyz OUTPUT of a coloured input says that the properties are not written"
 else
