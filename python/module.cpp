@@ -15,6 +15,7 @@
 #include "take_out.h"
 
 #include <CGAL/Meshless_subdivision/duplicate_points.h>
+#include <CGAL/Meshless_subdivision/isolated_points.h>
 #include <CGAL/Meshless_subdivision/version.h>
 
 #include <pybind11/numpy.h>
@@ -279,10 +280,7 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
             2 * (std::size_t(std::max(MS::Fast_marching_oracle_parameters().pca_neighbors, 3)) + 1);
         part = meshless_runs::point_parts<M>(points);
         const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);
-        std::vector<std::size_t> found;
-        for (std::size_t i = 0; i < points.size(); ++i)
-          if (size[part[i]] < smallest) found.push_back(i);
-        if (found.size() == points.size() || points.size() < 2 * smallest) found.clear();
+        const std::vector<std::size_t> found = MS::isolated_points_of_parts(part, size, smallest);
         if (!found.empty()) {
           isolated = meshless_runs::take_out(points, found);
           meshless_runs::take_out(part, found);

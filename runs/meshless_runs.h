@@ -127,11 +127,6 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
 template <int m>
 std::vector<std::size_t> point_parts(const MS::Point_vector<m>& points);
 
-/// `MS::find_isolated_points<m>(points)` with the default criterion and the
-/// given `minimum_part_size` (the indices of the outliers, increasing).
-template <int m>
-std::vector<std::size_t> isolated_points(const MS::Point_vector<m>& points, std::size_t minimum_part_size);
-
 /// The geodesic distances of a point cloud: a fast-marching oracle
 /// (`MS::Fast_marching_oracle<m>` on `MS::Alexa_adamson_projector<m>`) whose
 /// local distance maps are kept to a grid spacing around each point

@@ -29,13 +29,6 @@ std::vector<std::size_t> point_parts(const MS::Point_vector<m>& points) {
   return MS::find_point_parts<m>(points).part;
 }
 
-template <int m>
-std::vector<std::size_t> isolated_points(const MS::Point_vector<m>& points, std::size_t minimum_part_size) {
-  MS::Isolated_points_parameters parameters;
-  parameters.minimum_part_size = minimum_part_size;
-  return MS::find_isolated_points<m>(points, parameters);
-}
-
 }  // namespace meshless_runs
 
 #endif  // MESHLESS_SUBDIVISION_RUNS_SIMPLIFY_RUNS_H

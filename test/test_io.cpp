@@ -271,6 +271,9 @@ TEST_F(IO_test, PointPropertiesRoundTrip) {
   EXPECT_EQ(MS::internal::ply_stored_value(300., "uchar"), 255.);
   EXPECT_EQ(MS::internal::ply_stored_value(-2., "uchar"), 0.);
   EXPECT_EQ(MS::internal::ply_stored_value(127.5, "uchar"), 128.);
+  MS::Point_properties bad = q;
+  bad.types[1] = "float128";
+  EXPECT_REFUSED(MS::write_points_with_properties<3>(path("bad.ply"), p, normals, bad), "intensity", "float128");
   // formats without properties
   MS::write_points<3>(path("p.xyz"), p);
   EXPECT_EQ(MS::read_point_properties<3>(path("p.xyz")).size(), 0u);

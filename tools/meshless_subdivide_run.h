@@ -17,6 +17,8 @@
 #include "parts.h"
 #include "take_out.h"
 
+#include <CGAL/Meshless_subdivision/isolated_points.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -239,10 +241,8 @@ MS::Point_vector<m> set_aside_outliers(const Options& o, Reporter& report, MS::P
   if (o.outliers == Outliers::keep) return {};
   const std::size_t smallest = smallest_part(o);
   const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);
-  std::vector<std::size_t> isolated;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (size[part[i]] < smallest) isolated.push_back(i);
-  if (isolated.empty() || isolated.size() == points.size() || points.size() < 2 * smallest) return {};
+  const std::vector<std::size_t> isolated = MS::isolated_points_of_parts(part, size, smallest);
+  if (isolated.empty()) return {};
   MS::Point_vector<m> outliers = meshless_runs::take_out(points, isolated);
   meshless_runs::take_out(part, isolated);
   report.warn("set aside " + std::to_string(isolated.size()) + " isolated point" +

@@ -204,7 +204,7 @@ class Fast_marching_oracle {
   /// sets the function that the resets call with the fraction of the reset
   /// done, in [0, 1], on the calling thread: at the start and the end of each
   /// stage, between chunks of its parallel loops and every 65536 vertices of
-  /// the Voronoi march (on the 2144-point sphere, about 40 times a reset).
+  /// the Voronoi march (on the 2144-point sphere, 65 to 72 times a reset).
   /// The fraction goes back when the band is built again thicker.  When
   /// `progress` returns false, the reset stops and throws `Cancelled`; the
   /// oracle must then be reset again before any query.  An empty function

@@ -242,6 +242,12 @@ void write_points_with_properties(const std::string& path, const Point_vector<m>
                                 std::to_string(properties.values.size()) + " property values for " +
                                 std::to_string(points.size()) + " points of " +
                                 std::to_string(properties.size()) + " properties");
+  for (std::size_t c = 0; c < properties.size(); ++c)
+    if (internal::ply_type_size(properties.types[c]) == 0)
+      throw std::invalid_argument("cannot write " + internal::file_name(path) + ": the property '" +
+                                  properties.names[c] + "' has the type '" + properties.types[c] +
+                                  "', which PLY does not define; use char, uchar, short, ushort, int, uint, float "
+                                  "or double");
   check_output_path<m>(path);
   const Point_vector<m>* n = normals.empty() ? nullptr : &normals;
   if (internal::lower_extension(path) == ".ply")

@@ -114,6 +114,25 @@ Point_parts find_point_parts(const Point_vector<m>& points, const Isolated_point
 }
 
 /// \ingroup PkgMeshlessSubdivisionIO
+/// returns the indices (increasing) of the points whose part, in `part`
+/// (the part of each point, numbered from 0) of sizes `size`, has fewer
+/// than `minimum_part_size` points: none when fewer than 2
+/// `minimum_part_size` points are given (too few to tell a group from the
+/// rest), or when no part is that large (nothing to set them apart from).
+/// The rule of `find_isolated_points()`, for parts found before.
+inline std::vector<std::size_t> isolated_points_of_parts(const std::vector<std::size_t>& part,
+                                                         const std::vector<std::size_t>& size,
+                                                         std::size_t minimum_part_size) {
+  const std::size_t n = part.size();
+  if (minimum_part_size < 2 || n < 2 * minimum_part_size) return {};
+  std::vector<std::size_t> isolated;
+  for (std::size_t i = 0; i < n; ++i)
+    if (size[part[i]] < minimum_part_size) isolated.push_back(i);
+  if (isolated.size() == n) return {};
+  return isolated;
+}
+
+/// \ingroup PkgMeshlessSubdivisionIO
 /// returns the indices (increasing) of the isolated points of `points`: the
 /// points of the parts (`find_point_parts()`) of fewer than
 /// `minimum_part_size` points.  Scans have such outliers; left in, they
@@ -126,13 +145,7 @@ template <int m>
 std::vector<std::size_t> find_isolated_points(const Point_vector<m>& points,
                                               const Isolated_points_parameters& parameters = {}) {
   const Point_parts parts = find_point_parts<m>(points, parameters);
-  const std::size_t n = points.size();
-  if (parameters.minimum_part_size < 2 || n < 2 * parameters.minimum_part_size) return {};
-  std::vector<std::size_t> isolated;
-  for (std::size_t i = 0; i < n; ++i)
-    if (parts.size[parts.part[i]] < parameters.minimum_part_size) isolated.push_back(i);
-  if (isolated.size() == n) return {};  // no part large enough: nothing to set apart from
-  return isolated;
+  return isolated_points_of_parts(parts.part, parts.size, parameters.minimum_part_size);
 }
 
 }  // namespace Meshless_subdivision

@@ -111,7 +111,8 @@ Subdivision_report subdivide_point_set_3(const CGAL::Point_set_3<Point, Vector_3
   const internal::Point_set_columns<Set> columns(input);
   if (not_carried) *not_carried = columns.not_carried;
   const std::size_t k = columns.names.size();
-  Point_vector<Traits::dimension> v = Access::points(input, np);
+  const Point_vector<Traits::dimension> in = Access::points(input, np);
+  Point_vector<Traits::dimension> v = in;
   std::vector<double> values;
   values.reserve(v.size() * k);
   for (const auto i : input)
@@ -124,7 +125,7 @@ Subdivision_report subdivide_point_set_3(const CGAL::Point_set_3<Point, Vector_3
   if (with_normals) {
     Alexa_adamson_parameters own_frame;  // (where the oracle has no normal: the frame of the output points)
     own_frame.manifold_dimension = Traits::dimension - 1;
-    normals = internal::output_normals(oracle, v, Access::points(input, np), Access::normals(input, np),
+    normals = internal::output_normals(oracle, v, in, Access::normals(input, np),
                                        Alexa_adamson_projector<Traits::dimension>(own_frame));
     output.add_normal_map();
   }

@@ -240,7 +240,7 @@ class Local_distance_maps {
     {
       std::unique_ptr<Marching> sequential;  // (without TBB the loop runs on this thread)
       parallel_for_reporting<ConcurrencyTag>(
-          0, n, [&](std::size_t i) { march_map(band, workspace(band, sequential), i, extents_[i], maps_[i]); },
+          n, [&](std::size_t i) { march_map(band, workspace(band, sequential), i, extents_[i], maps_[i]); },
           progress);
     }
     workspaces_.clear();  // (freed before the centroids: an extended map allocates its thread's again)

@@ -279,7 +279,7 @@ class Sparse_band_grid {
     const double half_diagonal = 0.5 * dx * (block_side - 1) * std::sqrt(double(m));
     std::vector<std::uint8_t> keep(block_coords_.size(), 0);
     parallel_for_reporting<ConcurrencyTag>(
-        0, block_coords_.size(),
+        block_coords_.size(),
         [&](std::size_t blk) {
           const Vector<m> centre = block_centre(blk);
           const auto distance = distance_near(centre, half_diagonal);
@@ -300,7 +300,7 @@ class Sparse_band_grid {
         if (keep[bp[0]]) meeting[fill[bp[0]]++] = bp[1];
     }
     std::vector<std::array<std::uint32_t, 2>>().swap(meets);
-    parallel_for_reporting<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+    parallel_for_reporting<ConcurrencyTag>(block_coords_.size(), [&](std::size_t blk) {
       const auto& bc = block_coords_[blk];
       std::uint32_t marked = 0;
       for (std::size_t k = first_meet[blk]; k < first_meet[blk + 1] && marked < block_size; ++k) {
@@ -337,7 +337,7 @@ class Sparse_band_grid {
       }
     }, progress.sub(0.3, 0.45));
     // the filter of the vertices, block by block
-    parallel_for_reporting<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+    parallel_for_reporting<ConcurrencyTag>(block_coords_.size(), [&](std::size_t blk) {
       const std::uint32_t first = std::uint32_t(blk) * block_size;
       if (!keep[blk] || std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
                             flags_.begin() + first + block_size)

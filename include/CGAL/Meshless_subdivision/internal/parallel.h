@@ -76,21 +76,22 @@ class Stage_progress {
   double a_ = 0., b_ = 1.;
 };
 
-/// `parallel_for(begin, end, f)`, in `chunks` chunks with `progress` reported
-/// between them when it is active (else in one loop, as `parallel_for`).
+/// `parallel_for(0, n, f)`, in `chunks` blocks with `progress` reported
+/// between them (`parallel_for_with_progress`) when it is active, else in
+/// one loop.
 template <class ConcurrencyTag, class F>
-void parallel_for_reporting(std::size_t begin, std::size_t end, const F& f, const Stage_progress& progress,
-                            std::size_t chunks = 16) {
-  if (!progress.active() || end <= begin) {
-    parallel_for<ConcurrencyTag>(begin, end, f);
+void parallel_for_reporting(std::size_t n, const F& f, const Stage_progress& progress, std::size_t chunks = 16) {
+  if (!progress.active()) {
+    parallel_for<ConcurrencyTag>(0, n, f);
     return;
   }
-  const std::size_t n = end - begin, step = std::max<std::size_t>(1, (n + chunks - 1) / chunks);
-  for (std::size_t b = begin; b < end; b += step) {
-    progress(double(b - begin) / double(n));
-    parallel_for<ConcurrencyTag>(b, std::min(end, b + step), f);
-  }
-  progress(1.);
+  parallel_for_with_progress<ConcurrencyTag>(
+      n, f,
+      [&](double t) {
+        progress(t);  // (throws Cancelled when cancelled)
+        return true;
+      },
+      std::max<std::size_t>(1, (n + chunks - 1) / chunks));
 }
 
 }  // namespace internal

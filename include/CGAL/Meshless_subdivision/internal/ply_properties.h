@@ -29,60 +29,64 @@ namespace Meshless_subdivision {
 
 namespace internal {
 
-/// returns `x` as the PLY type `type` would store it: rounded to the nearest
-/// integer and clamped to the type's range for the integer types, rounded to
-/// single precision for float.
-inline double ply_stored_value(double x, const std::string& type) {
-  auto clamp = [&](double lo, double hi) { return std::min(hi, std::max(lo, std::nearbyint(x))); };
-  if (type == "char" || type == "int8") return clamp(-128., 127.);
-  if (type == "uchar" || type == "uint8") return clamp(0., 255.);
-  if (type == "short" || type == "int16") return clamp(-32768., 32767.);
-  if (type == "ushort" || type == "uint16") return clamp(0., 65535.);
-  if (type == "int" || type == "int32") return clamp(-2147483648., 2147483647.);
-  if (type == "uint" || type == "uint32") return clamp(0., 4294967295.);
-  if (type == "float" || type == "float32") return double(float(x));
-  return x;
-}
+/// A PLY scalar type, read once from its name (char ... double, int8 ...
+/// float64): its size, and what storing a double in it does.
+struct Ply_scalar {
+  std::size_t size = 0;
+  bool floating = false, is_signed = false;
+  double lo = 0., hi = 0.;  // (the integer types' range)
+  explicit Ply_scalar(const std::string& type) : size(ply_type_size(type)) {
+    floating = type == "float" || type == "float32" || type == "double" || type == "float64";
+    is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" ||
+                type == "int32";
+    const double span = std::ldexp(1., int(8 * size));
+    lo = is_signed ? -span / 2. : 0.;
+    hi = is_signed ? span / 2. - 1. : span - 1.;
+  }
+  /// returns `x` as the type stores it: rounded to the nearest integer and
+  /// clamped to the range for the integer types, to single precision for float.
+  double stored(double x) const {
+    if (floating) return size == 4 ? double(float(x)) : x;
+    return std::min(hi, std::max(lo, std::nearbyint(x)));
+  }
+  /// appends `x` to `out` in this type, little-endian
+  void append_binary(std::string& out, double x) const {
+    const double v = stored(x);
+    char bytes[8];
+    if (floating && size == 4) {
+      const float f = float(v);
+      std::memcpy(bytes, &f, 4);
+    } else if (floating) {
+      std::memcpy(bytes, &v, 8);
+    } else {
+      const std::uint64_t u = std::uint64_t(std::int64_t(v));
+      for (std::size_t b = 0; b < size; ++b) bytes[b] = char((u >> (8 * b)) & 0xFF);
+    }
+    out.append(bytes, size);
+  }
+  /// the value of the `size` bytes at `p`
+  double binary_value(const char* p, bool big_endian) const {
+    unsigned char b[8];
+    for (std::size_t k = 0; k < size; ++k) b[k] = static_cast<unsigned char>(p[big_endian ? size - 1 - k : k]);
+    if (floating && size == 4) {
+      float f;
+      std::memcpy(&f, b, 4);
+      return f;
+    }
+    if (floating) {
+      double d;
+      std::memcpy(&d, b, 8);
+      return d;
+    }
+    std::uint64_t u = 0;
+    for (std::size_t k = 0; k < size; ++k) u |= std::uint64_t(b[k]) << (8 * k);
+    if (is_signed && (u >> (8 * size - 1)) & 1) return double(std::int64_t(u) - (std::int64_t(1) << (8 * size)));
+    return double(u);
+  }
+};
 
-/// appends `x` to `out` in the PLY type `type`, little-endian
-inline void append_ply_binary(std::string& out, double x, const std::string& type) {
-  const double v = ply_stored_value(x, type);
-  char bytes[8];
-  std::size_t n = ply_type_size(type);
-  if (type == "float" || type == "float32") {
-    const float f = float(v);
-    std::memcpy(bytes, &f, 4);
-  } else if (type == "double" || type == "float64") {
-    std::memcpy(bytes, &v, 8);
-  } else {
-    const std::int64_t i = std::int64_t(v);
-    for (std::size_t b = 0; b < n; ++b) bytes[b] = char((std::uint64_t(i) >> (8 * b)) & 0xFF);
-  }
-  out.append(bytes, n);
-}
-
-/// the value of `n` bytes of the PLY type `type` at `p`
-inline double ply_binary_value(const char* p, const std::string& type, bool big_endian) {
-  const std::size_t n = ply_type_size(type);
-  unsigned char b[8];
-  for (std::size_t k = 0; k < n; ++k) b[k] = static_cast<unsigned char>(p[big_endian ? n - 1 - k : k]);
-  if (type == "float" || type == "float32") {
-    float f;
-    std::memcpy(&f, b, 4);
-    return f;
-  }
-  if (type == "double" || type == "float64") {
-    double d;
-    std::memcpy(&d, b, 8);
-    return d;
-  }
-  std::uint64_t u = 0;
-  for (std::size_t k = 0; k < n; ++k) u |= std::uint64_t(b[k]) << (8 * k);
-  const bool is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" ||
-                         type == "int32";
-  if (is_signed && (u >> (8 * n - 1)) & 1) return double(std::int64_t(u) - (std::int64_t(1) << (8 * n)));
-  return double(u);
-}
+/// returns `x` as the PLY type `type` would store it (see `Ply_scalar::stored()`).
+inline double ply_stored_value(double x, const std::string& type) { return Ply_scalar(type).stored(x); }
 
 /// reads the scalar vertex properties of the PLY file `path` other than the
 /// coordinates (x, y, z for m = 3, x0 .. x{m-1} otherwise) and the normals
@@ -103,7 +107,8 @@ Point_properties read_ply_properties(const std::string& path) {
   }
   // per property: its type and name, whether it is carried
   struct Column {
-    std::string type, name;
+    std::string name;
+    Ply_scalar scalar{""};
     bool list = false, carried = false;
     std::size_t size = 0, count_size = 0;
   };
@@ -118,11 +123,10 @@ Point_properties read_ply_properties(const std::string& path) {
     c.count_size = p.count_size;
     if (p.list) {
       words >> count_type >> item_type >> name;
-      c.type = item_type;
       r.not_read.push_back(name);
     } else {
       words >> name;
-      c.type = type;
+      c.scalar = Ply_scalar(type);
       c.carried = std::find(skipped.begin(), skipped.end(), name) == skipped.end();
       if (c.carried) {
         r.names.push_back(name);
@@ -165,7 +169,7 @@ Point_properties read_ply_properties(const std::string& path) {
             items |= std::uint64_t(static_cast<unsigned char>(p[big_endian ? c.count_size - 1 - b : b])) << (8 * b);
           p += c.count_size + items * c.size;
         } else {
-          if (c.carried) r.values.push_back(p + c.size <= end ? ply_binary_value(p, c.type, big_endian) : 0.);
+          if (c.carried) r.values.push_back(p + c.size <= end ? c.scalar.binary_value(p, big_endian) : 0.);
           p += c.size;
         }
       }

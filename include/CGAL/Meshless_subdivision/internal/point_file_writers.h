@@ -299,8 +299,11 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, cons
     for (int i = 0; i < m; ++i)
       header << "property double " << (m == 3 ? "n" + std::string(1, "xyz"[i]) : "nx" + std::to_string(i)) << "\n";
   const std::size_t channels = properties ? properties->size() : 0;
-  for (std::size_t c = 0; c < channels; ++c)
+  std::vector<Ply_scalar> scalars;
+  for (std::size_t c = 0; c < channels; ++c) {
     header << "property " << properties->types[c] << " " << properties->names[c] << "\n";
+    scalars.emplace_back(properties->types[c]);
+  }
   header << "end_header\n";
   os << header.str();
   std::string chunk;
@@ -321,9 +324,9 @@ void write_ply(std::ostream& os, const Point_vector<m>& points, bool ascii, cons
       const double x = properties->values[k * channels + c];
       if (ascii) {
         chunk += ' ';
-        append_double(chunk, ply_stored_value(x, properties->types[c]));
+        append_double(chunk, scalars[c].stored(x));
       } else {
-        append_ply_binary(chunk, x, properties->types[c]);
+        scalars[c].append_binary(chunk, x);
       }
     }
     if (ascii) chunk += '\n';

@@ -62,15 +62,24 @@ std::vector<std::size_t> first_occurrences(const Point_vector<m>& points) {
 }
 
 /// keeps the points i of `points` for which `keep(i, first)` holds, `first`
-/// being `first_occurrences(points)`, in their order; returns how many it removed.
+/// being `first_occurrences(points)`, in their order; returns how many it
+/// removed.  `rows`, when given, holds `channels` values per point, and
+/// keeps those of the points kept.
 template <int m, class Keep>
-std::size_t remove_points_if_not(Point_vector<m>& points, const Keep& keep) {
+std::size_t remove_points_if_not(Point_vector<m>& points, const Keep& keep, std::vector<double>* rows = nullptr,
+                                 std::size_t channels = 0) {
   const std::vector<std::size_t> first = first_occurrences<m>(points);
   std::size_t out = 0;
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (keep(i, first[i])) points[out++] = points[i];
+    if (keep(i, first[i])) {
+      if (rows)
+        std::copy(rows->begin() + std::ptrdiff_t(i * channels), rows->begin() + std::ptrdiff_t((i + 1) * channels),
+                  rows->begin() + std::ptrdiff_t(out * channels));
+      points[out++] = points[i];
+    }
   const std::size_t removed = points.size() - out;
   points.resize(out);
+  if (rows) rows->resize(out * channels);
   return removed;
 }
 

@@ -25,13 +25,6 @@ namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
 
-/// removes from `points[first, end)` the points equal to an earlier point
-/// of `points`, keeping the order of the rest; returns how many it removed.
-template <int m>
-std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first) {
-  return remove_points_if_not<m>(points, [first](std::size_t i, std::size_t f) { return i < first || f == i; });
-}
-
 /// Values carried along with the points (see `subdivide_carrying()`):
 /// `channels` numbers per point, point after point, in `values`.
 struct Carried_rows {
@@ -48,26 +41,15 @@ struct Carried_rows {
   }
 };
 
-/// `remove_coinciding_points(points, first)`, removing the rows of the same
-/// points from `carried` too.
+/// removes from `points[first, end)` the points equal to an earlier point
+/// of `points`, keeping the order of the rest, and their rows from
+/// `carried` when it holds any; returns how many it removed.
 template <int m>
-std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first, const Carried_rows& carried) {
-  if (!carried) return remove_coinciding_points<m>(points, first);
-  const std::vector<std::size_t> firsts = first_occurrences<m>(points);
-  std::vector<double>& v = *carried.values;
-  const std::size_t c = carried.channels;
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (i < first || firsts[i] == i) {
-      points[out] = points[i];
-      std::copy(v.begin() + std::ptrdiff_t(i * c), v.begin() + std::ptrdiff_t((i + 1) * c),
-                v.begin() + std::ptrdiff_t(out * c));
-      ++out;
-    }
-  const std::size_t removed = points.size() - out;
-  points.resize(out);
-  v.resize(out * c);
-  return removed;
+std::size_t remove_coinciding_points(Point_vector<m>& points, std::size_t first,
+                                     const Carried_rows& carried = Carried_rows()) {
+  return remove_points_if_not<m>(
+      points, [first](std::size_t i, std::size_t f) { return i < first || f == i; },
+      carried ? carried.values : nullptr, carried.channels);
 }
 
 // whether `Oracle` has reset(points, Centroid_use)
