@@ -696,6 +696,87 @@ TEST(Fast_marching_oracle, AveragingGridFindsTheNaturalNeighbours) {
   EXPECT_LE(4 * coarse.statistics().band_vertices, fine.statistics().band_vertices + fine.statistics().band_vertices / 20);
 }
 
+// The averaging's reset of a refined set keeps the grid of the refinement's
+// reset (its set is the refinement's points followed by the inserted ones,
+// and that grid, 1.17 times as coarse as the averaging's own choice on the
+// 2144 sphere, is within max_grid_coarsening of it): the same grid spacing
+// and band vertices; natural neighbours that find the exact spherical
+// Delaunay edges of the refined set within 1% of a fresh oracle's own grid
+// (share found and extra pairs); and an averaging step that lands within
+// 0.12 mean spacings of the exact oracle's on average, at most 1.2 times as
+// far as the fresh oracle's.  A set that does not extend the last one, or one
+// whose own spacing is too far from the grid's, gets a grid of its own.
+TEST(Fast_marching_oracle, AveragingResetKeepsTheRefinementsGrid) {
+  const Point_vector<3>& p0 = sphere_2144();
+  Parallel_oracle<3> o;
+  o.reset(p0);
+  const Fast_marching_statistics refinement = o.statistics();
+  Point_vector<3> p1 = p0;
+  ASSERT_TRUE(refine<CGAL::Parallel_tag>(p1, o, Natural_neighbour_masks<>(), [](double) { return true; }));
+  ASSERT_GT(p1.size(), 4 * p0.size() - 100);
+  o.reset(p1, Centroid_use::averaging);
+  EXPECT_EQ(o.statistics().grid_spacing, refinement.grid_spacing);
+  EXPECT_EQ(o.statistics().band_vertices, refinement.band_vertices);
+  Parallel_oracle<3> fresh;
+  fresh.reset(p1, Centroid_use::averaging);
+  EXPECT_NEAR(fresh.statistics().grid_spacing, 0.5 * fresh.statistics().mean_nearest_neighbor_distance, 1e-15);
+  EXPECT_GT(refinement.grid_spacing, 1.1 * fresh.statistics().grid_spacing);  // (so the two grids differ)
+
+  // (the refined set, before its averaging, has many nearly cocircular
+  // quadruples, whose Delaunay edges either grid can miss: its own finds 97.4%)
+  Point_vector<3> on_sphere = p1;
+  for (Vector<3>& x : on_sphere) x.normalize();
+  Exact_sphere_oracle<3> exact;
+  exact.reset(on_sphere);
+  const std::array<double, 2> kept = delaunay_recall(o, exact, p1.size());
+  const std::array<double, 2> own = delaunay_recall(fresh, exact, p1.size());
+  std::cout << "refined sphere " << p1.size() << ", Delaunay edges found and extra pairs: the refinement's grid (dx "
+            << o.statistics().grid_spacing << ") " << kept[0] * 100. << "%, " << kept[1] * 100.
+            << "%; its own (dx " << fresh.statistics().grid_spacing << ") " << own[0] * 100. << "%, "
+            << own[1] * 100. << "%\n";
+  EXPECT_GE(kept[0], own[0] - 0.01);
+  EXPECT_LE(kept[1], own[1] + 0.01);
+  // the averaging step on either: as close to the exact oracle's
+  const auto averaged = [&](const auto& oracle, const Point_vector<3>& from) {
+    Point_vector<3> x = from;
+    EXPECT_TRUE(average<CGAL::Parallel_tag>(x, oracle, Natural_neighbour_masks<>(), [](double) { return true; }));
+    return x;
+  };
+  const Point_vector<3> a_kept = averaged(o, p1), a_own = averaged(fresh, p1), a_exact = averaged(exact, on_sphere);
+  double mean_kept = 0., mean_own = 0., max_kept = 0., max_own = 0.;
+  for (std::size_t i = 0; i < p1.size(); ++i) {
+    const double k = (a_kept[i] - a_exact[i]).norm(), w = (a_own[i] - a_exact[i]).norm();
+    mean_kept += k / double(p1.size());
+    mean_own += w / double(p1.size());
+    max_kept = std::max(max_kept, k);
+    max_own = std::max(max_own, w);
+  }
+  const double s = o.statistics().mean_nearest_neighbor_distance;
+  std::cout << "averaged, from the exact oracle's (in mean spacings " << s << "): the refinement's grid mean "
+            << mean_kept / s << " max " << max_kept / s << "; its own mean " << mean_own / s << " max "
+            << max_own / s << "\n";
+  // (measured: mean 0.098 and 0.086 spacings, max 1.03 and 1.17)
+  EXPECT_LE(mean_kept, 0.12 * s);
+  EXPECT_LE(mean_kept, 1.2 * mean_own);
+  EXPECT_LE(max_kept, 1.5 * max_own);
+
+  // not an extension of the last set (its first point moved): a grid of its own
+  Point_vector<3> moved = p1;
+  moved[0] = (moved[0] + 1e-3 * moved[1]).normalized();
+  o.reset(moved, Centroid_use::averaging);
+  EXPECT_NEAR(o.statistics().grid_spacing, 0.5 * o.statistics().mean_nearest_neighbor_distance, 1e-15);
+  // an extension whose own grid would be about twice as coarse as the last one's
+  o.reset(p0);
+  Point_vector<3> few = p0;
+  for (std::size_t i = 0; i < 10; ++i) {
+    const Vector<3> x = (p0[i] + p0[o.natural_neighbors(i).back()]).normalized();
+    if (std::find(few.begin(), few.end(), x) == few.end()) few.push_back(x);
+  }
+  o.reset(few, Centroid_use::averaging);
+  EXPECT_NEAR(o.statistics().grid_spacing, 0.5 * o.statistics().mean_nearest_neighbor_distance, 1e-15);
+  EXPECT_GT(o.statistics().grid_spacing, 1.5 * refinement.grid_spacing);
+}
+
 // Two parallel sheets 0.19 apart, closer than a Euclidean 10-neighbourhood
 // (the lattice's 10th neighbour is 0.2 away), farther than the band of
 // radius 0.07: no natural neighbour across them.  (The bands' balls leave a

@@ -245,7 +245,7 @@ class Releases_the_gil(unittest.TestCase):
         return seconds, len(middle), span["result"]
 
     def test_python_thread_runs_during_subdivide(self):
-        points = sphere_points(400)  # (two iterations: long enough to tell, 0.5-1 s here)
+        points = sphere_points(800)  # (two iterations: long enough to tell, 0.7-1.5 s here)
         seconds, ticks, result = self.ticks_during(lambda: ms.subdivide(points, 2, threads=2))
         print(f"\n  subdivide took {seconds:.2f} s; the counting thread ticked {ticks} times in its middle half",
               end=" ")
@@ -256,7 +256,11 @@ class Releases_the_gil(unittest.TestCase):
     def test_the_counting_tells(self):
         # the control: a C call that holds the GIL (the regular expression
         # engine backtracking) leaves the counting thread no tick
-        seconds, ticks, _ = self.ticks_during(lambda: re.match(r"(a+)+b", "a" * 23))
+        # (each more "a" doubles the backtracking: longer until it lasts)
+        for length in range(23, 32):
+            seconds, ticks, _ = self.ticks_during(lambda: re.match(r"(a+)+b", "a" * length))
+            if seconds > 0.3:
+                break
         print(f"\n  a regular expression holding the GIL took {seconds:.2f} s; {ticks} ticks in its middle half",
               end=" ")
         self.assertGreater(seconds, 0.2, "the control is too short to tell")

@@ -117,7 +117,13 @@ class Fast_marching_oracle {
   /// Defaults from the data (s = the mean distance from a point to its
   /// nearest neighbour): dx = s / 4 (s / 2 for `Centroid_use::averaging`); r = the largest distance from a point to
   /// its third nearest neighbour, plus 2 dx; the thin band keeps the
-  /// vertices within 2 dx of the implicit surface.
+  /// vertices within 2 dx of the implicit surface.  A reset for
+  /// `Centroid_use::averaging` of points that extend those of the last reset
+  /// (the same points first, then more: a refinement of them) keeps the last
+  /// reset's grid when its spacing is within 1.25 times the one it would
+  /// choose, its thin band holds the new points' noise and every point has a
+  /// band vertex within the source radius; `statistics().grid_spacing` is
+  /// then the kept grid's.
   ///
   /// Throws `std::invalid_argument` for fewer than d+2 points, a NaN or
   /// infinite coordinate, two equal points, a point farther from the band
@@ -152,11 +158,14 @@ class Fast_marching_oracle {
     const internal::Stage_progress progress(&progress_);
     std::vector<std::string> widened;
     double width = band_.parameters().surface_band_width;
+    // (the averaging's set extends the refinement's: its band is the same
+    // surface, and the refinement's grid can serve it)
+    const bool refined = use == Centroid_use::averaging && band_.extends_points(points);
     band_.estimate_surface(points, use == Centroid_use::averaging, progress.sub(0., 0.05));
     for (int attempt = 0;; ++attempt) {
       maps_.clear();  // (their workspaces hold the slots of the previous grid)
       // (a retry keeps the surface estimate: only the grid changes)
-      band_.build_grid(width, progress.sub(0.05, 0.55));
+      if (attempt > 0 || !refined || !band_.reuse_grid()) band_.build_grid(width, progress.sub(0.05, 0.55));
       neighbors_.clear(points.size());
       neighbors_.compute(band_, progress.sub(0.55, 0.9));
       const std::size_t small = Neighbors::attached_component_size;

@@ -26,7 +26,9 @@ struct Fast_marching_oracle_parameters {
   /// is 0, of a reset for the averaging masks only (`Centroid_use::averaging`:
   /// the engine's reset of each refined level), whose one-rings a coarser
   /// grid finds as well, on a quarter of the band vertices in a surface's
-  /// thin band; 0: `grid_spacing_factor`
+  /// thin band; 0: `grid_spacing_factor`.  (Such a reset of a refined set
+  /// keeps the refinement's grid when its spacing is within 1.25 times this
+  /// choice, see `Fast_marching_oracle::reset()`.)
   double averaging_grid_spacing_factor = 0.5;
   /// the radius r of the balls whose union is the offset band; 0: the
   /// largest distance from a point to its third nearest neighbour, plus 2 dx

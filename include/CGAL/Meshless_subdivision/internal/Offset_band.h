@@ -345,6 +345,43 @@ class Offset_band {
     timer("band");
   }
 
+  /// returns whether `points` extend the points of the last build: more
+  /// points, of which the first are those points, unchanged (the set that
+  /// a refinement of them makes), with a thin band built for them.
+  bool extends_points(const Point_vector<m>& points) const {
+    return surface_band_half_width_ > 0. && grid_.number_of_band_vertices() > 0 && points.size() > points_.size() &&
+           std::equal(points_.begin(), points_.end(), points.begin());
+  }
+
+  /// instead of `build_grid()`, after `estimate_surface()` of points that
+  /// extend those of the grid (see `extends_points()`): keeps the grid when
+  /// it can serve the new points as well as their own, and returns whether
+  /// it did.  It does when its spacing is within `max_grid_coarsening` of
+  /// the spacing chosen for the new points (either way), its thin band holds
+  /// the new points' noise with the room of their source vertices, and every
+  /// new point has a band vertex within the source radius; the spacing then
+  /// becomes the grid's.  Otherwise nothing changes.
+  bool reuse_grid() {
+    const double grid_dx = grid_.spacing();
+    if (!(grid_dx <= max_grid_coarsening * dx_ && grid_dx * max_grid_coarsening >= dx_)) return false;
+    const double w = std::max(parameters_.surface_band_width * grid_dx, noise_ + parameters_.source_radius * grid_dx);
+    if (w > surface_band_half_width_) return false;
+    const double source_radius = parameters_.source_radius * grid_dx;
+    for (const Vector& p : points_) {
+      bool found = false;
+      grid_.for_each_band_vertex_in_ball(p, source_radius, [&found](std::uint32_t, double) { found = true; });
+      if (!found) return false;
+    }
+    dx_ = grid_dx;
+    return true;
+  }
+
+  /// how much coarser or finer than its own choice a grid can be for
+  /// `reuse_grid()` to keep it: on the 2144-point sphere the refinement's
+  /// grid is 1.17 times as coarse as the averaging's choice (0.5 times the
+  /// refined set's mean spacing, 0.426 times the base set's).
+  static constexpr double max_grid_coarsening = 1.25;
+
   /// the flatness of a neighbourhood beyond which `estimate_surface()` warns
   /// (see there)
   static constexpr double flatness_limit = 0.15;
