@@ -356,7 +356,7 @@ Farthest_point_simplification_result farthest_point_simplification(
     base.reserve(k);
     for (std::size_t i : result.indices) base.push_back(points[i]);
     internal::Neighbor_graph graph;
-    internal::natural_neighbor_graph<m>(base, internal::label_contacts(fm), parameters.band.min_contact_fraction,
+    internal::natural_neighbor_graph<m>(base, internal::label_contacts<m, ConcurrencyTag>(fm), parameters.band.min_contact_fraction,
                                         parameters.band.resolve_crossing_pairs, graph);
     for (std::size_t p = 0; p < k; ++p)
       for (std::size_t q : graph.neighbors(p))

@@ -12,6 +12,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Marching_queue.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -398,29 +399,55 @@ class Fast_marching {
 /// edge, each as the key (min << 32 | max) and the number of band edges
 /// across which they meet (a measure of the area of their common Voronoi
 /// face), sorted by key: the contacts of the discrete geodesic Voronoi
-/// diagram (paper Sec. 6.2.2).
-template <int m>
+/// diagram (paper Sec. 6.2.2).  The slots are scanned in chunks of 16
+/// blocks, on TBB's threads for `CGAL::Parallel_tag`, each chunk's contacts
+/// counted on their own, then merged: the same contacts for any chunks and
+/// threads.
+template <int m, class ConcurrencyTag = CGAL::Sequential_tag>
 std::vector<std::pair<std::uint64_t, std::size_t>> label_contacts(const Fast_marching<m>& fm) {
+  typedef std::vector<std::pair<std::uint64_t, std::size_t>> Contacts;
   const Sparse_band_grid<m>& grid = fm.grid();
-  std::vector<std::uint64_t> keys;
   const std::size_t slots = grid.number_of_slots();
-  for (std::size_t s = 0; s < slots; ++s) {
-    const std::uint32_t v = std::uint32_t(s);
-    if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
-    const std::uint32_t lv = fm.label(v);
-    for (int a = 0; a < m; ++a) {
-      const std::uint32_t u = grid.neighbor(v, a, +1);
-      if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
-      const std::uint32_t lu = fm.label(u);
-      if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+  const std::size_t chunk = 16 * std::size_t(Sparse_band_grid<m>::block_size);
+  const std::size_t chunks = (slots + chunk - 1) / chunk;
+  // (key, count) pairs of sorted keys, equal keys counted together
+  const auto count = [](std::vector<std::uint64_t>& keys, Contacts& out) {
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t a = 0; a < keys.size();) {
+      std::size_t b = a;
+      while (b < keys.size() && keys[b] == keys[a]) ++b;
+      out.push_back({keys[a], b - a});
+      a = b;
     }
-  }
-  std::sort(keys.begin(), keys.end());
-  std::vector<std::pair<std::uint64_t, std::size_t>> contacts;
-  for (std::size_t a = 0; a < keys.size();) {
-    std::size_t b = a;
-    while (b < keys.size() && keys[b] == keys[a]) ++b;
-    contacts.push_back({keys[a], b - a});
+  };
+  std::vector<Contacts> partial(chunks);
+  parallel_for<ConcurrencyTag>(0, chunks, [&](std::size_t c) {
+    std::vector<std::uint64_t> keys;
+    const std::size_t end = std::min(slots, (c + 1) * chunk);
+    for (std::size_t s = c * chunk; s < end; ++s) {
+      const std::uint32_t v = std::uint32_t(s);
+      if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+      const std::uint32_t lv = fm.label(v);
+      for (int a = 0; a < m; ++a) {
+        const std::uint32_t u = grid.neighbor(v, a, +1);
+        if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
+        const std::uint32_t lu = fm.label(u);
+        if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+      }
+    }
+    count(keys, partial[c]);
+  });
+  Contacts all;
+  std::size_t total = 0;
+  for (const Contacts& p : partial) total += p.size();
+  all.reserve(total);
+  for (const Contacts& p : partial) all.insert(all.end(), p.begin(), p.end());
+  std::sort(all.begin(), all.end());
+  Contacts contacts;
+  for (std::size_t a = 0; a < all.size();) {
+    std::size_t b = a, sum = 0;
+    for (; b < all.size() && all[b].first == all[a].first; ++b) sum += all[b].second;
+    contacts.push_back({all[a].first, sum});
     a = b;
   }
   return contacts;

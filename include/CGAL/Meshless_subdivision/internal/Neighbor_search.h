@@ -9,6 +9,7 @@
 #define CGAL_MESHLESS_SUBDIVISION_INTERNAL_NEIGHBOR_SEARCH_H
 
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/internal/parallel.h>
 
 #include <CGAL/Epick_d.h>
 #include <CGAL/Fuzzy_sphere.h>
@@ -122,7 +123,10 @@ struct K_nearest_neighbors {
   std::vector<std::size_t> index;
   std::vector<double> distance;
 
-  /// computes the neighbours; `k` is clamped to the number of points minus one.
+  /// computes the neighbours; `k` is clamped to the number of points minus
+  /// one.  The searches run on TBB's threads for `CGAL::Parallel_tag` (each
+  /// point's alone: the same result).
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
   void compute(const Point_vector<m>& points, std::size_t kk) {
     const std::size_t n = points.size();
     k = std::min(kk, n > 0 ? n - 1 : 0);
@@ -130,7 +134,7 @@ struct K_nearest_neighbors {
     distance.assign(n * k, 0.);
     if (k == 0) return;
     const Point_kd_tree<m> tree(points);
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for<ConcurrencyTag>(0, n, [&](std::size_t i) {
       std::vector<std::pair<double, std::size_t>> found;
       for (const auto& f : tree.nearest_with_squared_distances(points[i], k + 1))
         if (f.second != i) found.push_back({std::sqrt(f.first), f.second});
@@ -144,7 +148,7 @@ struct K_nearest_neighbors {
         index[i * k + j] = i;
         distance[i * k + j] = 0.;
       }
-    }
+    });
   }
 };
 

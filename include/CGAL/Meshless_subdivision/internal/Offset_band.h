@@ -66,6 +66,8 @@ class Offset_band {
   typedef Meshless_subdivision::Vector<m> Vector;
   typedef Eigen::Matrix<double, m, m> Matrix;
   typedef Sparse_band_grid<m> Grid;
+  /// the concurrency tag of its loops (and of the Voronoi neighbours' on it)
+  typedef ConcurrencyTag Concurrency_tag;
 
   /// a band with the settings `parameters`; throws `std::invalid_argument`
   /// for a manifold dimension outside [1, m - 1].
@@ -134,7 +136,7 @@ class Offset_band {
     // nearest neighbours: duplicates, the density, the local PCA
     K_nearest_neighbors<m> knn;
     const std::size_t k = std::min<std::size_t>(std::max(parameters_.pca_neighbors, 3), n - 1);
-    knn.compute(points_, k);
+    knn.template compute<ConcurrencyTag>(points_, k);
     double mean_nn = 0.;
     for (std::size_t i = 0; i < n; ++i) {
       if (knn.distance[i * k] == 0.) {

@@ -82,7 +82,7 @@ class Voronoi_neighbors {
       }
       // (from each pair with the number of band edges across which its labels meet)
       progress(0.85);
-      natural_neighbor_graph<m>(points, label_contacts(voronoi), parameters.min_contact_fraction,
+      natural_neighbor_graph<m>(points, label_contacts<m, typename Band::Concurrency_tag>(voronoi), parameters.min_contact_fraction,
                                 parameters.resolve_crossing_pairs, graph_);
     }
     timer("voronoi");

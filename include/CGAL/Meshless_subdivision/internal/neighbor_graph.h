@@ -48,54 +48,54 @@ class Neighbor_graph {
 /// opposite pairs, `contact(a, b)` giving the number of band edges across
 /// which the cells of a and b meet (the rule of
 /// `Fast_marching_oracle_parameters::resolve_crossing_pairs`; the oracle and
-/// the farthest point simplification share it).  Repeats until no 4-clique is left (at most 8 rounds);
-/// deterministic.
+/// the farthest point simplification share it).  One pass over the graph
+/// leaves no 4-clique: each one found loses one of its own edges, and
+/// dropping edges makes no new one.  Deterministic.
 template <int m, class Contact>
 void resolve_crossing_pairs(const Point_vector<m>& points, Neighbor_graph& graph, const Contact& contact) {
   const std::size_t n = points.size();
-  for (int round = 0; round < 8; ++round) {
-    std::vector<std::array<std::size_t, 2>> drop;
-    for (std::size_t p = 0; p < n; ++p)
-      for (std::size_t q : graph.neighbors(p)) {
-        if (q < p) continue;
-        const auto& np = graph.neighbors(p);
-        const auto& nq = graph.neighbors(q);
-        std::vector<std::size_t> common;
-        std::set_intersection(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(common));
-        for (std::size_t x = 0; x < common.size(); ++x)
-          for (std::size_t y = x + 1; y < common.size(); ++y) {
-            const std::size_t a = common[x], b = common[y];
-            const auto& na = graph.neighbors(a);
-            if (!std::binary_search(na.begin(), na.end(), b)) continue;
-            const std::array<std::array<std::size_t, 4>, 3> splits{{{p, q, a, b}, {p, a, q, b}, {p, b, q, a}}};
-            std::size_t best = 0, best_sum = std::numeric_limits<std::size_t>::max();
-            for (std::size_t k = 0; k < 3; ++k) {
-              const auto& sp = splits[k];
-              const std::size_t sum = contact(sp[0], sp[1]) + contact(sp[2], sp[3]);
-              if (sum < best_sum) {
-                best_sum = sum;
-                best = k;
-              }
+  std::vector<std::array<std::size_t, 2>> drop;
+  std::vector<std::size_t> common;
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q : graph.neighbors(p)) {
+      if (q < p) continue;
+      const auto& np = graph.neighbors(p);
+      const auto& nq = graph.neighbors(q);
+      common.clear();
+      std::set_intersection(np.begin(), np.end(), nq.begin(), nq.end(), std::back_inserter(common));
+      for (std::size_t x = 0; x < common.size(); ++x)
+        for (std::size_t y = x + 1; y < common.size(); ++y) {
+          const std::size_t a = common[x], b = common[y];
+          const auto& na = graph.neighbors(a);
+          if (!std::binary_search(na.begin(), na.end(), b)) continue;
+          const std::array<std::array<std::size_t, 4>, 3> splits{{{p, q, a, b}, {p, a, q, b}, {p, b, q, a}}};
+          std::size_t best = 0, best_sum = std::numeric_limits<std::size_t>::max();
+          for (std::size_t k = 0; k < 3; ++k) {
+            const auto& sp = splits[k];
+            const std::size_t sum = contact(sp[0], sp[1]) + contact(sp[2], sp[3]);
+            if (sum < best_sum) {
+              best_sum = sum;
+              best = k;
             }
-            const auto& sp = splits[best];
-            const std::size_t c1 = contact(sp[0], sp[1]), c2 = contact(sp[2], sp[3]);
-            if (c1 < c2 || (c1 == c2 && (points[sp[0]] - points[sp[1]]).squaredNorm() >
-                                           (points[sp[2]] - points[sp[3]]).squaredNorm()))
-              drop.push_back({std::min(sp[0], sp[1]), std::max(sp[0], sp[1])});
-            else
-              drop.push_back({std::min(sp[2], sp[3]), std::max(sp[2], sp[3])});
           }
-      }
-    if (drop.empty()) return;
-    std::sort(drop.begin(), drop.end());
-    drop.erase(std::unique(drop.begin(), drop.end()), drop.end());
-    std::vector<std::array<std::size_t, 2>> edges;
-    for (std::size_t p = 0; p < n; ++p)
-      for (std::size_t q : graph.neighbors(p))
-        if (q > p && !std::binary_search(drop.begin(), drop.end(), std::array<std::size_t, 2>{p, q}))
-          edges.push_back({p, q});
-    graph.assign(n, edges);
-  }
+          const auto& sp = splits[best];
+          const std::size_t c1 = contact(sp[0], sp[1]), c2 = contact(sp[2], sp[3]);
+          if (c1 < c2 || (c1 == c2 && (points[sp[0]] - points[sp[1]]).squaredNorm() >
+                                         (points[sp[2]] - points[sp[3]]).squaredNorm()))
+            drop.push_back({std::min(sp[0], sp[1]), std::max(sp[0], sp[1])});
+          else
+            drop.push_back({std::min(sp[2], sp[3]), std::max(sp[2], sp[3])});
+        }
+    }
+  if (drop.empty()) return;
+  std::sort(drop.begin(), drop.end());
+  drop.erase(std::unique(drop.begin(), drop.end()), drop.end());
+  std::vector<std::array<std::size_t, 2>> edges;
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t q : graph.neighbors(p))
+      if (q > p && !std::binary_search(drop.begin(), drop.end(), std::array<std::size_t, 2>{p, q}))
+        edges.push_back({p, q});
+  graph.assign(n, edges);
 }
 
 /// returns the number of band edges across which the cells of `a` and `b`
