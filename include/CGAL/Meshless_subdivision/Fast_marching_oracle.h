@@ -122,8 +122,9 @@ class Fast_marching_oracle {
   /// (the same points first, then more: a refinement of them) keeps the last
   /// reset's grid when its spacing is within 1.25 times the one it would
   /// choose, its thin band holds the new points' noise and every point has a
-  /// band vertex within the source radius; `statistics().grid_spacing` is
-  /// then the kept grid's.
+  /// band vertex within the source radius, and keeps of its thin band the
+  /// vertices near the new points' own implicit surface;
+  /// `statistics().grid_spacing` is then the kept grid's.
   ///
   /// Throws `std::invalid_argument` for fewer than d+2 points, a NaN or
   /// infinite coordinate, two equal points, a point farther from the band

@@ -325,20 +325,8 @@ class Offset_band {
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
     grid_ = Grid();
     if (thin)
-      grid_.template build<ConcurrencyTag>(
-          points_, radii_, dx_, budget, fraction,
-          [&](const Vector& centre, double reach) {
-            // the points that can matter anywhere within reach of the centre
-            std::vector<std::size_t> near;
-            surface_.grid().for_each_in_ball(centre, 3. * surface_.bandwidth() + reach,
-                                              [&](std::size_t j, double) { near.push_back(j); });
-            // (the block test takes the smooth estimate alone: the distance to
-            // the nearest point's plane jumps where the nearest point changes)
-            return [this, near](const Vector& x, bool lipschitz_part = false) {
-              return surface_.surface_distance(x, near, lipschitz_part);
-            };
-          },
-          w, progress);
+      grid_.template build<ConcurrencyTag>(points_, radii_, dx_, budget, fraction, surface_distance_near(), w,
+                                           progress);
     else
       grid_.template build<ConcurrencyTag>(
           points_, radii_, dx_, budget, fraction,
@@ -361,13 +349,20 @@ class Offset_band {
   /// it did.  It does when its spacing is within `max_grid_coarsening` of
   /// the spacing chosen for the new points (either way), its thin band holds
   /// the new points' noise with the room of their source vertices, and every
-  /// new point has a band vertex within the source radius; the spacing then
-  /// becomes the grid's.  Otherwise nothing changes.
+  /// new point has a band vertex within the source radius.  The band then
+  /// keeps, of the grid's vertices, those within the thin band of the new
+  /// points' own implicit surface (the band kept was centred on the old
+  /// points' surface: the refined points' Voronoi cells on it came out less
+  /// regular), and the spacing becomes the grid's.  Returns false when a
+  /// test fails (then the grid must be built again if the band was restricted).
   bool reuse_grid() {
     const double grid_dx = grid_.spacing();
     if (!(grid_dx <= max_grid_coarsening * dx_ && grid_dx * max_grid_coarsening >= dx_)) return false;
     const double w = std::max(parameters_.surface_band_width * grid_dx, noise_ + parameters_.source_radius * grid_dx);
     if (w > surface_band_half_width_) return false;
+    // the thin band around the new points' own implicit surface, within the kept one
+    grid_.template restrict_band<ConcurrencyTag>(surface_distance_near(), w);
+    surface_band_half_width_ = w;
     const double source_radius = parameters_.source_radius * grid_dx;
     for (const Vector& p : points_) {
       bool found = false;
@@ -383,6 +378,22 @@ class Offset_band {
   /// grid is 1.17 times as coarse as the averaging's choice (0.5 times the
   /// refined set's mean spacing, 0.426 times the base set's).
   static constexpr double max_grid_coarsening = 1.25;
+
+  // the estimator of the distance to the implicit surface for the grid's
+  // filter: for a block's centre and reach, a callable on the points near it
+  auto surface_distance_near() const {
+    return [this](const Vector& centre, double reach) {
+      // the points that can matter anywhere within reach of the centre
+      std::vector<std::size_t> near;
+      surface_.grid().for_each_in_ball(centre, 3. * surface_.bandwidth() + reach,
+                                        [&](std::size_t j, double) { near.push_back(j); });
+      // (the block test takes the smooth estimate alone: the distance to
+      // the nearest point's plane jumps where the nearest point changes)
+      return [this, near](const Vector& x, bool lipschitz_part = false) {
+        return surface_.surface_distance(x, near, lipschitz_part);
+      };
+    };
+  }
 
   /// the flatness of a neighbourhood beyond which `estimate_surface()` warns
   /// (see there)

@@ -79,6 +79,26 @@ class Sparse_band_grid {
            double(band_vertices_);
   }
 
+  /// keeps, of the band's vertices, those where the estimate of
+  /// `distance_near` (as for `build()`) is at most `max_distance`; the
+  /// blocks and slots stay.  The blocks run on TBB's threads for `Parallel_tag`.
+  template <class ConcurrencyTag, class DistanceNear>
+  void restrict_band(const DistanceNear& distance_near, double max_distance) {
+    const double half_diagonal = 0.5 * dx_ * (block_side - 1) * std::sqrt(double(m));
+    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
+      const std::uint32_t first = std::uint32_t(blk) * block_size;
+      if (std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
+          flags_.begin() + first + block_size)
+        return;
+      const auto distance = distance_near(block_centre(blk), half_diagonal);
+      for (std::uint32_t l = 0; l < block_size; ++l) {
+        const std::uint32_t v = first + l;
+        if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
+      }
+    });
+    band_vertices_ = std::size_t(std::count(flags_.begin(), flags_.end(), std::uint8_t(1)));
+  }
+
   /// returns the number of slots of a per-vertex array indexed by the
   /// results of `neighbor()`: the slots and one ghost block, outside the
   /// band, that stands for every block not stored.
