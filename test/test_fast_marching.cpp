@@ -696,11 +696,53 @@ TEST(Fast_marching_oracle, AveragingGridFindsTheNaturalNeighbours) {
   EXPECT_LE(4 * coarse.statistics().band_vertices, fine.statistics().band_vertices + fine.statistics().band_vertices / 20);
 }
 
+// One pass of resolve_crossing_pairs() leaves no 4-clique: on the complete
+// graph of 5 points (5 4-cliques sharing their edges) with tied contacts,
+// and on the natural neighbours of the 2144 sphere.  (A 4-clique is met
+// once per edge; with tied contacts its labellings can drop different
+// diagonals: of the 10 edges here 1 stays.)
+TEST(Fast_marching_oracle, CrossingPairsLeaveNoFourClique) {
+  const auto four_cliques = [](const internal::Neighbor_graph& g) {
+    std::size_t found = 0;
+    const auto has = [&](std::size_t a, std::size_t b) {
+      return std::binary_search(g.neighbors(a).begin(), g.neighbors(a).end(), b);
+    };
+    for (std::size_t p = 0; p < g.size(); ++p)
+      for (std::size_t q : g.neighbors(p))
+        for (std::size_t a : g.neighbors(q))
+          for (std::size_t b : g.neighbors(a))
+            if (p < q && q < a && a < b && has(p, a) && has(p, b) && has(q, b)) ++found;
+    return found;
+  };
+  Point_vector<3> points;
+  for (int i = 0; i < 5; ++i) points.push_back(Vector<3>(std::cos(i), std::sin(i), 0.1 * i));
+  std::vector<std::array<std::size_t, 2>> all;
+  for (std::size_t a = 0; a < 5; ++a)
+    for (std::size_t b = a + 1; b < 5; ++b) all.push_back({a, b});
+  internal::Neighbor_graph complete;
+  complete.assign(5, all);
+  ASSERT_EQ(four_cliques(complete), 5u);
+  internal::resolve_crossing_pairs<3>(points, complete,
+                                      [](std::size_t a, std::size_t b) { return 1 + (a * 7 + b * 3) % 5; });
+  EXPECT_EQ(four_cliques(complete), 0u);
+
+  const auto& o = oracle_2144();
+  std::vector<std::array<std::size_t, 2>> pairs;
+  for (std::size_t p = 0; p < o.number_of_points(); ++p)
+    for (std::size_t q : o.natural_neighbors(p))
+      if (q > p) pairs.push_back({p, q});
+  internal::Neighbor_graph sphere;
+  sphere.assign(o.number_of_points(), pairs);
+  EXPECT_EQ(four_cliques(sphere), 0u);
+}
+
 // The averaging's reset of a refined set keeps the grid of the refinement's
 // reset (its set is the refinement's points followed by the inserted ones,
 // and that grid, 1.17 times as coarse as the averaging's own choice on the
-// 2144 sphere, is within max_grid_coarsening of it): the same grid spacing
-// and band vertices; natural neighbours that find the exact spherical
+// 2144 sphere, is within max_grid_coarsening of it): the same grid spacing,
+// and of its band the vertices within the thin band of the refined set's own
+// implicit surface (every one of them, and fewer than the kept band's);
+// natural neighbours that find the exact spherical
 // Delaunay edges of the refined set within 1% of a fresh oracle's own grid
 // (share found and extra pairs); and an averaging step that lands within
 // 0.12 mean spacings of the exact oracle's on average, at most 1.2 times as
@@ -719,6 +761,25 @@ TEST(Fast_marching_oracle, AveragingResetKeepsTheRefinementsGrid) {
   // (its thin band: the kept one's vertices near the refined set's own implicit surface)
   EXPECT_LE(o.statistics().band_vertices, refinement.band_vertices);
   EXPECT_GE(o.statistics().band_vertices, refinement.band_vertices * 8 / 10);
+  {
+    // the band itself: the kept vertices are those near the refined set's surface
+    internal::Offset_band<3, CGAL::Parallel_tag> band{Fast_marching_oracle_parameters()};
+    band.build(p0);
+    const std::size_t before = band.grid().number_of_band_vertices();
+    ASSERT_TRUE(band.extends_points(p1));
+    band.estimate_surface(p1, true);
+    ASSERT_TRUE(band.reuse_grid());
+    EXPECT_EQ(band.grid().number_of_band_vertices(), o.statistics().band_vertices);
+    EXPECT_LT(band.grid().number_of_band_vertices(), before);
+    std::size_t beyond = 0;
+    for (std::size_t v = 0; v < band.grid().number_of_slots(); ++v)
+      if (band.grid().in_band(std::uint32_t(v)) &&
+          !(band.surface_distance(band.grid().position(std::uint32_t(v))) <= band.surface_band_half_width()))
+        ++beyond;
+    std::cout << "kept band: " << band.grid().number_of_band_vertices() << " of " << before
+              << " vertices, none beyond the refined set's thin band: " << beyond << "\n";
+    EXPECT_EQ(beyond, 0u);
+  }
   Parallel_oracle<3> fresh;
   fresh.reset(p1, Centroid_use::averaging);
   EXPECT_NEAR(fresh.statistics().grid_spacing, 0.5 * fresh.statistics().mean_nearest_neighbor_distance, 1e-15);

@@ -315,11 +315,9 @@ class Offset_band {
   /// with a thin band of half-width `surface_band_width` dx (0: none)
   void build_grid(double surface_band_width, const Stage_progress& progress = Stage_progress()) {
     Phase_timer timer;
-    // The thin band keeps the vertices within w of the implicit surface; it
-    // must hold every point with room for its source vertices, so noisy
-    // points widen it (the bias of the distances grows with it).
+    // The thin band keeps the vertices within w of the implicit surface.
     const bool thin = surface_band_width > 0.;
-    const double w = std::max(surface_band_width * dx_, noise_ + parameters_.source_radius * dx_);
+    const double w = thin_band_half_width(surface_band_width, dx_);
     surface_band_half_width_ = thin ? w : 0.;
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
@@ -354,11 +352,12 @@ class Offset_band {
   /// points' own implicit surface (the band kept was centred on the old
   /// points' surface: the refined points' Voronoi cells on it came out less
   /// regular), and the spacing becomes the grid's.  Returns false when a
-  /// test fails (then the grid must be built again if the band was restricted).
+  /// test fails; the grid, perhaps restricted, must then be built again.
   bool reuse_grid() {
+    Phase_timer timer;
     const double grid_dx = grid_.spacing();
     if (!(grid_dx <= max_grid_coarsening * dx_ && grid_dx * max_grid_coarsening >= dx_)) return false;
-    const double w = std::max(parameters_.surface_band_width * grid_dx, noise_ + parameters_.source_radius * grid_dx);
+    const double w = thin_band_half_width(parameters_.surface_band_width, grid_dx);
     if (w > surface_band_half_width_) return false;
     // the thin band around the new points' own implicit surface, within the kept one
     grid_.template restrict_band<ConcurrencyTag>(surface_distance_near(), w);
@@ -370,6 +369,7 @@ class Offset_band {
       if (!found) return false;
     }
     dx_ = grid_dx;
+    timer("band kept");
     return true;
   }
 
@@ -378,6 +378,13 @@ class Offset_band {
   /// grid is 1.17 times as coarse as the averaging's choice (0.5 times the
   /// refined set's mean spacing, 0.426 times the base set's).
   static constexpr double max_grid_coarsening = 1.25;
+
+  // the half-width of a thin band of `width` grid spacings `dx`: it must
+  // hold every point with room for its source vertices, so noisy points
+  // widen it (the bias of the distances grows with it)
+  double thin_band_half_width(double width, double dx) const {
+    return std::max(width * dx, noise_ + parameters_.source_radius * dx);
+  }
 
   // the estimator of the distance to the implicit surface for the grid's
   // filter: for a block's centre and reach, a callable on the points near it

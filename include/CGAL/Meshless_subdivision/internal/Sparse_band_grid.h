@@ -80,22 +80,12 @@ class Sparse_band_grid {
   }
 
   /// keeps, of the band's vertices, those where the estimate of
-  /// `distance_near` (as for `build()`) is at most `max_distance`; the
-  /// blocks and slots stay.  The blocks run on TBB's threads for `Parallel_tag`.
+  /// `distance_near` (as for `build()`, by the same filter) is at most
+  /// `max_distance`; the blocks and slots stay.
   template <class ConcurrencyTag, class DistanceNear>
-  void restrict_band(const DistanceNear& distance_near, double max_distance) {
-    const double half_diagonal = 0.5 * dx_ * (block_side - 1) * std::sqrt(double(m));
-    parallel_for<ConcurrencyTag>(0, block_coords_.size(), [&](std::size_t blk) {
-      const std::uint32_t first = std::uint32_t(blk) * block_size;
-      if (std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
-          flags_.begin() + first + block_size)
-        return;
-      const auto distance = distance_near(block_centre(blk), half_diagonal);
-      for (std::uint32_t l = 0; l < block_size; ++l) {
-        const std::uint32_t v = first + l;
-        if (flags_[v] && !(distance(position(v)) <= max_distance)) flags_[v] = 0;
-      }
-    });
+  void restrict_band(const DistanceNear& distance_near, double max_distance,
+                     const Stage_progress& progress = Stage_progress()) {
+    filter_vertices<ConcurrencyTag>(distance_near, max_distance, progress);
     band_vertices_ = std::size_t(std::count(flags_.begin(), flags_.end(), std::uint8_t(1)));
   }
 
@@ -356,45 +346,8 @@ class Sparse_band_grid {
         }
       }
     }, progress.sub(0.3, 0.45));
-    // the filter of the vertices, block by block
-    parallel_for_reporting<ConcurrencyTag>(block_coords_.size(), [&](std::size_t blk) {
-      const std::uint32_t first = std::uint32_t(blk) * block_size;
-      if (!keep[blk] || std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
-                            flags_.begin() + first + block_size)
-        return;
-      const auto distance = distance_near(block_centre(blk), half_diagonal);
-      // The block's 2^m cells of 2 vertices a side first, by the blocks' test
-      // at a cell's centre (an estimate there beyond max_distance by 1.5 of
-      // the cell's half-diagonals drops its vertices; an undefined one, no
-      // point within the estimate's support, leaves them to their own test),
-      // then the vertices left one by one: on the 2144-point sphere, 2/3 of
-      // the vertices that the balls hold lie outside the thin band.
-      auto cell_of = [](std::uint32_t l) {
-        std::uint32_t c = 0;
-        for (int a = 0; a < m; ++a) c |= (((l >> (2 * a)) & 3u) >> 1) << a;
-        return c;
-      };
-      std::uint64_t dropped = 0;  // (a bit per cell)
-      if constexpr (m <= 6) {
-        std::uint64_t occupied = 0;
-        for (std::uint32_t l = 0; l < block_size; ++l)
-          if (flags_[first + l]) occupied |= std::uint64_t(1) << cell_of(l);
-        const double cell_limit = max_distance + 1.5 * 0.5 * dx_ * std::sqrt(double(m));
-        for (std::uint32_t c = 0; c < (1u << m); ++c) {
-          if (!((occupied >> c) & 1u)) continue;
-          Vector<m> centre;
-          for (int a = 0; a < m; ++a)
-            centre[a] = origin_[a] + dx_ * (double(block_coords_[blk][a]) * block_side + 2. * double((c >> a) & 1u) + 0.5);
-          const double estimate = distance(centre, true);
-          if (estimate > cell_limit && estimate < std::numeric_limits<double>::infinity())
-            dropped |= std::uint64_t(1) << c;
-        }
-      }
-      for (std::uint32_t l = 0; l < block_size; ++l) {
-        const std::uint32_t v = first + l;
-        if (flags_[v] && (((dropped >> cell_of(l)) & 1u) || !(distance(position(v)) <= max_distance))) flags_[v] = 0;
-      }
-    }, progress.sub(0.45, 1.));
+    // the filter of the vertices (the blocks dropped above hold none)
+    filter_vertices<ConcurrencyTag>(distance_near, max_distance, progress.sub(0.45, 1.));
     // drop the empty blocks
     std::vector<std::array<std::int32_t, m>> coords;
     std::vector<std::uint8_t> flags;
@@ -432,6 +385,51 @@ class Sparse_band_grid {
   typedef Band_blocks<m> Blocks;
   typedef typename Blocks::Estimate Estimate;
   static constexpr int key_bits = Blocks::key_bits;
+
+  // unmarks, block by block, the band's vertices where the estimate of
+  // `distance_near` (see `build()`) exceeds `max_distance`
+  template <class ConcurrencyTag, class DistanceNear>
+  void filter_vertices(const DistanceNear& distance_near, double max_distance, const Stage_progress& progress) {
+    const double half_diagonal = 0.5 * dx_ * (block_side - 1) * std::sqrt(double(m));
+    parallel_for_reporting<ConcurrencyTag>(block_coords_.size(), [&](std::size_t blk) {
+      const std::uint32_t first = std::uint32_t(blk) * block_size;
+      if (std::find(flags_.begin() + first, flags_.begin() + first + block_size, std::uint8_t(1)) ==
+          flags_.begin() + first + block_size)
+        return;
+      const auto distance = distance_near(block_centre(blk), half_diagonal);
+      // The block's 2^m cells of 2 vertices a side first, by the blocks' test
+      // at a cell's centre (an estimate there beyond max_distance by 1.5 of
+      // the cell's half-diagonals drops its vertices; an undefined one, no
+      // point within the estimate's support, leaves them to their own test),
+      // then the vertices left one by one: on the 2144-point sphere, 2/3 of
+      // the vertices that the balls hold lie outside the thin band.
+      auto cell_of = [](std::uint32_t l) {
+        std::uint32_t c = 0;
+        for (int a = 0; a < m; ++a) c |= (((l >> (2 * a)) & 3u) >> 1) << a;
+        return c;
+      };
+      std::uint64_t dropped = 0;  // (a bit per cell)
+      if constexpr (m <= 6) {
+        std::uint64_t occupied = 0;
+        for (std::uint32_t l = 0; l < block_size; ++l)
+          if (flags_[first + l]) occupied |= std::uint64_t(1) << cell_of(l);
+        const double cell_limit = max_distance + 1.5 * 0.5 * dx_ * std::sqrt(double(m));
+        for (std::uint32_t c = 0; c < (1u << m); ++c) {
+          if (!((occupied >> c) & 1u)) continue;
+          Vector<m> centre;
+          for (int a = 0; a < m; ++a)
+            centre[a] = origin_[a] + dx_ * (double(block_coords_[blk][a]) * block_side + 2. * double((c >> a) & 1u) + 0.5);
+          const double estimate = distance(centre, true);
+          if (estimate > cell_limit && estimate < std::numeric_limits<double>::infinity())
+            dropped |= std::uint64_t(1) << c;
+        }
+      }
+      for (std::uint32_t l = 0; l < block_size; ++l) {
+        const std::uint32_t v = first + l;
+        if (flags_[v] && (((dropped >> cell_of(l)) & 1u) || !(distance(position(v)) <= max_distance))) flags_[v] = 0;
+      }
+    }, progress);
+  }
 
   Vector<m> block_centre(std::size_t blk) const {
     Vector<m> centre;
