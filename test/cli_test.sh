@@ -864,6 +864,24 @@ else
 fi
 expect_refusal "two spheres 3 apart with --expect-connected" 2 "--expect-connected" "$work/two_spheres.xyz" "$o" \
   --expect-connected --band-radius 0.2
+# Two parts whose spacings differ 100 times: the sphere and a copy of it
+# scaled by 0.01, 3 away.  Each part is subdivided at its own spacing: the
+# second part's output, scaled back, is the lone sphere's within 1e-6.
+cp "$work/sphere_fm.xyz" "$work/two_scales.xyz"
+awk '{ printf "%.17g %.17g %.17g\n", 3 + 0.01 * $1, 0.01 * $2, 0.01 * $3 }' "$work/sphere_fm.xyz" >> "$work/two_scales.xyz"
+if run "$work/two_scales.xyz" "$work/two_scales_out.xyz"; then
+  two=$(wc -l < "$work/two_scales_out.xyz")
+  back=$(tail -n +"$((one + 1))" "$work/two_scales_out.xyz" |
+         awk '{ printf "%.17g %.17g %.17g\n", ($1 - 3) / 0.01, $2 / 0.01, $3 / 0.01 }' | largest_distance "$work/one.xyz" 0)
+  if [ "$two" = $((2 * one)) ] && awk -v w="$back" 'BEGIN { exit !(w < 1e-6) }' &&
+     grep -q "the cloud has 2 separate parts ($nf, $nf points)" "$work/stderr"; then
+    pass "two parts 100 times apart in spacing: each subdivided at its own, $one points each, the small one the lone sphere scaled (largest difference $back)"
+  else
+    fail "two parts 100 times apart in spacing" "$two points (expected 2 x $one), the small part scaled back within $back; $(grep -m 1 'parts' "$work/stderr")"
+  fi
+else
+  fail "two parts 100 times apart in spacing" "exit $?; $(head -c 300 "$work/stderr")"
+fi
 if run "$work/two_spheres.xyz" "$work/two_sized.xyz" -q --output-size 3000 &&
    [ "$(wc -l < "$work/two_sized.xyz")" = 3000 ]; then
   pass "two spheres, --output-size 3000: 3000 points, shared between the parts"

@@ -1528,6 +1528,66 @@ TEST(Fast_marching_oracle, TranslatedAndScaledCloudsGiveTheTransformedOutput) {
   }
 }
 
+// A sphere sampled 12 times more densely at one pole than at the other
+// (3000 random points, density proportional to exp(c z)), with the
+// defaults: the sparse pole's points, up to 3.7 times the mean spacing apart
+// on average around them, with holes twice as wide, widen the Gaussians of
+// the thin band's implicit surface and of the projector (see
+// sparse_spacing_ratio), and a projection's support holds 10 points within
+// 2 h.  Measured: 11821 points, max distance to the sphere 0.0016, mean
+// 6.3e-6; with one width everywhere (sparse_spacing_ratio 0) 0.017, on
+// holes of the sampling at the sparse pole.  No point is left away from
+// its neighbours: the largest nearest-neighbour distance of the output is
+// 0.102 against the input's 0.150.
+TEST(Fast_marching_oracle, SphereOfVaryingDensity) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0., 1.);
+  const double c = 0.5 * std::log(12.);
+  Point_vector<3> pts;
+  while (pts.size() < 3000) {
+    const double z = 2. * u(rng) - 1., t = 2. * M_PI * u(rng);
+    if (u(rng) >= std::exp(c * (z - 1.))) continue;
+    const double r = std::sqrt(1. - z * z);
+    pts.push_back(Vector<3>(r * std::cos(t), r * std::sin(t), z));
+  }
+  auto largest_gap = [](const Point_vector<3>& p) {
+    internal::K_nearest_neighbors<3> knn;
+    knn.compute(p, 1);
+    return *std::max_element(knn.distance.begin(), knn.distance.end());
+  };
+  auto run = [&](double ratio) {
+    Fast_marching_oracle_parameters fp;
+    fp.sparse_spacing_ratio = ratio;
+    Alexa_adamson_parameters ap;
+    ap.sparse_spacing_ratio = ratio;
+    Parallel_oracle<3> oracle(fp, Alexa_adamson_projector<3>(ap));
+    Point_vector<3> out = pts;
+    subdivide<CGAL::Parallel_if_available_tag>(out, oracle, Natural_neighbour_masks<Uniform_weights>());
+    return out;
+  };
+  auto distances = [](const Point_vector<3>& p) {
+    double worst = 0., mean = 0.;
+    for (const auto& x : p) {
+      worst = std::max(worst, std::abs(x.norm() - 1.));
+      mean += std::abs(x.norm() - 1.);
+    }
+    return std::make_pair(worst, mean / double(p.size()));
+  };
+  const Point_vector<3> out = run(Fast_marching_oracle_parameters().sparse_spacing_ratio);
+  const auto [worst, mean] = distances(out);
+  const double gap_in = largest_gap(pts), gap_out = largest_gap(out);
+  const Point_vector<3> even = run(0.);
+  const double worst_even = distances(even).first;
+  std::cout << "sphere of varying density: " << out.size() << " points, distance to the sphere max " << worst
+            << " mean " << mean << " (one width: max " << worst_even << "); largest nearest-neighbour distance "
+            << gap_out << " (input " << gap_in << ")\n";
+  EXPECT_NEAR(double(out.size()), 4. * 3000 - 6, 0.03 * (4. * 3000 - 6));
+  EXPECT_LE(worst, 0.01);
+  EXPECT_LE(mean, 1e-4);
+  EXPECT_LE(gap_out, 0.75 * gap_in);
+  EXPECT_GT(worst_even, 2. * worst);  // the local widths are what holds the sparse pole on the sphere
+}
+
 // The outliers of a scan: 1% of the points scattered 10 to 100 radii away
 // from the 2144-point sphere, and a group of 5 points far from it, are found
 // exactly; the sphere alone, a torus, a flat torus in R^4 and a two-part cloud

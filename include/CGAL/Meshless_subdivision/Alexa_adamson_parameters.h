@@ -51,6 +51,21 @@ struct Alexa_adamson_parameters {
   /// experiment where 1.5 s leaves 0.55 of it).  Not above `bandwidth_factor`:
   /// no change with noise.
   double noisy_bandwidth_factor = 3.;
+  /// where the points are sparse, h grows with their spacing.  A point's
+  /// local spacing l is the mean nearest-neighbour distance over the point
+  /// and its 8 nearest neighbours; when some point has l above
+  /// `sparse_spacing_ratio` times the mean nearest-neighbour distance s of
+  /// the cloud, every point gets the width h f, with f = 1 up to
+  /// l = `sparse_spacing_ratio` s, f = l / s from 4/3 of that on (the same
+  /// width relative to the local spacing as elsewhere relative to s), linear
+  /// between.  A projection of x then takes the width of the point of the
+  /// cloud nearest to x, and at least half the distance from x to its 10th
+  /// nearest point (a hole of the sampling), with a reach wider in
+  /// proportion.  On an even sampling l stays below 1.5 s (at most 1.16 s
+  /// on 2144 points of the sphere, 1.44 s on its second refinement), so
+  /// nothing changes there.  When `bandwidth` is given, or with 0: one width
+  /// everywhere.
+  double sparse_spacing_ratio = 1.5;
   /// the points farther than `support` h from x are ignored (their weight is below exp(-9))
   double support = 3.;
   /// the dimension d of the sampled manifold: the normal space is spanned by

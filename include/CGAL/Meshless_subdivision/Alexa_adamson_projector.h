@@ -96,23 +96,34 @@ class Alexa_adamson_projector {
 
   /// the same as `reset(points)`, given the mean distance from a point of
   /// `points` to its nearest neighbour when the caller has it (the
-  /// fast-marching oracle's band measures it): no nearest-neighbour search is
-  /// run again.  A negative `mean_spacing` means "not known".
-  void reset(const Point_vector<m>& points, double mean_spacing) {
+  /// fast-marching oracle's band measures it), and, when `local_spacings` is
+  /// not null, every point's local spacing (see `local_spacing()`): no
+  /// nearest-neighbour search is run again.  A negative `mean_spacing` means
+  /// "not known".
+  void reset(const Point_vector<m>& points, double mean_spacing,
+             const std::vector<double>* local_spacings = nullptr) {
     if (points.size() < static_cast<std::size_t>(parameters_.manifold_dimension + 1))
       throw std::invalid_argument("the Alexa-Adamson projector needs at least " +
                                   std::to_string(parameters_.manifold_dimension + 1) + " points");
+    if (local_spacings && local_spacings->size() != points.size())
+      throw std::invalid_argument("local_spacings has " + std::to_string(local_spacings->size()) +
+                                  " values for " + std::to_string(points.size()) + " points");
     h_ = parameters_.bandwidth;
     spacing_ = 0.;
+    const bool local = !(h_ > 0.) && parameters_.sparse_spacing_ratio > 0.;
+    std::vector<double> own_local;
     if (!(h_ > 0.) || parameters_.reach > 0.) {
-      if (mean_spacing >= 0.) {
+      if (mean_spacing >= 0. && (local_spacings || !local)) {
         spacing_ = mean_spacing;
       } else {
         internal::K_nearest_neighbors<m> knn;
-        knn.compute(points, 1);
+        const std::size_t k = std::min<std::size_t>(local ? local_spacing_neighbors : 1, points.size() - 1);
+        knn.compute(points, k);
         double s = 0.;
-        for (double d : knn.distance) s += d;
-        spacing_ = s / double(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i) s += knn.distance[i * k];
+        spacing_ = mean_spacing >= 0. ? mean_spacing : s / double(points.size());
+        if (local) own_local = internal::local_spacings(knn);
+        if (local) local_spacings = &own_local;
       }
     }
     if (!(h_ > 0.)) {
@@ -130,12 +141,25 @@ class Alexa_adamson_projector {
     grid_.build(points, parameters_.support * (adapts ? std::max(h_, 1.5 * spacing_) : h_));
     if (!refines) noise_ = 0.;
     if (adapts) {
-      if (!refines) noise_ = quadric().estimate_noise(points, spacing_);
+      if (!refines) noise_ = quadric(h_).estimate_noise(points, spacing_);
       if (noise_ > 0.) {
         h_ = std::min(parameters_.noisy_bandwidth_factor,
                       parameters_.bandwidth_factor + noise_bandwidth_slope * noise_ / spacing_) *
              spacing_;
         grid_.build(points, parameters_.support * h_);
+      }
+    }
+    // wider where the points are sparse (see Alexa_adamson_parameters::sparse_spacing_ratio)
+    widths_.clear();
+    h_max_ = h_;
+    if (local && local_spacings) {
+      const double limit = parameters_.sparse_spacing_ratio * spacing_;
+      const double most = *std::max_element(local_spacings->begin(), local_spacings->end());
+      if (most > limit) {
+        widths_.resize(points.size());
+        for (std::size_t i = 0; i < points.size(); ++i)
+          widths_[i] = h_ * internal::sparse_width_factor((*local_spacings)[i], spacing_, parameters_.sparse_spacing_ratio);
+        h_max_ = 2. * h_ * internal::sparse_width_factor(most, spacing_, parameters_.sparse_spacing_ratio);
       }
     }
   }
@@ -158,8 +182,36 @@ class Alexa_adamson_projector {
   /// and 23% of camel's (their creases and thin legs).
   double noise_level() const { return noise_; }
 
-  /// returns the Gaussian width h.
+  /// returns the Gaussian width h (where the points are not sparse; see `bandwidth_at()`).
   double bandwidth() const { return h_; }
+  /// returns the Gaussian width used for the projection of `x`: h, or the
+  /// wider one of the point of the cloud nearest to `x` where the points
+  /// are sparse (see `Alexa_adamson_parameters::sparse_spacing_ratio`).
+  double bandwidth_at(const Vector& x) const {
+    if (widths_.empty()) return h_;
+    // the width of the nearest point, and at least half the distance to
+    // the `support_points`-th nearest (a hole of the sampling)
+    // (within 2 h of x, k points leave h as it is: the first query, of
+    // about 27 points on an even sampling, decides for almost every x)
+    thread_local std::vector<std::pair<double, std::size_t>> near;
+    const std::size_t k = std::min<std::size_t>(support_points, grid_.points().size());
+    double radius = 2. * h_;
+    for (;; radius *= 2.) {
+      near.clear();
+      grid_.for_each_in_ball(x, radius, [&](std::size_t j, double d2) { near.push_back({d2, j}); });
+      if (near.size() >= k || radius > parameters_.support * h_max_) break;
+    }
+    if (near.empty()) return h_;
+    const auto nearest = *std::min_element(near.begin(), near.end());
+    double h = widths_[nearest.second];
+    if (near.size() >= k && radius > 2. * h_) {
+      std::nth_element(near.begin(), near.begin() + (k - 1), near.end());
+      h = std::max(h, 0.5 * std::sqrt(near[k - 1].first));
+    }
+    return std::min(h, h_max_);
+  }
+  /// returns whether some points have a width wider than h (sparse parts).
+  bool has_local_bandwidths() const { return !widths_.empty(); }
   /// returns the mean distance from a point to its nearest neighbour (0 when
   /// neither the bandwidth nor the reach needs it).
   double spacing() const { return spacing_; }
@@ -171,7 +223,7 @@ class Alexa_adamson_projector {
   /// within the support.
   bool average_and_normal(const Vector& x, Vector& a, Eigen::Matrix<double, m, Eigen::Dynamic>& normal) const {
     Frame f;
-    if (!frame(x, f)) return false;
+    if (!frame(x, f, bandwidth_at(x))) return false;
     a = f.a;
     normal = f.basis.leftCols(m - parameters_.manifold_dimension);
     return true;
@@ -189,18 +241,19 @@ class Alexa_adamson_projector {
       throw std::invalid_argument("normals are defined on hypersurfaces only (manifold dimension " +
                                   std::to_string(m - 1) + "); the projector's manifold dimension is " +
                                   std::to_string(d));
+    const double h = bandwidth_at(x);
     Frame f;
-    if (!frame(x, f)) return false;
+    if (!frame(x, f, h)) return false;
     const Vector n0 = f.basis.col(0);
     Coefficients coef;
-    if (!quadric().fit_quadric(f, coef)) {
+    if (!quadric(h).fit_quadric(f, coef)) {
       n = n0;
       return true;
     }
     // the surface a + t u + n0 H(u) has the normal n0 - t grad H(u)
     const auto t = f.basis.rightCols(d);
     Small_matrix jac(1, d);
-    quadric().quadric_jacobian(coef, Small_vector(t.transpose() * (x - f.a)), jac);
+    quadric(h).quadric_jacobian(coef, Small_vector(t.transpose() * (x - f.a)), jac);
     n = (n0 - t * jac.row(0).transpose()).normalized();
     return true;
   }
@@ -212,11 +265,12 @@ class Alexa_adamson_projector {
   /// when fewer than d+1 points are within the support.  Any manifold
   /// dimension.  Thread-safe.
   bool tangent_basis(const Vector& x, Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
+    const double h = bandwidth_at(x);
     Frame f;
-    if (!frame(x, f)) return false;
+    if (!frame(x, f, h)) return false;
     Coefficients coef;
-    const bool fitted = quadric().fit_quadric(f, coef);
-    tangent_of(f, fitted ? &coef : nullptr, x, tangent);
+    const bool fitted = quadric(h).fit_quadric(f, coef);
+    tangent_of(f, fitted ? &coef : nullptr, x, tangent, h);
     return true;
   }
 
@@ -228,13 +282,14 @@ class Alexa_adamson_projector {
   /// the iteration leaves the points' support or ends beyond `reach` of
   /// every point (`project()` then tries the other starts).  Thread-safe.
   bool project_nearby(const Vector& x, Vector& y) const {
+    const double h = bandwidth_at(x);
     try {
-      y = iterate(x, parameters_.step, true);
+      y = iterate(x, parameters_.step, h, true);
     } catch (const std::runtime_error&) {
       return false;
     }
     if (!(parameters_.reach > 0.)) return true;
-    const double reach = parameters_.reach * spacing_;
+    const double reach = reach_at(h);
     return nearest_distance(y, reach) <= reach;
   }
 
@@ -245,15 +300,16 @@ class Alexa_adamson_projector {
   bool project_nearby(const Vector& x, Vector& y, Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
     if (parameters_.step == Projection_step::plane)  // (no quadric in the iteration)
       return project_nearby(x, y) && tangent_basis(y, tangent);
+    const double h = bandwidth_at(x);
     Last_fit last;
     try {
-      y = iterate(x, parameters_.step, true, &last);
+      y = iterate(x, parameters_.step, h, true, &last);
     } catch (const std::runtime_error&) {
       return false;
     }
-    tangent_of(last.frame, last.fitted ? &last.coef : nullptr, y, tangent);
+    tangent_of(last.frame, last.fitted ? &last.coef : nullptr, y, tangent, h);
     if (!(parameters_.reach > 0.)) return true;
-    const double reach = parameters_.reach * spacing_;
+    const double reach = reach_at(h);
     return nearest_distance(y, reach) <= reach;
   }
 
@@ -261,8 +317,9 @@ class Alexa_adamson_projector {
   /// Throws `std::runtime_error` when `x` is farther than the support from the points.
   Vector project(const Vector& x) const {
     const Projection_step step = parameters_.step;
-    if (!(parameters_.reach > 0.)) return iterate(x, step);
-    const double reach = parameters_.reach * spacing_;
+    const double h = bandwidth_at(x);
+    if (!(parameters_.reach > 0.)) return iterate(x, step, h);
+    const double reach = reach_at(h);
     Vector best;
     double best_d = std::numeric_limits<double>::infinity();
     // the iteration from `start`; true when it ends within reach of a point
@@ -270,11 +327,11 @@ class Alexa_adamson_projector {
     auto ends_within_reach = [&](const Vector& start, Projection_step with) {
       Vector z;
       try {
-        z = iterate(start, with);
+        z = iterate(start, with, h);
       } catch (const std::runtime_error&) {  // the iteration left the cloud's support
         return false;
       }
-      const double dz = nearest_distance(z, std::max(reach, parameters_.support * h_));
+      const double dz = nearest_distance(z, std::max(reach, parameters_.support * h));
       if (dz < best_d || dz <= reach) {
         best = z;
         best_d = dz;
@@ -290,13 +347,13 @@ class Alexa_adamson_projector {
     if (step == Projection_step::quadric && ends_within_reach(x, Projection_step::nearest_point_on_quadric))
       return best;
     Frame f;
-    if (!frame(x, f)) throw_far(x);
+    if (!frame(x, f, h)) throw_far(x, h);
     const Vector q = grid_.points()[Quadric::nearest_in(f)];
-    if (frame(q, f)) {  // else q is a stray point, without the neighbours of a tangent plane
+    if (frame(q, f, h)) {  // else q is a stray point, without the neighbours of a tangent plane
       const auto n = f.basis.leftCols(m - parameters_.manifold_dimension);
       if (ends_within_reach(Vector(x - n * (n.transpose() * (x - q))), step)) return best;
     }
-    if (!(best_d < std::numeric_limits<double>::infinity())) throw_far(x);
+    if (!(best_d < std::numeric_limits<double>::infinity())) throw_far(x, h);
     return best;
   }
 
@@ -308,7 +365,12 @@ class Alexa_adamson_projector {
   typedef typename Quadric::Frame Frame;
 
   // the frames and fits over the points of the last reset(), at the width h
-  Quadric quadric() const { return Quadric(grid_, parameters_.manifold_dimension, parameters_.support, h_); }
+  Quadric quadric(double h) const { return Quadric(grid_, parameters_.manifold_dimension, parameters_.support, h); }
+
+  // the reach of a projection at the width h: wider where the points are sparse
+  double reach_at(double h) const { return parameters_.reach * spacing_ * (h / h_); }
+
+
 
   // the distance from y to the nearest point within `radius` (infinity: none)
   double nearest_distance(const Vector& y, double radius) const {
@@ -329,7 +391,7 @@ class Alexa_adamson_projector {
   // sets `tangent` to an orthonormal basis of the tangent space at x of the
   // quadric `coef` fitted in frame f (of f's tangent space without one)
   void tangent_of(const Frame& f, const Coefficients* coef, const Vector& x,
-                  Eigen::Matrix<double, m, Eigen::Dynamic>& tangent) const {
+                  Eigen::Matrix<double, m, Eigen::Dynamic>& tangent, double h) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     const auto n = f.basis.leftCols(c);
     const auto t = f.basis.rightCols(d);
@@ -339,7 +401,7 @@ class Alexa_adamson_projector {
     }
     // the surface a + t u + n H(u) has the tangent vectors t_i + n dH/du_i
     Small_matrix jac(c, d);
-    quadric().quadric_jacobian(*coef, Small_vector(t.transpose() * (x - f.a)), jac);
+    quadric(h).quadric_jacobian(*coef, Small_vector(t.transpose() * (x - f.a)), jac);
     Eigen::Matrix<double, m, Eigen::Dynamic> span = t + n * jac;
     // Gram-Schmidt (d <= m - 1 columns, nearly orthonormal already)
     for (int i = 0; i < d; ++i) {
@@ -349,21 +411,22 @@ class Alexa_adamson_projector {
     tangent = span;
   }
 
-  // Algorithm 3 from x (from a(x), or the point nearest to it, unless
-  // from_x); `last`, when given, gets the frame and fit of the last step
-  Vector iterate(const Vector& x, Projection_step step, bool from_x = false, Last_fit* last = nullptr) const {
+  // Algorithm 3 from x at the width h (from a(x), or the point nearest to
+  // it, unless from_x); `last`, when given, gets the frame and fit of the last step
+  Vector iterate(const Vector& x, Projection_step step, double h, bool from_x = false, Last_fit* last = nullptr) const {
     const int d = parameters_.manifold_dimension, c = m - d;
     Frame local;
     Frame& f = last ? last->frame : local;
     Vector y = x;
     if (!from_x) {
-      if (!frame(x, f)) throw_far(x);
+      if (!frame(x, f, h)) throw_far(x, h);
       y = f.a;  // Algorithm 3, line 1
       if (parameters_.start_at_nearest_point) y = grid_.points()[Quadric::nearest_in(f)];
     }
-    const double eps = parameters_.tolerance * h_;
+    const double eps = parameters_.tolerance * h;
+    const Quadric fits = quadric(h);
     for (int it = 0; it < parameters_.max_iterations; ++it) {
-      if (!frame(y, f)) throw_far(y);
+      if (!frame(y, f, h)) throw_far(y, h);
       const auto n = f.basis.leftCols(c);
       if (step == Projection_step::plane) {
         if ((n.transpose() * (f.a - y)).norm() < eps) break;
@@ -373,13 +436,13 @@ class Alexa_adamson_projector {
       Vector s;
       Coefficients local_coef;
       Coefficients& coef = last ? last->coef : local_coef;
-      const bool fitted = quadric().fit_quadric(f, coef);
+      const bool fitted = fits.fit_quadric(f, coef);
       if (last) last->fitted = fitted;
       if (!fitted)  // too few points for the quadric: the plane
         s = x - n * (n.transpose() * (x - f.a));
       else
-        s = step == Projection_step::nearest_point_on_quadric ? quadric().nearest_on_quadric(f, coef, x, y)
-                                                              : quadric().quadric_above(f, coef, x);
+        s = step == Projection_step::nearest_point_on_quadric ? fits.nearest_on_quadric(f, coef, x, y)
+                                                              : fits.quadric_above(f, coef, x);
       const double moved = (s - y).norm();
       y = s;
       if (moved < eps) break;
@@ -387,11 +450,11 @@ class Alexa_adamson_projector {
     return y;
   }
 
-  bool frame(const Vector& x, Frame& f) const { return quadric().frame(x, f, h_); }
+  bool frame(const Vector& x, Frame& f, double h) const { return quadric(h).frame(x, f, h); }
 
-  [[noreturn]] void throw_far(const Vector& x) const {
+  [[noreturn]] void throw_far(const Vector& x, double h) const {
     std::ostringstream os;
-    os << "cannot project (" << x.transpose() << "): it is farther than " << parameters_.support * h_
+    os << "cannot project (" << x.transpose() << "): it is farther than " << parameters_.support * h
        << " from the point cloud";
     throw std::runtime_error(os.str());
   }
@@ -400,10 +463,17 @@ class Alexa_adamson_projector {
   // Alexa_adamson_parameters::noisy_bandwidth_factor)
   static constexpr double noise_bandwidth_slope = 25.;
 
+  // the neighbours of a point's local spacing (see local_spacings())
+  static constexpr std::size_t local_spacing_neighbors = 8;
+  // where the points are sparse, the support of a projection holds this many points within 2 h
+  static constexpr std::size_t support_points = 10;
+
   Alexa_adamson_parameters parameters_;
   double h_ = 0.;
+  double h_max_ = 0.;
   double spacing_ = 0.;
   double noise_ = 0.;
+  std::vector<double> widths_;  // per point, where some points are sparse (else empty)
   internal::Point_hash_grid<m> grid_;
 };
 

@@ -302,7 +302,9 @@ class Fast_marching_oracle {
     maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset, progress.sub(0.1, 0.9));
     // the band has measured the points' mean nearest-neighbour distance:
     // a projector that takes it runs no neighbour search of its own
-    if constexpr (internal::Takes_mean_spacing<Projector, m>::value)
+    if constexpr (internal::Takes_local_spacings<Projector, m>::value)
+      projector_.reset(band_.points(), band_.mean_nearest_neighbor_distance(), &band_.local_spacings());
+    else if constexpr (internal::Takes_mean_spacing<Projector, m>::value)
       projector_.reset(band_.points(), band_.mean_nearest_neighbor_distance());
     else
       projector_.reset(band_.points());

@@ -45,6 +45,18 @@ struct Fast_marching_oracle_parameters {
   /// the Gaussian width of the implicit surface estimate of the thin band,
   /// relative to the mean nearest-neighbour distance
   double surface_bandwidth_factor = 1.;
+  /// where the points are sparse, the implicit surface's Gaussian widens
+  /// with their spacing: at a point whose local spacing l (the mean
+  /// nearest-neighbour distance over the point and its `pca_neighbors`
+  /// nearest neighbours) exceeds `sparse_spacing_ratio` times the mean
+  /// nearest-neighbour distance s, the point's width grows by the factor f
+  /// of `Alexa_adamson_parameters::sparse_spacing_ratio` (l / s from
+  /// 4/3 `sparse_spacing_ratio` s on), so that the support holds several
+  /// rings of neighbours where the cloud is sparser (with one width, a
+  /// sphere sampled 12 times more densely at one pole than at the other has
+  /// holes in its thin band at the sparse pole).  On an even sampling l
+  /// stays below 1.5 s; 0: one width everywhere
+  double sparse_spacing_ratio = 1.5;
   /// the neighbours of a point (itself excluded) in the local PCA of its
   /// normal space (used by the thin band and the descent's tangent steps);
   /// more where the points lie in rows much closer along a row than the rows

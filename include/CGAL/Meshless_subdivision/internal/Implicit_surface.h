@@ -39,10 +39,12 @@ class Implicit_surface {
 
   /// fits the normal space of a d-manifold at every point of `points` to
   /// the point and its `knn.k` nearest neighbours `knn` (local PCA), and
-  /// takes the Gaussian width `h`; returns, per point, the RMS distance of
-  /// that neighbourhood to its tangent space.  The loop runs on `ConcurrencyTag`.
+  /// takes the Gaussian width `h`, or per point the widths `widths` (at
+  /// least h) when not empty; returns, per point, the RMS distance of that
+  /// neighbourhood to its tangent space.  The loop runs on `ConcurrencyTag`.
   template <class ConcurrencyTag>
-  std::vector<double> build(const Point_vector<m>& points, const K_nearest_neighbors<m>& knn, int d, double h) {
+  std::vector<double> build(const Point_vector<m>& points, const K_nearest_neighbors<m>& knn, int d, double h,
+                            const std::vector<double>& widths = std::vector<double>()) {
     const std::size_t n = points.size(), k = knn.k;
     d_ = d;
     normal_projectors_.assign(n, Matrix::Zero());
@@ -63,12 +65,18 @@ class Implicit_surface {
       pca_residuals[i] = std::sqrt(std::max(0., es.eigenvalues().head(m - d).sum()) / double(k + 1));
     });
     h_ = h;
+    widths_ = widths;
+    h_max_ = widths_.empty() ? h_ : std::max(h_, *std::max_element(widths_.begin(), widths_.end()));
     grid_.build(points, 3. * h_);
     return pca_residuals;
   }
 
-  /// returns the Gaussian width h.
+  /// returns the Gaussian width h (of the points without a width of their own).
   double bandwidth() const { return h_; }
+  /// returns the largest Gaussian width of a point.
+  double max_bandwidth() const { return h_max_; }
+  /// returns the support radius of point `j`'s Gaussian, 3 times its width.
+  double support(std::size_t j) const { return 3. * (widths_.empty() ? h_ : widths_[j]); }
   /// returns the hash grid of the points, of cell 3 h.
   const Point_hash_grid<m>& grid() const { return grid_; }
 
@@ -77,7 +85,7 @@ class Implicit_surface {
   double surface_distance(const Vector& x) const {
     thread_local std::vector<std::size_t> near;
     near.clear();
-    grid_.for_each_in_ball(x, 3. * h_, [&](std::size_t j, double) { near.push_back(j); });
+    grid_.for_each_in_ball(x, 3. * h_max_, [&](std::size_t j, double) { near.push_back(j); });
     return surface_distance(x, near);
   }
 
@@ -109,7 +117,8 @@ class Implicit_surface {
 
  private:
   // The sums behind the implicit surface at x: over the points p_j within
-  // the support 3 h of x, the Gaussian weights w_j = exp(-|p_j - x|^2 / h^2),
+  // the support 3 h of x, the Gaussian weights w_j = exp(-|p_j - x|^2 / h^2)
+  // (h: the point's own width where it has one),
   // their sums of w_j p_j and of w_j P_j (the normal-space projectors), and
   // the nearest point (the smallest index among equally near ones).
   struct Surface_sums {
@@ -122,8 +131,9 @@ class Implicit_surface {
 
   // adds point j, at squared distance d2 from x, to the sums (nothing beyond the support)
   void add_to_surface_sums(Surface_sums& s, std::size_t j, double d2) const {
-    if (d2 > 9. * h_ * h_) return;
-    const double inv_h2 = 1. / (h_ * h_);
+    const double h = widths_.empty() ? h_ : widths_[j];
+    if (d2 > 9. * h * h) return;
+    const double inv_h2 = 1. / (h * h);
     const double w = std::exp(-d2 * inv_h2);
     s.weight += w;
     s.a += w * grid_.points()[j];
@@ -137,7 +147,7 @@ class Implicit_surface {
   // a(x) and the averaged normal projector P(x); false far from the points
   bool surface_frame(const Vector& x, Vector& a, Matrix& p) const {
     Surface_sums s;
-    grid_.for_each_in_ball(x, 3. * h_, [&](std::size_t j, double d2) { add_to_surface_sums(s, j, d2); });
+    grid_.for_each_in_ball(x, 3. * h_max_, [&](std::size_t j, double d2) { add_to_surface_sums(s, j, d2); });
     if (!(s.weight > 0.)) return false;
     a = s.a / s.weight;
     p = s.p / s.weight;
@@ -146,7 +156,9 @@ class Implicit_surface {
 
   Point_hash_grid<m> grid_;
   std::vector<Matrix, Eigen::aligned_allocator<Matrix>> normal_projectors_;
+  std::vector<double> widths_;  // per point, where some points are sparse (else empty)
   double h_ = 0.;
+  double h_max_ = 0.;
   int d_ = 1;
 };
 

@@ -151,6 +151,36 @@ struct K_nearest_neighbors {
     });
   }
 };
+// every point's local spacing: the mean distance to the nearest neighbour
+// over the point and its knn.k nearest neighbours (about the mean spacing
+// everywhere on an even sampling: within 0.89 to 1.16 times it on
+// 2144 points of the sphere)
+template <int m>
+std::vector<double> local_spacings(const K_nearest_neighbors<m>& knn);
+
+// the factor by which a Gaussian width chosen for the mean spacing s grows
+// at a point of local spacing l, given the ratio `ratio` beyond which the
+// points count as sparse: 1 up to l = ratio s, l / s from l = 4 ratio s / 3
+// on (the same width relative to the local spacing as elsewhere relative to
+// s), linear between (continuous in l)
+inline double sparse_width_factor(double l, double s, double ratio) {
+  const double lo = ratio * s, hi = 4. * ratio * s / 3.;
+  if (!(l > lo)) return 1.;
+  if (l >= hi) return l / s;
+  return 1. + (l - lo) / (hi - lo) * (hi / s - 1.);
+}
+
+template <int m>
+std::vector<double> local_spacings(const K_nearest_neighbors<m>& knn) {
+  const std::size_t k = knn.k, n = k > 0 ? knn.index.size() / k : 0;
+  std::vector<double> spacing(n, 0.);
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = knn.distance[i * k];
+    for (std::size_t j = 0; j < k; ++j) s += knn.distance[knn.index[i * k + j] * k];
+    spacing[i] = s / double(k + 1);
+  }
+  return spacing;
+}
 
 /// A uniform hash grid of points for fixed-radius queries; thread-safe const queries.
 template <int m>

@@ -154,6 +154,7 @@ class Offset_band {
     }
     mean_nn /= double(n);
     mean_nn_ = mean_nn;
+    local_spacings_ = internal::local_spacings(knn);
     if (!(mean_nn > 1e-150)) {
       std::ostringstream os;
       os.precision(3);
@@ -246,8 +247,16 @@ class Offset_band {
 
     timer("knn");
     // per-point normal-space projectors by local PCA, and the implicit surface
-    const std::vector<double> pca_residuals = surface_.template build<ConcurrencyTag>(
-        points_, knn, d, parameters_.surface_bandwidth_factor * mean_nn);
+    // (wider where the points are sparse: see sparse_spacing_ratio)
+    const double h = parameters_.surface_bandwidth_factor * mean_nn;
+    std::vector<double> widths;
+    const double sparse = parameters_.sparse_spacing_ratio * mean_nn;
+    if (sparse > 0. && *std::max_element(local_spacings_.begin(), local_spacings_.end()) > sparse) {
+      widths.resize(n);
+      for (std::size_t i = 0; i < n; ++i)
+        widths[i] = h * sparse_width_factor(local_spacings_[i], mean_nn, parameters_.sparse_spacing_ratio);
+    }
+    const std::vector<double> pca_residuals = surface_.template build<ConcurrencyTag>(points_, knn, d, h, widths);
 
     // the noise: how far the points are from their implicit surface
     double noise = 0.;
@@ -392,8 +401,15 @@ class Offset_band {
     return [this](const Vector& centre, double reach) {
       // the points that can matter anywhere within reach of the centre
       std::vector<std::size_t> near;
-      surface_.grid().for_each_in_ball(centre, 3. * surface_.bandwidth() + reach,
-                                        [&](std::size_t j, double) { near.push_back(j); });
+      if (surface_.max_bandwidth() > surface_.bandwidth()) {
+        surface_.grid().for_each_in_ball(centre, 3. * surface_.max_bandwidth() + reach, [&](std::size_t j, double d2) {
+          const double r = surface_.support(j) + reach;
+          if (d2 <= r * r) near.push_back(j);
+        });
+      } else {
+        surface_.grid().for_each_in_ball(centre, 3. * surface_.bandwidth() + reach,
+                                          [&](std::size_t j, double) { near.push_back(j); });
+      }
       // (the block test takes the smooth estimate alone: the distance to
       // the nearest point's plane jumps where the nearest point changes)
       return [this, near](const Vector& x, bool lipschitz_part = false) {
@@ -420,6 +436,8 @@ class Offset_band {
   double surface_band_half_width() const { return surface_band_half_width_; }
   /// returns the mean nearest-neighbour distance of the points.
   double mean_nearest_neighbor_distance() const { return mean_nn_; }
+  /// returns every point's local spacing (see internal::local_spacings(), over its `pca_neighbors` nearest neighbours).
+  const std::vector<double>& local_spacings() const { return local_spacings_; }
   /// returns the noise estimate (see `Fast_marching_statistics::noise_level`).
   double noise_level() const { return noise_; }
   /// returns the estimated amplitude of the noise.
@@ -456,6 +474,7 @@ class Offset_band {
   Fast_marching_oracle_parameters parameters_;
   Point_vector<m> points_;
   std::vector<double> radii_;
+  std::vector<double> local_spacings_;
   Implicit_surface<m> surface_;
   double surface_band_half_width_ = 0.;
   double noise_amplitude_ = 0.;

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later OR LicenseRef-Commercial
 //
 // The optional members of the `Projector` concept, detected at compile
-// time: `reset(points, mean_spacing)`, `tangent_basis(x, T)` and
+// time: `reset(points, mean_spacing)`, `reset(points, mean_spacing,
+// local_spacings)`, `tangent_basis(x, T)` and
 // `project_nearby(x, y)`.
 
 #ifndef CGAL_MESHLESS_SUBDIVISION_INTERNAL_PROJECTOR_MEMBERS_H
@@ -15,6 +16,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Meshless_subdivision {
@@ -27,6 +29,15 @@ template <class Projector, int m>
 struct Takes_mean_spacing<Projector, m,
                           std::void_t<decltype(std::declval<Projector&>().reset(std::declval<const Point_vector<m>&>(),
                                                                                0.))>> : std::true_type {};
+
+// whether a projector has the optional `reset(points, mean_spacing, local_spacings)`
+template <class Projector, int m, class = void>
+struct Takes_local_spacings : std::false_type {};
+template <class Projector, int m>
+struct Takes_local_spacings<Projector, m,
+                            std::void_t<decltype(std::declval<Projector&>().reset(
+                                std::declval<const Point_vector<m>&>(), 0., std::declval<const std::vector<double>*>()))>>
+    : std::true_type {};
 
 // whether a projector has `project_nearby(x, y)` (see Alexa_adamson_projector)
 template <class Projector, int m, class = void>
