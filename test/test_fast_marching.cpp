@@ -1588,6 +1588,62 @@ TEST(Fast_marching_oracle, SphereOfVaryingDensity) {
   EXPECT_GT(worst_even, 2. * worst);  // the local widths are what holds the sparse pole on the sphere
 }
 
+// The projector's widths follow the density: on 800 random points of the
+// sphere, 12 times denser at the north pole, the width near the south pole
+// is wider than h and than the width near the north pole, the sparse
+// pole's widths grow with the local spacing, and points pushed 0.02 off the
+// sphere at random project back within 0.01 of it (0.0066 measured; one width,
+// sparse_spacing_ratio 0, leaves some out of reach); an even sampling of the
+// sphere keeps one width.
+TEST(Alexa_adamson_projector, WidthsFollowTheDensity) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0., 1.);
+  const double c = 0.5 * std::log(12.);
+  Point_vector<3> pts;
+  while (pts.size() < 800) {
+    const double z = 2. * u(rng) - 1., t = 2. * M_PI * u(rng);
+    if (u(rng) >= std::exp(c * (z - 1.))) continue;
+    const double r = std::sqrt(1. - z * z);
+    pts.push_back(Vector<3>(r * std::cos(t), r * std::sin(t), z));
+  }
+  auto worst_projection = [&](const Alexa_adamson_projector<3>& proj) {
+    std::mt19937_64 g(9);
+    std::normal_distribution<double> n(0., 1.);
+    double worst = 0.;
+    for (int i = 0; i < 300; ++i) {
+      Vector<3> x(n(g), n(g), n(g));
+      x = x.normalized() * (1. + 0.02 * (2. * u(g) - 1.));
+      try {
+        worst = std::max(worst, std::abs(proj.project(x).norm() - 1.));
+      } catch (const std::runtime_error&) {  // out of reach: a hole wider than the support
+        worst = std::max(worst, 1.);
+      }
+    }
+    return worst;
+  };
+  Alexa_adamson_projector<3> proj;
+  proj.reset(pts);
+  ASSERT_TRUE(proj.has_local_bandwidths());
+  const double south = proj.bandwidth_at(Vector<3>(0., 0., -1.)), north = proj.bandwidth_at(Vector<3>(0., 0., 1.));
+  EXPECT_GT(south, 1.5 * proj.bandwidth());
+  EXPECT_GT(south, 1.5 * north);
+  EXPECT_DOUBLE_EQ(north, proj.bandwidth());
+  const double worst = worst_projection(proj);
+  Alexa_adamson_parameters one;
+  one.sparse_spacing_ratio = 0.;
+  Alexa_adamson_projector<3> even(one);
+  even.reset(pts);
+  EXPECT_FALSE(even.has_local_bandwidths());
+  const double worst_even = worst_projection(even);
+  std::cout << "widths: h " << proj.bandwidth() << ", south pole " << south << ", north pole " << north
+            << "; projections within " << worst << " of the sphere (one width: " << worst_even << ")\n";
+  EXPECT_LE(worst, 0.01);
+  EXPECT_LT(worst, worst_even);
+  Alexa_adamson_projector<3> regular;
+  regular.reset(regular_sphere_points<3>(2144, 1));
+  EXPECT_FALSE(regular.has_local_bandwidths());
+}
+
 // The outliers of a scan: 1% of the points scattered 10 to 100 radii away
 // from the 2144-point sphere, and a group of 5 points far from it, are found
 // exactly; the sphere alone, a torus, a flat torus in R^4 and a two-part cloud
