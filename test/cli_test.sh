@@ -787,7 +787,7 @@ done
 sphere_points 2144 | awk '{ printf "%.17g %.17g %.17g\n", $1, $2, 0.1 * $3 }' > "$work/ellipsoid.xyz"
 tool="$bin/meshless_geodesics"
 if "$tool" "$work/ellipsoid.xyz" "$work/ellipsoid.txt" --source 0 > "$work/stdout" 2> "$work/stderr" &&
-   grep -q 'warning: at [0-9]* of the 2144 points .*more curved, than the spacing' "$work/stderr"; then
+   grep -q 'warning: at [0-9]* of the 2144 points (.*%.*more curved, than the spacing' "$work/stderr"; then
   pass "the (1, 1, 0.1) ellipsoid: a warning, '$(grep -m 1 'warning: at' "$work/stderr" | cut -c 1-150)'"
 else
   fail "the (1, 1, 0.1) ellipsoid" "no warning about the curvature; $(head -c 400 "$work/stderr")"
@@ -800,6 +800,27 @@ else
   fail "the 2144-point sphere" "$(head -c 400 "$work/stderr")"
 fi
 tool="$bin/meshless_subdivide"
+
+# 300 random points of S^5 in R^6: at the default grid (a quarter of the
+# spacing in all 6 dimensions) the band would hold about 10^5 vertices per
+# point and take minutes; it is refused before it is built, with the remedies
+if [ "$max_dimension" -lt 6 ]; then
+  skip "300 points of S^5 in R^6"
+else
+  awk 'BEGIN { srand(5); pi = atan2(0, -1);
+               for (i = 0; i < 300; i++) { s = 0;
+                 for (k = 0; k < 6; k++) { x[k] = sqrt(-2 * log(1 - rand())) * cos(2 * pi * rand()); s += x[k] * x[k] }
+                 s = sqrt(s); printf "%.17g %.17g %.17g %.17g %.17g %.17g\n", x[0] / s, x[1] / s, x[2] / s, x[3] / s, x[4] / s, x[5] / s } }' \
+    > "$work/sphere5.xyz"
+  started=$(date +%s.%N)
+  expect_refusal "300 points of S^5 in R^6 at the default grid" 2 "--max-band-vertices-per-point" \
+    "$work/sphere5.xyz" "$work/sphere5_out.xyz" --dimension 6 --manifold-dimension 5
+  echo "      (answered in $(awk -v a="$started" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }') s)"
+  expect_refusal "300 points of S^5 in R^6: the grid named" 2 "--grid-spacing-factor 0.25" \
+    "$work/sphere5.xyz" "$work/sphere5_out.xyz" --dimension 6 --manifold-dimension 5
+  expect_refusal "--max-band-vertices-per-point -1" 2 "a number >= 0" \
+    "$work/sphere5.xyz" "$work/sphere5_out.xyz" --dimension 6 --manifold-dimension 5 --max-band-vertices-per-point -1
+fi
 
 # ---------------------------------------------------------------------------
 # Outliers: the 2144-point sphere with 21 points (1%) scattered 10 to 100

@@ -418,6 +418,42 @@ TEST(Sparse_band_grid, StorageFollowsTheBand) {
     }
 }
 
+// A vertex limit refuses the band while its blocks are counted, before
+// anything of the band is allocated, and leaves the grid empty; the estimate
+// it checks (with fraction 1: the candidate blocks' vertices) is at least
+// the band's count, and a limit at the estimate builds the same band.
+TEST(Sparse_band_grid, VertexLimitRefusesBeforeAllocating) {
+  const Point_vector<3> pts = random_sphere_points<3>(2000, 5);
+  const std::vector<double> radii(pts.size(), 0.1);
+  const double dx = 0.01;
+  auto near_sphere = [](const Vector<3>&, double) {
+    return [](const Vector<3>& x, bool = false) { return std::abs(x.norm() - 1.); };
+  };
+  internal::Sparse_band_grid<3> whole;
+  whole.build<CGAL::Sequential_tag>(pts, radii, dx, 8e9, 1., near_sphere, 2. * dx);
+  const double band = double(whole.number_of_band_vertices()), estimate = whole.estimated_band_vertices();
+  std::cout << "band vertices " << band << ", estimate " << estimate << "\n";
+  ASSERT_GT(band, 0.);
+  EXPECT_GE(estimate, band);
+  internal::Sparse_band_grid<3> refused;
+  refused.set_vertex_limit(0.5 * estimate, 1.);
+  try {
+    refused.build<CGAL::Sequential_tag>(pts, radii, dx, 8e9, 1., near_sphere, 2. * dx);
+    ADD_FAILURE() << "a band beyond its vertex limit was built";
+  } catch (const internal::Band_vertex_limit_exceeded& e) {
+    EXPECT_GT(e.estimate, 0.5 * estimate);
+    EXPECT_EQ(e.limit, 0.5 * estimate);
+    EXPECT_LT(e.points_counted, pts.size());
+    EXPECT_GT(e.points_counted, 0u);
+  }
+  EXPECT_EQ(refused.number_of_band_vertices(), 0u);
+  EXPECT_EQ(refused.number_of_slots(), 0u);
+  internal::Sparse_band_grid<3> at_limit;
+  at_limit.set_vertex_limit(estimate, 1.);
+  at_limit.build<CGAL::Sequential_tag>(pts, radii, dx, 8e9, 1., near_sphere, 2. * dx);
+  EXPECT_EQ(double(at_limit.number_of_band_vertices()), band);
+}
+
 namespace {
 
 // the band of the balls `radii` around `pts` within 2 dx of the unit sphere
@@ -1467,6 +1503,63 @@ TEST(Fast_marching_oracle, BadInput) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("points 3 and 50"), std::string::npos) << e.what();
   }
+}
+
+// The band's cost per point grows as (spacing / dx)^m: a grid of a tenth
+// of the spacing for 400 random points of S^3 in R^4 (27000 band vertices
+// per point) is refused at once by a limit of 20000 per point, naming both
+// remedies, where the default grid (about 1600) passes.
+// A cloud that does not resolve its surface (the rim of the ellipsoid of
+// axes (1, 1, 0.1), whose radius of curvature 0.01 is below the spacing
+// 0.04) and the sphere with the paper's noise H get a warning, the sphere
+// it comes from none.
+TEST(Fast_marching_oracle, RefusesCostlyBandsAndWarnsOfUnresolvedParts) {
+  const Point_vector<4> s3 = random_sphere_points<4>(400, 3);
+  Fast_marching_oracle_parameters prm;
+  prm.manifold_dimension = 3;
+  prm.max_band_vertices_per_point = 20000.;  // (the default, 1e5, lets a 4-manifold in R^5 through)
+  {
+    Fast_marching_oracle<4> o(prm);
+    o.reset(s3);
+    EXPECT_GT(o.statistics().band_vertices, 0u);
+  }
+  prm.grid_spacing_factor = 0.1;
+  {
+    Fast_marching_oracle<4> o(prm);
+    const auto t = std::chrono::steady_clock::now();
+    try {
+      o.reset(s3);
+      ADD_FAILURE() << "a band of " << o.statistics().band_vertices << " vertices for 400 points accepted";
+    } catch (const std::length_error& e) {
+      const std::string msg = e.what();
+      std::cout << "refused in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count()
+                << " s: " << msg.substr(0, 200) << "\n";
+      EXPECT_NE(msg.find("max_band_vertices_per_point"), std::string::npos) << msg;
+      EXPECT_NE(msg.find("grid_spacing_factor 0.1"), std::string::npos) << msg;
+    }
+  }
+  auto warns = [](const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings)
+      if (w.find("common tangent") != std::string::npos && w.find("not reliable") != std::string::npos) return true;
+    return false;
+  };
+  Point_vector<3> ellipsoid = sphere_2144();
+  for (auto& p : ellipsoid) p[2] *= 0.1;
+  {
+    Fast_marching_oracle<3> o;
+    o.reset(ellipsoid);
+    EXPECT_TRUE(warns(o.warnings()));
+  }
+  for (const std::string& w : oracle_2144().warnings())
+    EXPECT_EQ(w.find("common tangent"), std::string::npos) << w;
+  // radial noise of 0.022 (the paper's level H, 0.3 spacings) raises the
+  // ratio at a third of the points
+  Point_vector<3> noisy = sphere_2144();
+  internal::Portable_normal normal(1001);
+  for (auto& p : noisy) p *= 1. + 0.022 * normal();
+  Fast_marching_oracle<3> o;
+  o.reset(noisy);
+  EXPECT_TRUE(warns(o.warnings()));
 }
 
 // An oracle on CGAL::Sequential_tag runs reset() on this thread: the same

@@ -64,7 +64,7 @@ int run(const Options& o) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what());
   } catch (const std::length_error& e) {
     throw Bad_input(std::string("'") + o.input + "': " + e.what() +
-                    o.band.memory_hint(oracle ? oracle->statistics().grid_spacing : 0.));
+                    o.band.memory_hint(oracle ? oracle->statistics().grid_spacing : 0., e.what()));
   } catch (const std::bad_alloc&) {
     throw Failure("ran out of memory computing the band of the input; increase --grid-spacing, or lower "
                   "--memory-budget below the free memory");

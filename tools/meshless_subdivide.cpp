@@ -117,7 +117,8 @@ bool parse_command_line(int argc, char** argv, Options& o) {
       parse_arguments(join_negative_values(argc, argv,
                                            {"--iterations", "--output-size", "--averaging-steps", "--dimension", "--threads",
                                             "--grid-spacing", "--grid-spacing-factor", "--band-radius",
-                                            "--memory-budget", "--manifold-dimension", "--simplify"}),
+                                            "--memory-budget", "--manifold-dimension", "--simplify",
+                                            "--max-band-vertices-per-point"}),
                       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);

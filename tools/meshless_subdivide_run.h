@@ -160,7 +160,7 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
     if (dynamic_cast<const std::length_error*>(&e)) {
       // a band beyond the memory budget, refused before allocating
       if (!visitor.failed_in_reset()) throw Failure(std::string("the subdivision failed: ") + e.what());
-      throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(failed_dx));
+      throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(failed_dx, e.what()));
     }
     if (dynamic_cast<const std::invalid_argument*>(&e)) {
       if (visitor.failed_on_input()) {

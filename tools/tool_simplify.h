@@ -41,7 +41,7 @@ MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<
     return r;
   } catch (const std::length_error& e) {
     bar.finish();
-    throw Bad_input("'" + input + "': " + e.what() + band.memory_hint(0.));
+    throw Bad_input("'" + input + "': " + e.what() + band.memory_hint(0., e.what()));
   } catch (const std::invalid_argument& e) {
     bar.finish();
     throw Bad_input("'" + input + "': " + e.what());

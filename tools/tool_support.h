@@ -37,6 +37,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -55,6 +56,7 @@ inline std::string with_options(std::string text) {
       {"grid_spacing_factor", "--grid-spacing-factor"},
       {"grid_spacing", "--grid-spacing"},
       {"memory_budget_gib", "--memory-budget"},
+      {"max_band_vertices_per_point", "--max-band-vertices-per-point"},
       {"manifold_dimension", "--manifold-dimension"},
       {"say so (its dimension m)", "say so (--dimension)"},
       {"read it as points of dimension 3", "read it with --dimension 3"},
@@ -170,6 +172,15 @@ inline double parse_positive(const std::string& option, const std::string& text,
   return v;
 }
 
+/// returns `text` as a finite number in [lo, hi], or throws Bad_input naming the option.
+inline double parse_in_range(const std::string& option, const std::string& text, double lo, double hi,
+                             const std::string& what) {
+  double v = 0.;
+  if (MS::internal::parse_double(text, v) != MS::internal::Number_status::ok || !(v >= lo && v <= hi))
+    throw Bad_input("--" + option + " must be " + what + "; got '" + text + "'");
+  return v;
+}
+
 /// joins "--option -1" into "--option=-1" for the options `valued`, so that a
 /// negative value reaches the value check instead of being taken for an option.
 inline std::vector<std::string> join_negative_values(int argc, char** argv, std::initializer_list<const char*> valued) {
@@ -222,6 +233,7 @@ struct Band_options {
   double grid_spacing_factor = 0.;  // 0: the oracle's default
   double band_radius = 0.;   // 0: chosen from the data
   double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
+  double max_band_vertices_per_point = MS::Fast_marching_oracle_parameters().max_band_vertices_per_point;
 
   /// adds the options, each description starting with `prefix`.
   static void add_to(po::options_description& d, const std::string& prefix = std::string()) {
@@ -239,7 +251,12 @@ struct Band_options {
                    "below)").c_str())
         ("memory-budget", po::value<std::string>()->value_name("GIB"),
          (prefix + "memory for the band grid and distance maps, in GiB, > 0 (default " +
-          format_number(MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")").c_str());
+          format_number(MS::Fast_marching_oracle_parameters().memory_budget_gib) + ")").c_str())
+        ("max-band-vertices-per-point", po::value<std::string>()->value_name("N"),
+         (prefix + "refuse, before building it, a band of more than N grid vertices per point (and 2^22), >= 0, 0: no "
+                   "limit (default " +
+          format_number(MS::Fast_marching_oracle_parameters().max_band_vertices_per_point) +
+          "; a surface in R^3 takes a few hundred)").c_str());
   }
 
   /// reads the options from `vm` for points of R^`dimension`.
@@ -262,6 +279,10 @@ struct Band_options {
       band_radius = parse_positive("band-radius", vm["band-radius"].as<std::string>(), "a length");
     if (vm.count("memory-budget"))
       memory_budget_gib = parse_positive("memory-budget", vm["memory-budget"].as<std::string>(), "a number of GiB");
+    if (vm.count("max-band-vertices-per-point"))
+      max_band_vertices_per_point =
+          parse_in_range("max-band-vertices-per-point", vm["max-band-vertices-per-point"].as<std::string>(), 0.,
+                         std::numeric_limits<double>::max(), "a number >= 0 (0: no limit)");
   }
 
   /// the settings of the fast-marching oracle.
@@ -278,6 +299,7 @@ struct Band_options {
     if (grid_spacing_factor > 0.) p.grid_spacing_factor = grid_spacing_factor;
     p.band_radius = band_radius;
     p.memory_budget_gib = memory_budget_gib;
+    p.max_band_vertices_per_point = max_band_vertices_per_point;
     p.manifold_dimension = manifold_dimension;
   }
 
@@ -288,9 +310,11 @@ struct Band_options {
     return p;
   }
 
-  /// the hint that follows a grid of spacing `dx` refused for the memory budget.
-  /// (`dx` <= 0: the spacing is not known)
-  std::string memory_hint(double dx) const {
+  /// the hint that follows a grid of spacing `dx` refused for the memory
+  /// budget (`dx` <= 0: the spacing is not known); empty when the refusal
+  /// `what` is not the memory budget's (the band's vertex limit names its own remedies).
+  std::string memory_hint(double dx, const std::string& what) const {
+    if (what.find("GiB") == std::string::npos) return std::string();
     return " (the budget is --memory-budget " + format_number(memory_budget_gib) +
            " GiB: raise it if the machine has the memory, or coarsen the grid" +
            (dx > 0. ? ", e.g. --grid-spacing " + format_number(2. * dx) + ", twice the spacing " +

@@ -85,6 +85,18 @@ struct Fast_marching_oracle_parameters {
   double map_source_radius = 4.;
   /// the budget for the grid, its workspaces and the local maps, in GiB
   double memory_budget_gib = 8.;
+  /// the most band vertices per point: `reset()` refuses, before building
+  /// it, a band whose estimated number of vertices exceeds this many times
+  /// the points (and 2^22 = 4.2 M, a band of a few seconds).  The estimate
+  /// (the vertices of the grid's blocks that meet the balls, times the
+  /// share of them the thin band keeps) is 1.7 to 5 times the band's
+  /// count: about 500 per point for a surface in R^3 at the default grid,
+  /// 4000 for S^3 in R^4, 54000 for S^4 in R^5 (300 points: 3.3 M band
+  /// vertices, 13 s); it grows as (spacing / dx)^m, and a 5-manifold in
+  /// R^6 at the default grid passes the limit (300 points of S^5 hold
+  /// 34 M band vertices and take 4 minutes; at `grid_spacing_factor` 0.5,
+  /// 64 times fewer).  0: no limit
+  double max_band_vertices_per_point = 100000.;
   /// the dimension of the sampled manifold (2 for a surface)
   int manifold_dimension = 2;
   /// whether the points sample one connected manifold: `reset()` then

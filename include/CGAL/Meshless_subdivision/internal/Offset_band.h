@@ -307,14 +307,14 @@ class Offset_band {
     if (curved > 0) {
       std::ostringstream os;
       os.precision(3);
-      os << "at " << curved << " of the " << n << " points (the first: point " << first_curved << ") the "
-         << k << " nearest neighbours lie far from a common tangent " << (d == 1 ? "line" : "plane")
+      os << "at " << curved << " of the " << n << " points (" << 100. * double(curved) / double(n)
+         << "%; the first: point " << first_curved << ") the " << k
+         << " nearest neighbours lie far from a common tangent " << (d == 1 ? "line" : "plane")
          << " (RMS distance up to " << most << " times the distance to the farthest of them, above "
          << flatness_limit
          << "): the surface there is thinner, or more curved, than the spacing of the points (a thickness or a "
-            "radius of curvature near the spacing), or it is noisy; the result there is not reliable: sample "
-            "that part more densely";
-      warnings_.push_back(os.str());
+            "radius of curvature near the spacing), or it is noisy; the result there is not reliable";
+      warnings_.push_back(os.str() + ": sample that part more densely");
     }
     timer("surface");
     progress(1.);
@@ -331,13 +331,43 @@ class Offset_band {
     const double budget = parameters_.memory_budget_gib * 1073741824.;
     const double fraction = thin ? std::min(1., 1.5 * w / r_) : 1.;
     grid_ = Grid();
-    if (thin)
-      grid_.template build<ConcurrencyTag>(points_, radii_, dx_, budget, fraction, surface_distance_near(), w,
-                                           progress);
-    else
-      grid_.template build<ConcurrencyTag>(
-          points_, radii_, dx_, budget, fraction,
-          [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0., progress);
+    // (the thin band keeps of the candidate blocks' vertices about
+    // (1.5 w / r)^(m - d); the estimate counts 1.7, 2.4, 3.1 and 4.9 times
+    // the band's vertices on 2144 random points of S^2 in R^3, 1000 of S^3
+    // in R^4 and of S^2 in R^4, 300 of S^4 in R^5)
+    const double limit = vertex_limit();
+    grid_.set_vertex_limit(limit, std::pow(fraction, double(m - parameters_.manifold_dimension)));
+    try {
+      if (thin)
+        grid_.template build<ConcurrencyTag>(points_, radii_, dx_, budget, fraction, surface_distance_near(), w,
+                                             progress);
+      else
+        grid_.template build<ConcurrencyTag>(
+            points_, radii_, dx_, budget, fraction,
+            [](const Vector&, double) { return [](const Vector&, bool = false) { return 0.; }; }, 0., progress);
+    } catch (const Band_vertex_limit_exceeded& e) {
+      const std::size_t n = points_.size();
+      std::ostringstream os;
+      os.precision(3);
+      os << "the band of grid spacing " << dx_ << " would hold more than " << e.limit
+         << " grid vertices, the limit (max_band_vertices_per_point " << parameters_.max_band_vertices_per_point
+         << " times the " << n << " points, and never below " << min_band_vertex_limit
+         << "): the estimate passed it with the balls of " << e.points_counted << " of the points (a surface "
+            "in R^3 takes a few hundred vertices per point), and such a band takes many minutes to march.  The "
+            "grid is fine against the spacing of the points in all "
+         << m << " dimensions of the space: ";
+      if (parameters_.grid_spacing > 0.)
+        os << "coarsen it (grid_spacing " << parameters_.grid_spacing << " now";
+      else
+        os << "coarsen it (grid_spacing_factor " << parameters_.grid_spacing_factor << " now";
+      os << "; twice as coarse divides the vertices by about 2^" << m << " = " << (1 << m)
+         << "), or raise max_band_vertices_per_point (0: no limit) to build it anyway";
+      throw std::length_error(os.str());
+    }
+#ifdef CGAL_MESHLESS_SUBDIVISION_VERBOSE
+    std::cerr << "[Fast_marching_oracle] band vertices: " << grid_.number_of_band_vertices() << ", estimated "
+              << grid_.estimated_band_vertices() << ", per point " << double(grid_.number_of_band_vertices()) / double(points_.size()) << "\n";
+#endif
 
     timer("band");
   }
@@ -391,6 +421,13 @@ class Offset_band {
   // the half-width of a thin band of `width` grid spacings `dx`: it must
   // hold every point with room for its source vertices, so noisy points
   // widen it (the bias of the distances grows with it)
+  /// the most band vertices a build may estimate: `max_band_vertices_per_point`
+  /// times the points, at least `min_band_vertex_limit` (0: no limit)
+  double vertex_limit() const {
+    if (!(parameters_.max_band_vertices_per_point > 0.)) return 0.;
+    return std::max(min_band_vertex_limit, parameters_.max_band_vertices_per_point * double(points_.size()));
+  }
+
   double thin_band_half_width(double width, double dx) const {
     return std::max(width * dx, noise_ + parameters_.source_radius * dx);
   }
@@ -421,6 +458,9 @@ class Offset_band {
   /// the flatness of a neighbourhood beyond which `estimate_surface()` warns
   /// (see there)
   static constexpr double flatness_limit = 0.15;
+  /// the vertex limit of a band is never below this many vertices (2^22):
+  /// such a band takes seconds (see `Fast_marching_oracle_parameters::max_band_vertices_per_point`)
+  static constexpr double min_band_vertex_limit = 4194304.;
 
   /// returns the settings.
   const Fast_marching_oracle_parameters& parameters() const { return parameters_; }

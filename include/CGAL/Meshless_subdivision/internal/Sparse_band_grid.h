@@ -28,6 +28,19 @@ namespace CGAL {
 namespace Meshless_subdivision {
 namespace internal {
 
+/// thrown by `Sparse_band_grid::build()` when the estimated number of band
+/// vertices exceeds the limit of `Sparse_band_grid::set_vertex_limit()`,
+/// before the band is allocated: `estimate` is the estimate when it passed
+/// the limit, counted over the balls of the first `points_counted` points.
+struct Band_vertex_limit_exceeded : std::length_error {
+  double estimate;
+  double limit;
+  std::size_t points_counted;
+  Band_vertex_limit_exceeded(double estimate_, double limit_, std::size_t points_counted_)
+      : std::length_error("the band would hold more grid vertices than its limit"), estimate(estimate_),
+        limit(limit_), points_counted(points_counted_) {}
+};
+
 /// A sparse Cartesian grid of spacing `dx` in R^m restricted to a band.
 ///
 /// Vertices are grouped in cubic blocks of side 4 (4^m vertices: 64 in R^3,
@@ -225,7 +238,9 @@ class Sparse_band_grid {
   /// visits the blocks kept only).  Throws `std::length_error` when the
   /// estimated memory exceeds `budget_bytes`, before allocating the band:
   /// the candidate blocks are counted as they are found, and the count stops
-  /// as soon as it passes the budget.
+  /// as soon as it passes the budget.  Throws `Band_vertex_limit_exceeded`
+  /// likewise when the estimated number of band vertices exceeds the limit
+  /// of `set_vertex_limit()`.
   template <class ConcurrencyTag, class DistanceNear>
   void build(const Point_vector<m>& points, const std::vector<double>& radii, double dx, double budget_bytes,
              double band_fraction, const DistanceNear& distance_near, double max_distance,
@@ -254,6 +269,13 @@ class Sparse_band_grid {
       throw std::length_error(os.str());
     };
     if (e.single_ball > budget_bytes) refuse(e.single_ball);
+    const double limit = vertex_limit_;
+    const double vertex_fraction = vertex_fraction_;
+    auto estimated_vertices = [&] { return double(block_coords_.size()) * double(block_size) * vertex_fraction; };
+    auto refuse_vertices = [&](double est, std::size_t counted) {
+      *this = Sparse_band_grid();
+      throw Band_vertex_limit_exceeded(est, limit, counted);
+    };
     // (and the pairs (block, point) of the balls meeting the blocks, for
     // the union of balls below, counted against the budget too: 8 bytes a
     // pair and 4 for its place in the lists of the blocks)
@@ -275,10 +297,12 @@ class Sparse_band_grid {
       if (block_coords_.size() > e.stop_blocks || candidate_bytes() > budget_bytes) {
         refuse(candidate_bytes() * double(points.size()) / double(i + 1));
       }
+      if (limit > 0. && estimated_vertices() > limit) refuse_vertices(estimated_vertices(), i + 1);
     }
     if (candidate_bytes() > budget_bytes) {
       refuse(candidate_bytes());
     }
+    const double estimate = estimated_vertices();
     if (block_coords_.size() >= std::size_t(invalid / block_size))
       throw std::length_error("the band has more than 2^32 vertex slots; increase grid_spacing");
     // The filter's test of whole blocks first (a whole block is dropped
@@ -379,6 +403,19 @@ class Sparse_band_grid {
         }
     flags_.resize(flags_.size() + block_size, 0);  // the ghost block
     band_vertices_ = std::size_t(std::count(flags_.begin(), flags_.end(), std::uint8_t(1)));
+    estimated_vertices_ = estimate;
+  }
+
+  /// returns the estimate of the number of band vertices that the last
+  /// `build()` checked against the vertex limit.
+  double estimated_band_vertices() const { return estimated_vertices_; }
+
+  /// sets the most band vertices that `build()` may estimate (0, the
+  /// default: no limit), the estimate being the candidate blocks' vertices
+  /// times `fraction`; kept until the next assignment of the grid.
+  void set_vertex_limit(double limit, double fraction) {
+    vertex_limit_ = limit;
+    vertex_fraction_ = fraction;
   }
 
  private:
@@ -459,6 +496,9 @@ class Sparse_band_grid {
   std::vector<std::uint32_t> neighbors_;
   std::vector<std::uint8_t> flags_;
   std::size_t band_vertices_ = 0;
+  double vertex_limit_ = 0.;
+  double estimated_vertices_ = 0.;
+  double vertex_fraction_ = 1.;
 };
 
 }  // namespace internal
