@@ -25,6 +25,6 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # the large-cloud cases, left to the Release suite (scripts/test.sh)
 large="SphereGeodesicDistances|AveragingGridFindsTheNaturalNeighbours|ChartAndDescentCentroidsAgreeOnATorus"
 large="$large|TranslatedAndScaledCloudsGiveTheTransformedOutput|Sphere20000To2144|CliffordTorusInR4"
-large="$large|AveragingMapsReachTheAveragingCentroids|SphereOfVaryingDensity"
+large="$large|AveragingMapsReachTheAveragingCentroids|SphereOfVaryingDensity|VoronoiByRegionsIsTheWholeMarch"
 ctest --output-on-failure -j"$(nproc)" -L "^(test_io|test_sphere_engine|test_concepts|test_fast_marching|test_simplification|cli_bad_input)$" \
   -E "$large" "$@"

@@ -14,6 +14,7 @@
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/Voronoi_regions.h>
 #include <CGAL/Meshless_subdivision/isolated_points.h>
 #include <CGAL/Meshless_subdivision/sampling.h>
 #include <CGAL/Meshless_subdivision/subdivide.h>
@@ -1502,6 +1503,39 @@ TEST(Fast_marching_oracle, BadInput) {
     ADD_FAILURE() << "duplicates accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("points 3 and 50"), std::string::npos) << e.what();
+  }
+}
+
+// A large band's Voronoi diagram is marched by regions (cubes of blocks
+// with a halo, on the threads): on 20000 points of the sphere and of a
+// torus, the same contacts (pairs and their counts) as one march over the
+// whole band, on one thread or on TBB's; the regions' cores cover every
+// block once.
+TEST(Fast_marching_oracle, VoronoiByRegionsIsTheWholeMarch) {
+  for (int shape = 0; shape < 2; ++shape) {
+    const Point_vector<3> pts =
+        shape == 0 ? random_sphere_points<3>(20000, 17) : torus_points(20000, 1., 0.4);
+    Fast_marching_oracle_parameters prm;
+    internal::Offset_band<3, CGAL::Parallel_tag> band(prm);
+    band.build(pts);
+    const double sr = prm.source_radius * band.dx();
+    const internal::Voronoi_regions<3> regions =
+        internal::make_voronoi_regions<3>(band.grid(), pts, band.radius(), sr);
+    ASSERT_GE(regions.size(), 2u) << "shape " << shape;
+    std::vector<int> covered(band.grid().number_of_blocks(), 0);
+    for (const auto& core : regions.core)
+      for (std::uint32_t b : core) ++covered[b];
+    EXPECT_EQ(std::count(covered.begin(), covered.end(), 1), std::ptrdiff_t(covered.size()));
+    internal::Fast_marching<3> whole(band.grid(), true);
+    whole.run(pts, sr);
+    const auto expected = internal::label_contacts<3, CGAL::Parallel_tag>(whole);
+    const auto sequential =
+        internal::voronoi_contacts_by_regions<3, CGAL::Sequential_tag>(band.grid(), pts, sr, regions);
+    const auto parallel = internal::voronoi_contacts_by_regions<3, CGAL::Parallel_tag>(band.grid(), pts, sr, regions);
+    std::cout << (shape == 0 ? "sphere" : "torus") << ": " << regions.size() << " regions of side "
+              << regions.side << " blocks, halo " << regions.halo << ", " << expected.size() << " contacts\n";
+    EXPECT_EQ(sequential, expected);
+    EXPECT_EQ(parallel, expected);
   }
 }
 

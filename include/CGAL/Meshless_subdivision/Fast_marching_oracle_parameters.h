@@ -94,8 +94,9 @@ struct Fast_marching_oracle_parameters {
   /// 4000 for S^3 in R^4, 54000 for S^4 in R^5 (300 points: 3.3 M band
   /// vertices, 13 s); it grows as (spacing / dx)^m, and a 5-manifold in
   /// R^6 at the default grid passes the limit (300 points of S^5 hold
-  /// 34 M band vertices and take 4 minutes; at `grid_spacing_factor` 0.5,
-  /// 64 times fewer).  0: no limit
+  /// 34 M band vertices and take 4 minutes; at `grid_spacing_factor` 0.5
+  /// 1.65 M, a reset of 6 s, but the refinement's local maps in R^6 then
+  /// take over 4 minutes).  0: no limit
   double max_band_vertices_per_point = 100000.;
   /// the dimension of the sampled manifold (2 for a surface)
   int manifold_dimension = 2;

@@ -99,6 +99,7 @@ class Fast_marching {
     for (std::size_t s = 0; s < sources.size(); ++s) {
       bool any = false;
       grid_->for_each_band_vertex_in_ball(sources[s], source_radius, [&](std::uint32_t v, double d2) {
+        if (state_[v] == outside) return;  // (a block closed by close_blocks())
         any = true;
         const float d = float(std::sqrt(d2));
         if (state_[v] == far) touched_.push_back(v);
@@ -121,6 +122,16 @@ class Fast_marching {
     std::sort(frozen_.begin(), frozen_.end());
     march<false>(max_distance);
     return lost;
+  }
+
+  /// closes the blocks `blocks` to the marches (`closed`: their vertices are
+  /// neither sources nor updated, as if outside the band) or opens them
+  /// again; between marches only, after `reset()`.
+  void close_blocks(const std::vector<std::uint32_t>& blocks, bool closed) {
+    constexpr std::uint32_t size = Grid::block_size;
+    for (std::uint32_t b : blocks)
+      for (std::uint32_t v = b * size; v < (b + 1) * size; ++v)
+        state_[v] = closed || !grid_->in_band(v) ? outside : far;
   }
 
   /// forgets every source (the state of a new object), in time proportional

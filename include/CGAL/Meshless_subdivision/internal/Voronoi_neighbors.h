@@ -12,6 +12,7 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
+#include <CGAL/Meshless_subdivision/internal/Voronoi_regions.h>
 #include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
 
@@ -67,19 +68,27 @@ class Voronoi_neighbors {
     const Point_vector<m>& points = band.points();
     // the discrete geodesic Voronoi diagram
     const double source_radius = parameters.source_radius * band.dx();
-    {
+    const Voronoi_regions<m> regions = make_voronoi_regions<m>(band.grid(), points, band.radius(), source_radius);
+    if (regions.size() > 1) {
+      // (a large band: marched by regions, on the threads)
+      std::vector<std::size_t> missing;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        bool any = false;
+        band.grid().for_each_band_vertex_in_ball(points[i], source_radius, [&](std::uint32_t, double) { any = true; });
+        if (!any) missing.push_back(i);
+      }
+      if (!missing.empty()) throw_missing(missing, source_radius);
+      const auto contacts = voronoi_contacts_by_regions<m, typename Band::Concurrency_tag>(
+          band.grid(), points, source_radius, regions, progress.sub(0., 0.85));
+      progress(0.85);
+      natural_neighbor_graph<m>(points, contacts, parameters.min_contact_fraction, parameters.resolve_crossing_pairs,
+                                graph_);
+    } else {
       Fast_marching<m> voronoi(band.grid(), true);
       voronoi.set_progress(progress.sub(0., 0.85), band.grid().number_of_band_vertices());
       std::vector<std::size_t> missing;
       voronoi.run(points, source_radius, std::numeric_limits<double>::infinity(), &missing);
-      if (!missing.empty()) {
-        std::ostringstream os;
-        os << missing.size() << " point(s), the first point " << missing[0] << ", have no band vertex within "
-           << source_radius
-           << ": they are off the band (noise larger than the band?); increase band_radius or the surface band "
-              "width, or decrease grid_spacing";
-        throw std::invalid_argument(os.str());
-      }
+      if (!missing.empty()) throw_missing(missing, source_radius);
       // (from each pair with the number of band edges across which its labels meet)
       progress(0.85);
       natural_neighbor_graph<m>(points, label_contacts<m, typename Band::Concurrency_tag>(voronoi), parameters.min_contact_fraction,
@@ -87,6 +96,15 @@ class Voronoi_neighbors {
     }
     timer("voronoi");
     progress(1.);
+  }
+
+  static void throw_missing(const std::vector<std::size_t>& missing, double source_radius) {
+    std::ostringstream os;
+    os << missing.size() << " point(s), the first point " << missing[0] << ", have no band vertex within "
+       << source_radius
+       << ": they are off the band (noise larger than the band?); increase band_radius or the surface band "
+          "width, or decrease grid_spacing";
+    throw std::invalid_argument(os.str());
   }
 
   /// returns the components of the graph.
