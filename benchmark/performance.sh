@@ -24,7 +24,7 @@ benchmarks=(
   "bench_sphere_iteration|one iteration on the exact sphere oracle (2144 -> 8570 and 8570 -> 34274 points), one thread and TBB, beside one CGAL Loop iteration of the same base set's convex hull"
   "bench_grid_spacing|one iteration of the 2144-point sphere on the fast-marching oracle for several grid spacings, with its accuracy figures, beside CGAL's jet normals + edge_aware_upsample_point_set to the same size"
   "bench_point_cloud_iteration|one iteration on the fast-marching oracle of the 2144 sphere and of a 20,000-point torus beside edge_aware_upsample_point_set, and the memory of one reset on a 200,000-point torus"
-  "bench_growth|one iteration of tori of 2K to 512K points on the fast-marching oracle beside edge_aware_upsample_point_set to the same size, each run in a process of its own: time, processor time of all threads, peak memory, cost per output point"
+  "bench_growth|one iteration of tori of 2K to 512K points on the fast-marching oracle beside edge_aware_upsample_point_set to the same size, each run in a process of its own: time, processor time of all threads, peak memory, cost per output point; and the 131K iteration on one thread against all"
   "bench_fast_marching|the fast march alone (vertices per second: one source, the Voronoi march, local maps) and one reset of the oracle on the 2144 and 8570 sphere"
 )
 

@@ -333,7 +333,8 @@ struct Band_options {
                     "and geodesic errors of 0.6% instead of 0.3% (see benchmark/bench_grid_spacing).  The chosen values (and the half-width of the thin band kept around the surface, "
                     "and the number of grid vertices in the band) are reported on stderr, and the oracle's "
                     "warnings (such as noise larger than the band) always.  A band that does not connect the "
-                    "points is refused with a radius that would; a grid beyond --memory-budget is refused before "
+                    "points is refused with a radius that would; a grid beyond --memory-budget, or a band of "
+                    "more estimated vertices than --max-band-vertices-per-point times the points, is refused before "
                     "it is allocated; a grid spacing above the mean nearest-neighbour distance, a band radius above the "
                     "diameter of the points and fewer than 18 points are refused before any work.",
                 "", "");
