@@ -1655,6 +1655,27 @@ TEST(Fast_marching_oracle, TranslatedAndScaledCloudsGiveTheTransformedOutput) {
   }
 }
 
+namespace {
+
+// n random points of the unit sphere (mt19937_64 of `seed`), 12 times
+// denser at the north pole than at the south: density exp(c (z - 1)),
+// c = ln(12) / 2, by rejection
+Point_vector<3> graded_sphere_points(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0., 1.);
+  const double c = 0.5 * std::log(12.);
+  Point_vector<3> pts;
+  while (pts.size() < n) {
+    const double z = 2. * u(rng) - 1., t = 2. * M_PI * u(rng);
+    if (u(rng) >= std::exp(c * (z - 1.))) continue;
+    const double r = std::sqrt(1. - z * z);
+    pts.push_back(Vector<3>(r * std::cos(t), r * std::sin(t), z));
+  }
+  return pts;
+}
+
+}  // namespace
+
 // A sphere sampled 12 times more densely at one pole than at the other
 // (3000 random points, density proportional to exp(c z)), with the
 // defaults: the sparse pole's points, up to 3.7 times the mean spacing apart
@@ -1667,16 +1688,7 @@ TEST(Fast_marching_oracle, TranslatedAndScaledCloudsGiveTheTransformedOutput) {
 // its neighbours: the largest nearest-neighbour distance of the output is
 // 0.102 against the input's 0.150.
 TEST(Fast_marching_oracle, SphereOfVaryingDensity) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(0., 1.);
-  const double c = 0.5 * std::log(12.);
-  Point_vector<3> pts;
-  while (pts.size() < 3000) {
-    const double z = 2. * u(rng) - 1., t = 2. * M_PI * u(rng);
-    if (u(rng) >= std::exp(c * (z - 1.))) continue;
-    const double r = std::sqrt(1. - z * z);
-    pts.push_back(Vector<3>(r * std::cos(t), r * std::sin(t), z));
-  }
+  const Point_vector<3> pts = graded_sphere_points(3000, 11);
   auto largest_gap = [](const Point_vector<3>& p) {
     internal::K_nearest_neighbors<3> knn;
     knn.compute(p, 1);
@@ -1723,19 +1735,11 @@ TEST(Fast_marching_oracle, SphereOfVaryingDensity) {
 // sparse_spacing_ratio 0, leaves some out of reach); an even sampling of the
 // sphere keeps one width.
 TEST(Alexa_adamson_projector, WidthsFollowTheDensity) {
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0., 1.);
-  const double c = 0.5 * std::log(12.);
-  Point_vector<3> pts;
-  while (pts.size() < 800) {
-    const double z = 2. * u(rng) - 1., t = 2. * M_PI * u(rng);
-    if (u(rng) >= std::exp(c * (z - 1.))) continue;
-    const double r = std::sqrt(1. - z * z);
-    pts.push_back(Vector<3>(r * std::cos(t), r * std::sin(t), z));
-  }
+  const Point_vector<3> pts = graded_sphere_points(800, 5);
   auto worst_projection = [&](const Alexa_adamson_projector<3>& proj) {
     std::mt19937_64 g(9);
     std::normal_distribution<double> n(0., 1.);
+    std::uniform_real_distribution<double> u(0., 1.);
     double worst = 0.;
     for (int i = 0; i < 300; ++i) {
       Vector<3> x(n(g), n(g), n(g));

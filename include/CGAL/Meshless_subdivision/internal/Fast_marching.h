@@ -406,6 +406,61 @@ class Fast_marching {
   Monotone_bucket_queue heap_;
 };
 
+/// The contacts of a discrete geodesic Voronoi diagram: per pair of labels,
+/// the key (min << 32 | max) and the number of band edges across which the
+/// two meet, sorted by key.
+typedef std::vector<std::pair<std::uint64_t, std::size_t>> Label_contacts;
+
+/// appends to `keys` the key of every band edge from a finalised vertex of
+/// the slots [begin, end) of `fm`'s last march, in the + direction of each
+/// axis, to a finalised vertex of another label; the labels are taken
+/// through `label_of` (`fm`'s label to the label counted).
+template <int m, class LabelOf>
+void append_contact_keys(const Fast_marching<m>& fm, std::size_t begin, std::size_t end, const LabelOf& label_of,
+                         std::vector<std::uint64_t>& keys) {
+  const Sparse_band_grid<m>& grid = fm.grid();
+  for (std::size_t s = begin; s < end; ++s) {
+    const std::uint32_t v = std::uint32_t(s);
+    if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+    const std::uint32_t lv = label_of(fm.label(v));
+    for (int a = 0; a < m; ++a) {
+      const std::uint32_t u = grid.neighbor(v, a, +1);
+      if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
+      const std::uint32_t lu = label_of(fm.label(u));
+      if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
+    }
+  }
+}
+
+/// sorts `keys` and appends each distinct key with its count to `out`.
+inline void count_contact_keys(std::vector<std::uint64_t>& keys, Label_contacts& out) {
+  std::sort(keys.begin(), keys.end());
+  for (std::size_t a = 0; a < keys.size();) {
+    std::size_t b = a;
+    while (b < keys.size() && keys[b] == keys[a]) ++b;
+    out.push_back({keys[a], b - a});
+    a = b;
+  }
+}
+
+/// merges contacts counted in parts: the counts of a pair summed, sorted by key.
+inline Label_contacts merge_contacts(const std::vector<Label_contacts>& partial) {
+  Label_contacts all;
+  std::size_t total = 0;
+  for (const Label_contacts& p : partial) total += p.size();
+  all.reserve(total);
+  for (const Label_contacts& p : partial) all.insert(all.end(), p.begin(), p.end());
+  std::sort(all.begin(), all.end());
+  Label_contacts contacts;
+  for (std::size_t a = 0; a < all.size();) {
+    std::size_t b = a, sum = 0;
+    for (; b < all.size() && all[b].first == all[a].first; ++b) sum += all[b].second;
+    contacts.push_back({all[a].first, sum});
+    a = b;
+  }
+  return contacts;
+}
+
 /// returns the pairs of labels of `fm`'s last march that meet across a band
 /// edge, each as the key (min << 32 | max) and the number of band edges
 /// across which they meet (a measure of the area of their common Voronoi
@@ -415,53 +470,17 @@ class Fast_marching {
 /// counted on their own, then merged: the same contacts for any chunks and
 /// threads.
 template <int m, class ConcurrencyTag = CGAL::Sequential_tag>
-std::vector<std::pair<std::uint64_t, std::size_t>> label_contacts(const Fast_marching<m>& fm) {
-  typedef std::vector<std::pair<std::uint64_t, std::size_t>> Contacts;
-  const Sparse_band_grid<m>& grid = fm.grid();
-  const std::size_t slots = grid.number_of_slots();
+Label_contacts label_contacts(const Fast_marching<m>& fm) {
+  const std::size_t slots = fm.grid().number_of_slots();
   const std::size_t chunk = 16 * std::size_t(Sparse_band_grid<m>::block_size);
   const std::size_t chunks = (slots + chunk - 1) / chunk;
-  // (key, count) pairs of sorted keys, equal keys counted together
-  const auto count = [](std::vector<std::uint64_t>& keys, Contacts& out) {
-    std::sort(keys.begin(), keys.end());
-    for (std::size_t a = 0; a < keys.size();) {
-      std::size_t b = a;
-      while (b < keys.size() && keys[b] == keys[a]) ++b;
-      out.push_back({keys[a], b - a});
-      a = b;
-    }
-  };
-  std::vector<Contacts> partial(chunks);
+  std::vector<Label_contacts> partial(chunks);
   parallel_for<ConcurrencyTag>(0, chunks, [&](std::size_t c) {
     std::vector<std::uint64_t> keys;
-    const std::size_t end = std::min(slots, (c + 1) * chunk);
-    for (std::size_t s = c * chunk; s < end; ++s) {
-      const std::uint32_t v = std::uint32_t(s);
-      if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
-      const std::uint32_t lv = fm.label(v);
-      for (int a = 0; a < m; ++a) {
-        const std::uint32_t u = grid.neighbor(v, a, +1);
-        if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
-        const std::uint32_t lu = fm.label(u);
-        if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
-      }
-    }
-    count(keys, partial[c]);
+    append_contact_keys(fm, c * chunk, std::min(slots, (c + 1) * chunk), [](std::uint32_t l) { return l; }, keys);
+    count_contact_keys(keys, partial[c]);
   });
-  Contacts all;
-  std::size_t total = 0;
-  for (const Contacts& p : partial) total += p.size();
-  all.reserve(total);
-  for (const Contacts& p : partial) all.insert(all.end(), p.begin(), p.end());
-  std::sort(all.begin(), all.end());
-  Contacts contacts;
-  for (std::size_t a = 0; a < all.size();) {
-    std::size_t b = a, sum = 0;
-    for (; b < all.size() && all[b].first == all[a].first; ++b) sum += all[b].second;
-    contacts.push_back({all[a].first, sum});
-    a = b;
-  }
-  return contacts;
+  return merge_contacts(partial);
 }
 
 }  // namespace internal

@@ -402,11 +402,7 @@ class Offset_band {
     grid_.template restrict_band<ConcurrencyTag>(surface_distance_near(), w);
     surface_band_half_width_ = w;
     const double source_radius = parameters_.source_radius * grid_dx;
-    for (const Vector& p : points_) {
-      bool found = false;
-      grid_.for_each_band_vertex_in_ball(p, source_radius, [&found](std::uint32_t, double) { found = true; });
-      if (!found) return false;
-    }
+    if (!grid_.points_off_band(points_, source_radius).empty()) return false;
     dx_ = grid_dx;
     timer("band kept");
     return true;

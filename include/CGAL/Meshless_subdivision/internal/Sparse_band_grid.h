@@ -406,6 +406,18 @@ class Sparse_band_grid {
     estimated_vertices_ = estimate;
   }
 
+  /// returns the indices of the points of `points` without a band vertex
+  /// within `radius` (the points off the band), in increasing order.
+  std::vector<std::size_t> points_off_band(const Point_vector<m>& points, double radius) const {
+    std::vector<std::size_t> off;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      bool found = false;
+      for_each_band_vertex_in_ball(points[i], radius, [&found](std::uint32_t, double) { found = true; });
+      if (!found) off.push_back(i);
+    }
+    return off;
+  }
+
   /// returns the estimate of the number of band vertices that the last
   /// `build()` checked against the vertex limit.
   double estimated_band_vertices() const { return estimated_vertices_; }

@@ -71,12 +71,7 @@ class Voronoi_neighbors {
     const Voronoi_regions<m> regions = make_voronoi_regions<m>(band.grid(), points, band.radius(), source_radius);
     if (regions.size() > 1) {
       // (a large band: marched by regions, on the threads)
-      std::vector<std::size_t> missing;
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        bool any = false;
-        band.grid().for_each_band_vertex_in_ball(points[i], source_radius, [&](std::uint32_t, double) { any = true; });
-        if (!any) missing.push_back(i);
-      }
+      const std::vector<std::size_t> missing = band.grid().points_off_band(points, source_radius);
       if (!missing.empty()) throw_missing(missing, source_radius);
       const auto contacts = voronoi_contacts_by_regions<m, typename Band::Concurrency_tag>(
           band.grid(), points, source_radius, regions, progress.sub(0., 0.85));

@@ -95,20 +95,23 @@ Voronoi_regions<m> make_voronoi_regions(const Sparse_band_grid<m>& grid, const P
   // halos, when that one holds more already)
   std::vector<Cube> point_blocks(n);
   for (std::size_t i = 0; i < n; ++i) point_blocks[i] = block_of(points[i]);
-  std::int64_t side = 4 * r.halo;
-  for (;;) {
-    const std::int64_t next = std::max(side + 1, side * 5 / 4);
+  // (the number of non-empty cubes of a side, and the points of the fullest)
+  auto cubes = [&](std::int64_t side) {
     std::map<Cube, std::size_t> count;
     std::size_t most = 0;
-    for (const Cube& b : point_blocks) most = std::max(most, ++count[cube_of(b, next)]);
-    if (most > 2 * voronoi_region_points || count.size() <= 1) break;
+    for (const Cube& b : point_blocks) most = std::max(most, ++count[cube_of(b, side)]);
+    return std::make_pair(count.size(), most);
+  };
+  std::int64_t side = 4 * r.halo;
+  std::size_t number = cubes(side).first;
+  for (;;) {
+    const std::int64_t next = std::max(side + 1, side * 5 / 4);
+    const auto c = cubes(next);
+    if (c.second > 2 * voronoi_region_points || c.first <= 1) break;
     side = next;
+    number = c.first;
   }
-  {
-    std::map<Cube, std::size_t> count;
-    for (const Cube& b : point_blocks) ++count[cube_of(b, side)];
-    if (count.size() <= 1) return Voronoi_regions<m>();
-  }
+  if (number <= 1) return Voronoi_regions<m>();
   r.side = side;
   // the regions: the cubes that hold a band block, in increasing order
   std::map<Cube, std::size_t> index;
@@ -184,14 +187,13 @@ Voronoi_regions<m> make_voronoi_regions(const Sparse_band_grid<m>& grid, const P
 /// each with its thread's workspace; their contacts are merged in the
 /// regions' order.  Progress is reported between groups of regions.
 template <int m, class ConcurrencyTag>
-std::vector<std::pair<std::uint64_t, std::size_t>> voronoi_contacts_by_regions(
-    const Sparse_band_grid<m>& grid, const Point_vector<m>& points, double source_radius,
-    const Voronoi_regions<m>& regions, const Stage_progress& progress = Stage_progress()) {
-  typedef std::vector<std::pair<std::uint64_t, std::size_t>> Contacts;
+Label_contacts voronoi_contacts_by_regions(const Sparse_band_grid<m>& grid, const Point_vector<m>& points,
+                                           double source_radius, const Voronoi_regions<m>& regions,
+                                           const Stage_progress& progress = Stage_progress()) {
   typedef Fast_marching<m> Marching;
   constexpr std::uint32_t block_size = Sparse_band_grid<m>::block_size;
   const std::size_t k = regions.size();
-  std::vector<Contacts> partial(k);
+  std::vector<Label_contacts> partial(k);
   auto one = [&](Marching& fm, std::size_t reg) {
     const std::vector<std::size_t>& ids = regions.sources[reg];
     Point_vector<m> sources;
@@ -200,26 +202,12 @@ std::vector<std::pair<std::uint64_t, std::size_t>> voronoi_contacts_by_regions(
     fm.close_blocks(regions.fringe[reg], true);
     fm.run(sources, source_radius);
     std::vector<std::uint64_t> keys;
+    const auto global = [&ids](std::uint32_t l) { return std::uint32_t(ids[l]); };
     for (std::uint32_t b : regions.core[reg])
-      for (std::uint32_t v = b * block_size; v < (b + 1) * block_size; ++v) {
-        if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
-        const std::uint32_t lv = std::uint32_t(ids[fm.label(v)]);
-        for (int a = 0; a < m; ++a) {
-          const std::uint32_t u = grid.neighbor(v, a, +1);
-          if (u == Sparse_band_grid<m>::invalid || !grid.in_band(u) || !fm.is_finalised(u)) continue;
-          const std::uint32_t lu = std::uint32_t(ids[fm.label(u)]);
-          if (lu != lv) keys.push_back((std::uint64_t(std::min(lu, lv)) << 32) | std::max(lu, lv));
-        }
-      }
+      append_contact_keys(fm, std::size_t(b) * block_size, std::size_t(b + 1) * block_size, global, keys);
     fm.reset();
     fm.close_blocks(regions.fringe[reg], false);
-    std::sort(keys.begin(), keys.end());
-    for (std::size_t a = 0; a < keys.size();) {
-      std::size_t e = a;
-      while (e < keys.size() && keys[e] == keys[a]) ++e;
-      partial[reg].push_back({keys[a], e - a});
-      a = e;
-    }
+    count_contact_keys(keys, partial[reg]);
   };
   // (progress after each region that the calling thread marches; a
   // cancel there throws, and TBB passes the exception on to the caller)
@@ -248,18 +236,7 @@ std::vector<std::pair<std::uint64_t, std::size_t>> voronoi_contacts_by_regions(
     }
   }
   progress(1.);
-  // merged: the counts of a pair summed over the regions
-  Contacts all;
-  for (const Contacts& p : partial) all.insert(all.end(), p.begin(), p.end());
-  std::sort(all.begin(), all.end());
-  Contacts contacts;
-  for (std::size_t a = 0; a < all.size();) {
-    std::size_t b = a, sum = 0;
-    for (; b < all.size() && all[b].first == all[a].first; ++b) sum += all[b].second;
-    contacts.push_back({all[a].first, sum});
-    a = b;
-  }
-  return contacts;
+  return merge_contacts(partial);
 }
 
 }  // namespace internal
