@@ -13,7 +13,10 @@
 // - the noise experiment (sigma 0.007, 0.011, 0.022; the projector's
 //   bandwidth 3 s as in sphere_experiment): the output's h spread over the
 //   input's, its ||Dh|| mean over Loop's, its mean h.
-// Every row uses the oracle's defaults but the grid spacing factor.
+// The first row is the oracle's defaults (the natural neighbours from the
+// local charts where every chart is certified, as on the clean sphere); the
+// others take every natural neighbour from the band (chart_neighbors 0) and
+// use the defaults but the grid spacing factor.
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
 #include <CGAL/Meshless_subdivision/Loop_subdivision.h>
@@ -48,7 +51,8 @@ const Point_vector<3>& base_set() {
 
 Fast_marching_oracle_parameters parameters(int factor) {
   Fast_marching_oracle_parameters p;
-  if (factor == 0) return p;  // the defaults: F for the refinement's reset, 0.5 for the averaging's
+  if (factor == 0) return p;  // the defaults: the charts' neighbours where certified, the band's grid where needed
+  p.chart_neighbors = 0;       // (the other rows: every neighbour from the band, the trade-off of its grid)
   p.grid_spacing_factor = factor / 100.;
   p.averaging_grid_spacing_factor = factor / 100.;
   return p;

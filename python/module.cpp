@@ -15,6 +15,7 @@
 #include "take_out.h"
 
 #include <CGAL/Meshless_subdivision/duplicate_points.h>
+#include <CGAL/Meshless_subdivision/Separate_surfaces.h>
 #include <CGAL/Meshless_subdivision/isolated_points.h>
 #include <CGAL/Meshless_subdivision/version.h>
 
@@ -33,6 +34,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -324,25 +326,51 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
         else
           subdivide_extrinsic<M>(pts, settings, pairs, warnings, pts_normals);
       };
-      const std::vector<std::size_t> size = part.empty() ? std::vector<std::size_t>() : meshless_runs::renumber_parts(part);
-      if (size.size() <= 1) {
-        subdivide_part(points, s, static_cast<std::size_t>(simplify), point_normals);
-      } else {
-        warnings.push_back("the cloud has " + std::to_string(size.size()) +
-                           " separate parts: each is subdivided on its own");
+      // (a part that the thin band separates into surfaces each sampled on
+      // their own, close sheets, is subdivided surface by surface, as the
+      // tool does)
+      std::function<void(MS::Point_vector<M>&, const Subdivide_settings&, std::size_t, MS::Point_vector<M>&)>
+          subdivide_surfaces;
+      // each piece `of` the points `pts` (`sizes` points each) subdivided on
+      // its own, simplify and output_size shared in proportion, one after the other
+      auto subdivide_pieces = [&](MS::Point_vector<M>& pts, const std::vector<std::size_t>& of,
+                                  const std::vector<std::size_t>& sizes, const Subdivide_settings& settings,
+                                  std::size_t base, MS::Point_vector<M>& pts_normals) {
         const std::vector<meshless_runs::Part_share> shares =
-            meshless_runs::part_shares(size, static_cast<std::size_t>(simplify), s.output_size);
+            meshless_runs::part_shares(sizes, base, settings.output_size);
         MS::Point_vector<M> all, all_normals;
-        for (std::size_t k = 0; k < size.size(); ++k) {
-          MS::Point_vector<M> piece = meshless_runs::part_of(points, part, k), piece_normals;
-          Subdivide_settings one = s;
+        for (std::size_t k = 0; k < sizes.size(); ++k) {
+          MS::Point_vector<M> piece = meshless_runs::part_of(pts, of, k), piece_normals;
+          Subdivide_settings one = settings;
           one.output_size = shares[k].output_size;
-          subdivide_part(piece, one, shares[k].simplify, piece_normals);
+          subdivide_surfaces(piece, one, shares[k].simplify, piece_normals);
           all.insert(all.end(), piece.begin(), piece.end());
           all_normals.insert(all_normals.end(), piece_normals.begin(), piece_normals.end());
         }
-        points.swap(all);
-        point_normals.swap(all_normals);
+        pts.swap(all);
+        pts_normals.swap(all_normals);
+      };
+      subdivide_surfaces = [&](MS::Point_vector<M>& pts, const Subdivide_settings& settings, std::size_t base,
+                                   MS::Point_vector<M>& pts_normals) {
+            const MS::Point_vector<M> input = pts;
+            try {
+              subdivide_part(pts, settings, base, pts_normals);
+            } catch (const MS::Separate_surfaces& e) {
+              if (e.part().size() != input.size()) throw;
+              std::vector<std::size_t> surface = e.part();
+              const std::vector<std::size_t> sizes = meshless_runs::renumber_parts(surface);
+              warnings.push_back(std::string(e.what()) + ": each is subdivided on its own");
+              pts = input;
+              subdivide_pieces(pts, surface, sizes, settings, base, pts_normals);
+            }
+          };
+      const std::vector<std::size_t> size = part.empty() ? std::vector<std::size_t>() : meshless_runs::renumber_parts(part);
+      if (size.size() <= 1) {
+        subdivide_surfaces(points, s, static_cast<std::size_t>(simplify), point_normals);
+      } else {
+        warnings.push_back("the cloud has " + std::to_string(size.size()) +
+                           " separate parts: each is subdivided on its own");
+        subdivide_pieces(points, part, size, s, static_cast<std::size_t>(simplify), point_normals);
       }
       points.insert(points.end(), isolated.begin(), isolated.end());
       if (normals) point_normals.resize(points.size(), MS::Vector<M>::Zero());

@@ -170,6 +170,7 @@ Geodesic_distances<m>::Geodesic_distances(const MS::Fast_marching_oracle_paramet
   MS::Fast_marching_oracle_parameters parameters = band;
   parameters.map_extent_factor = 0.;
   parameters.map_margin = 1.;
+  parameters.chart_neighbors = 0;  // (the distances need the band: its Voronoi diagram comes with it)
   oracle_ = std::make_unique<Oracle>(parameters, projection);
 }
 

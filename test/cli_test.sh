@@ -264,10 +264,20 @@ if run "$work/sphere_fm.xyz" "$work/fm.ply" --ascii; then
   bad="$(ply_normals_check "$work/fm.ply")"
   [ "$bad" = 0 ] && pass "the default oracle's normals: unit, within 1 degree of x/|x|, outward" ||
     fail "the default oracle's normals" "$bad"
-  grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band radius r = ' "$work/stderr" &&
-    grep -q 'band vertices' "$work/stderr" && grep -q 'fast-marching oracle' "$work/stderr" &&
-    pass "the fast-marching oracle reports dx, r, the band half-width and its vertices on stderr" ||
+  grep -q 'natural neighbours from the local charts (every chart certified), no band built' "$work/stderr" &&
+    grep -q 'fast-marching oracle' "$work/stderr" &&
+    pass "the fast-marching oracle reports natural neighbours from the local charts on stderr (every chart certified on the sphere)" ||
     fail "fast-marching report" "$(head -c 400 "$work/stderr")"
+  # --chart-neighbors 0: every natural neighbour from the band's Voronoi diagram
+  if run "$work/sphere_fm.xyz" "$work/fm_band.ply" --ascii --chart-neighbors 0; then
+    check_sphere_run "--chart-neighbors 0 (the band's neighbours), 1 iteration on $nf sphere points" "$work/fm_band.ply"
+    grep -q 'grid spacing dx = ' "$work/stderr" && grep -q 'band radius r = ' "$work/stderr" &&
+      grep -q 'band vertices' "$work/stderr" &&
+      pass "--chart-neighbors 0: the oracle reports dx, r, the band half-width and its vertices on stderr" ||
+      fail "--chart-neighbors 0 report" "$(head -c 400 "$work/stderr")"
+  else
+    fail "--chart-neighbors 0" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
 else
   fail "the default oracle (fast-marching)" "exit $?; $(head -c 300 "$work/stderr")"
 fi
@@ -885,6 +895,31 @@ else
 fi
 expect_refusal "two spheres 3 apart with --expect-connected" 2 "--expect-connected" "$work/two_spheres.xyz" "$o" \
   --expect-connected --band-radius 0.2
+# Close sheets: the sphere and a turned copy of it 1.5 times as large (the
+# gap, 0.5, about two spacings of the outer sphere; the balls of the band join the two, its thin
+# band does not).  Each is subdivided on its own: the inner sphere's output
+# is the lone sphere's line for line, the outer's the lone sphere's turned
+# and scaled within 1e-6, and no output point lies between the two (all
+# within 0.01 of radius 1 or 1.5); --expect-connected refuses them.
+cp "$work/sphere_fm.xyz" "$work/nested.xyz"
+awk '{ printf "%.17g %.17g %.17g\n", 1.5 * $2, 1.5 * $3, 1.5 * $1 }' "$work/sphere_fm.xyz" >> "$work/nested.xyz"
+awk '{ printf "%.17g %.17g %.17g\n", 1.5 * $2, 1.5 * $3, 1.5 * $1 }' "$work/one.xyz" > "$work/one_turned.xyz"
+if run "$work/nested.xyz" "$work/nested_out.xyz"; then
+  two=$(wc -l < "$work/nested_out.xyz")
+  same=$(head -n "$one" "$work/nested_out.xyz" | cmp -s - "$work/one.xyz" && echo yes || echo no)
+  outer=$(tail -n +"$((one + 1))" "$work/nested_out.xyz" | largest_distance "$work/one_turned.xyz" 0)
+  between=$(awk '{ r = sqrt($1 * $1 + $2 * $2 + $3 * $3); if ((r - 1) ^ 2 > 1e-4 && (r - 1.5) ^ 2 > 1e-4) n++ }
+                 END { print n + 0 }' "$work/nested_out.xyz")
+  if [ "$two" = $((2 * one)) ] && [ "$same" = yes ] && awk -v w="$outer" 'BEGIN { exit !(w < 1e-6) }' &&
+     [ "$between" = 0 ] && grep -q "separates the points into 2 surfaces ($nf, $nf points)" "$work/stderr"; then
+    pass "nested spheres two spacings apart: each subdivided on its own, $one points each, none between them"
+  else
+    fail "nested spheres two spacings apart" "$two points (expected 2 x $one), inner the lone sphere's: $same, outer the lone sphere's turned and scaled within $outer, $between points between; $(grep -m 1 'surfaces' "$work/stderr" | head -c 300)"
+  fi
+else
+  fail "nested spheres two spacings apart" "exit $?; $(head -c 300 "$work/stderr")"
+fi
+expect_refusal "nested spheres with --expect-connected" 2 "separate surfaces" "$work/nested.xyz" "$o" --expect-connected
 # Two parts whose spacings differ 100 times: the sphere and a copy of it
 # scaled by 0.01, 3 away.  Each part is subdivided at its own spacing: the
 # second part's output, scaled back, is the lone sphere's within 1e-6.

@@ -11,6 +11,7 @@
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Extrinsic_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/internal/Chart_neighbors.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
@@ -34,6 +35,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -95,10 +97,13 @@ const Parallel_oracle<3>& oracle_2144() {
   return o;
 }
 
-// the same with the descent for every centroid (and every local map)
+// the paper's method throughout: the natural neighbours from the band's
+// geodesic Voronoi diagram, the descent for every centroid (and every local map)
 const Descent_oracle<3>& descent_oracle_2144() {
   static Descent_oracle<3> o = [] {
-    Descent_oracle<3> x;
+    Fast_marching_oracle_parameters band;
+    band.chart_neighbors = 0;
+    Descent_oracle<3> x(band);
     x.reset(sphere_2144());
     return x;
   }();
@@ -707,6 +712,241 @@ TEST(Fast_marching_oracle, NaturalNeighboursOfTheSphere) {
   EXPECT_LE(o.statistics().local_map_bytes_estimate, 1.5 * double(o.statistics().local_map_bytes));
 }
 
+// The natural neighbours of a surface from the local charts (the default,
+// chart_neighbors 12): on the 2144-point sphere every point's star is
+// certified, no band is built, and they are the spherical Delaunay graph
+// (100% of its edges, no extra pair, measured; the band's Voronoi diagram
+// finds 98.5% with 1.2% extra); on 2144 uniformly random points, whose
+// larger holes need the wider charts, 99.63% and 0.016% extra.  The two
+// independent paths, the charts and the band's geodesic Voronoi diagram,
+// agree on 97.5% of the pairs.
+TEST(Fast_marching_oracle, ChartNeighboursAreTheDelaunayGraph) {
+  const Point_vector<3>& pts = sphere_2144();
+  const auto& o = oracle_2144();
+  ASSERT_TRUE(o.statistics().chart_natural_neighbors);
+  EXPECT_EQ(o.statistics().chart_untrusted_points, 0u);
+  Exact_sphere_oracle<3> exact;
+  exact.reset(pts);
+  const auto chart = delaunay_recall(o, exact, pts.size());
+  Fast_marching_oracle_parameters band;
+  band.chart_neighbors = 0;
+  Parallel_oracle<3> voronoi(band);
+  voronoi.reset(pts);
+  EXPECT_FALSE(voronoi.statistics().chart_natural_neighbors);
+  EXPECT_TRUE(voronoi.statistics().band_built);
+  const auto fm = delaunay_recall(voronoi, exact, pts.size());
+  std::size_t common = 0, pairs = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& a = o.natural_neighbors(i);
+    const auto& b = voronoi.natural_neighbors(i);
+    for (std::size_t j : a) {
+      const auto& back = o.natural_neighbors(j);
+      EXPECT_TRUE(std::binary_search(back.begin(), back.end(), i));  // symmetric
+    }
+    std::vector<std::size_t> both;
+    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+    common += both.size();
+    pairs += std::max(a.size(), b.size());
+  }
+  std::cout << "sphere 2144, charts: Delaunay edges found " << chart[0] * 100. << "%, extra " << chart[1] * 100.
+            << "%; band: " << fm[0] * 100. << "%, " << fm[1] * 100. << "%; the two agree on "
+            << 100. * double(common) / double(pairs) << "% of the pairs\n";
+  EXPECT_GE(chart[0], 0.995);
+  EXPECT_LE(chart[1], 0.005);
+  EXPECT_GE(double(common) / double(pairs), 0.97);
+
+  const Point_vector<3> random = random_sphere_points<3>(2144, 5);
+  Parallel_oracle<3> r;
+  r.reset(random);
+  ASSERT_TRUE(r.statistics().chart_natural_neighbors);
+  EXPECT_FALSE(r.statistics().band_built);
+  Exact_sphere_oracle<3> exact_random;
+  exact_random.reset(random);
+  const auto rr = delaunay_recall(r, exact_random, random.size());
+  std::cout << "random sphere 2144, charts: Delaunay edges found " << rr[0] * 100. << "%, extra " << rr[1] * 100.
+            << "%\n";
+  EXPECT_GE(rr[0], 0.99);
+  EXPECT_LE(rr[1], 0.01);
+}
+
+// One iteration on the chart neighbours inserts a point on every Delaunay
+// edge: 4n - 6 points exactly on the sphere (Euler), and a torus (R 1, r 0.4)
+// and the flat torus in R^4 (a triangular lattice of 6 neighbours a point)
+// get the same pairs from the charts as from the band's diagram, within 2%
+// (98.6% and 100% measured).
+TEST(Fast_marching_oracle, ChartNeighboursOnATorusAndInR4) {
+  {
+    Point_vector<3> pts = sphere_2144();
+    Parallel_oracle<3> o;
+    subdivide<CGAL::Parallel_tag>(pts, o);
+    EXPECT_EQ(pts.size(), 4 * sphere_2144().size() - 6);
+    EXPECT_TRUE(o.statistics().chart_natural_neighbors);
+  }
+  auto agreement = [](const auto& a, const auto& b, std::size_t n) {
+    std::size_t common = 0, pairs = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& x = a.natural_neighbors(i);
+      const auto& y = b.natural_neighbors(i);
+      std::vector<std::size_t> both;
+      std::set_intersection(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(both));
+      common += both.size();
+      pairs += std::max(x.size(), y.size());
+    }
+    return double(common) / double(pairs);
+  };
+  Fast_marching_oracle_parameters band;
+  band.chart_neighbors = 0;
+  {
+    const Point_vector<3> torus = torus_points(5000, 1., 0.4);
+    Parallel_oracle<3> chart, voronoi(band);
+    chart.reset(torus);
+    voronoi.reset(torus);
+    ASSERT_TRUE(chart.statistics().chart_natural_neighbors);
+    const double a = agreement(chart, voronoi, torus.size());
+    std::cout << "torus 5000: charts and band agree on " << a * 100. << "% of the pairs\n";
+    EXPECT_GE(a, 0.98);
+  }
+  {
+    const int k = 40;
+    Point_vector<4> pts;
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        const double a = 2. * M_PI * (i + 0.5 * (j % 2)) / k, b = 2. * M_PI * j / k;
+        pts.push_back(Vector<4>(std::cos(a), std::sin(a), std::cos(b), std::sin(b)) / std::sqrt(2.));
+      }
+    Parallel_oracle<4> chart, voronoi(band);
+    chart.reset(pts);
+    voronoi.reset(pts);
+    ASSERT_TRUE(chart.statistics().chart_natural_neighbors);
+    const double a = agreement(chart, voronoi, pts.size());
+    double degree = 0.;
+    for (std::size_t i = 0; i < pts.size(); ++i) degree += double(chart.natural_neighbors(i).size());
+    std::cout << "flat torus in R^4: charts and band agree on " << a * 100. << "% of the pairs, mean degree "
+              << degree / double(pts.size()) << "\n";
+    EXPECT_GE(a, 0.98);
+    EXPECT_NEAR(degree / double(pts.size()), 6., 0.3);
+  }
+}
+
+// The chart neighbours do not depend on where the cloud is, how it is
+// turned or how large it is, nor on the threads.
+TEST(Fast_marching_oracle, ChartNeighboursAreInvariant) {
+  const Point_vector<3> base = regular_sphere_points<3>(1000, 5);
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1., 2., 3.).normalized())).toRotationMatrix();
+  Point_vector<3> moved;
+  for (const auto& p : base) moved.push_back(50. * (turn * p) + Vector<3>(500000., 4000000., 100.));
+  Fast_marching_oracle<3> sequential;
+  Parallel_oracle<3> parallel, transformed;
+  sequential.reset(base);
+  parallel.reset(base);
+  transformed.reset(moved);
+  ASSERT_TRUE(sequential.statistics().chart_natural_neighbors);
+  ASSERT_TRUE(transformed.statistics().chart_natural_neighbors);
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    ASSERT_EQ(sequential.natural_neighbors(i), parallel.natural_neighbors(i)) << "point " << i;
+    EXPECT_EQ(sequential.natural_neighbors(i), transformed.natural_neighbors(i)) << "point " << i;
+  }
+}
+
+// Where a chart cannot be trusted, every neighbour comes from the band's
+// geodesic Voronoi diagram, as with chart_neighbors 0: a noisy sphere (radial
+// noise 0.011; the neighbours bend off the tangent planes: 1207 of 2144
+// charts not trusted, measured), two parallel
+// sheets 1.9 spacings apart (the other sheet is among the nearest points),
+// an open sheet (its boundary points' cells are unbounded in their charts).
+TEST(Fast_marching_oracle, ChartsNotTrustedLeaveTheNeighboursToTheBand) {
+  auto check = [](const Point_vector<3>& pts, Fast_marching_oracle_parameters prm, const char* what) {
+    Parallel_oracle<3> chart(prm);
+    chart.reset(pts);
+    prm.chart_neighbors = 0;
+    Parallel_oracle<3> voronoi(prm);
+    voronoi.reset(pts);
+    std::cout << what << ": " << chart.statistics().chart_untrusted_points << " of " << pts.size()
+              << " charts not trusted\n";
+    EXPECT_FALSE(chart.statistics().chart_natural_neighbors) << what;
+    EXPECT_GT(chart.statistics().chart_untrusted_points, 0u) << what;
+    EXPECT_TRUE(chart.statistics().band_built) << what;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      ASSERT_EQ(chart.natural_neighbors(i), voronoi.natural_neighbors(i)) << what << ", point " << i;
+  };
+  {
+    Point_vector<3> noisy = sphere_2144();
+    std::uint64_t seed = 17;
+    for (auto& p : noisy) {
+      const double u = std::max(next_uniform(seed), 1e-300), v = next_uniform(seed);
+      p *= 1. + 0.011 * std::sqrt(-2. * std::log(u)) * std::cos(2. * M_PI * v);
+    }
+    check(noisy, Fast_marching_oracle_parameters(), "noisy sphere");
+  }
+  {
+    Point_vector<3> pts = sheet(20, 0.1, 0.);
+    for (const auto& p : sheet(20, 0.1, 0.19)) pts.push_back(p);
+    Fast_marching_oracle_parameters prm;
+    prm.band_radius = 0.07;
+    prm.expect_connected = false;
+    check(pts, prm, "two sheets");
+  }
+  check(sheet(30, 0.1, 0.), Fast_marching_oracle_parameters(), "open sheet");
+}
+
+// After a reset on the charts, the first query that needs the band builds
+// it, once, whichever thread asks: geodesic distances then come from local
+// maps on it as they do after a reset on the band (within 2% of the great
+// circles on the 2144-point sphere; 1.9% measured), the same from 2 threads
+// as from one.
+TEST(Fast_marching_oracle, BandBuiltForTheFirstQueryThatNeedsIt) {
+  const Point_vector<3>& pts = sphere_2144();
+  Parallel_oracle<3> o;
+  o.reset(pts);
+  ASSERT_TRUE(o.statistics().chart_natural_neighbors);
+  ASSERT_FALSE(o.statistics().band_built);
+  Parallel_oracle<3> copy = o;  // (a copy waits for its own band)
+  std::vector<double> d(pts.size(), 0.);
+  {
+    // (two threads ask at once)
+    auto half = [&](std::size_t first) {
+      for (std::size_t i = first; i < pts.size(); i += 2) d[i] = o.geodesic_distance(i, o.natural_neighbors(i)[0]);
+    };
+    std::thread other(half, 1);
+    half(0);
+    other.join();
+  }
+  EXPECT_TRUE(o.statistics().band_built);
+  EXPECT_FALSE(copy.statistics().band_built);
+  double worst = 0.;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::size_t j = o.natural_neighbors(i)[0];
+    const double exact = std::acos(std::max(-1., std::min(1., pts[i].dot(pts[j]))));
+    worst = std::max(worst, std::abs(d[i] - exact) / exact);
+    EXPECT_EQ(d[i], copy.geodesic_distance(i, j)) << "point " << i;
+  }
+  std::cout << "sphere 2144, distances to a neighbour on the band built at the first query: max relative error "
+            << worst << "\n";
+  EXPECT_LE(worst, 0.02);
+  EXPECT_TRUE(copy.statistics().band_built);
+}
+
+// The star of the origin among points of the plane, from the hull of the
+// inverted points: a hexagon around it with farther points outside; none
+// when the origin lies outside the points' hull.
+TEST(Chart_neighbors, DelaunayStarOfTheOrigin) {
+  std::vector<Eigen::Vector2d> q;
+  for (int k = 0; k < 6; ++k) q.push_back(Eigen::Vector2d(std::cos(k * M_PI / 3.), std::sin(k * M_PI / 3.)));
+  for (int k = 0; k < 6; ++k)
+    q.push_back(2. * Eigen::Vector2d(std::cos((k + 0.5) * M_PI / 3.), std::sin((k + 0.5) * M_PI / 3.)));
+  std::vector<std::size_t> star;
+  std::vector<double> edge;
+  double farthest = 0.;
+  ASSERT_TRUE(internal::delaunay_star(q, star, edge, farthest));
+  std::sort(star.begin(), star.end());
+  EXPECT_EQ(star, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NEAR(farthest, 1. / std::sqrt(3.), 1e-12);  // (the circumradius of the hexagon's triangles)
+  for (double e : edge) EXPECT_NEAR(e, 1. / std::sqrt(3.), 1e-12);
+  std::vector<Eigen::Vector2d> side;
+  for (int k = 0; k < 8; ++k) side.push_back(Eigen::Vector2d(1. + 0.1 * k, std::sin(k)));
+  EXPECT_FALSE(internal::delaunay_star(side, star, edge, farthest));
+}
+
 // A reset for the averaging masks builds its grid at half the mean
 // nearest-neighbour distance (averaging_grid_spacing_factor) instead of a
 // quarter: on the 8570-point sphere (a refined level's density) its natural
@@ -787,7 +1027,9 @@ TEST(Fast_marching_oracle, CrossingPairsLeaveNoFourClique) {
 // whose own spacing is too far from the grid's, gets a grid of its own.
 TEST(Fast_marching_oracle, AveragingResetKeepsTheRefinementsGrid) {
   const Point_vector<3>& p0 = sphere_2144();
-  Parallel_oracle<3> o;
+  Fast_marching_oracle_parameters band_only;  // (the neighbours from the band: its grid is what is kept)
+  band_only.chart_neighbors = 0;
+  Parallel_oracle<3> o(band_only);
   o.reset(p0);
   const Fast_marching_statistics refinement = o.statistics();
   Point_vector<3> p1 = p0;
@@ -817,7 +1059,7 @@ TEST(Fast_marching_oracle, AveragingResetKeepsTheRefinementsGrid) {
               << " vertices, none beyond the refined set's thin band: " << beyond << "\n";
     EXPECT_EQ(beyond, 0u);
   }
-  Parallel_oracle<3> fresh;
+  Parallel_oracle<3> fresh(band_only);
   fresh.reset(p1, Centroid_use::averaging);
   EXPECT_NEAR(fresh.statistics().grid_spacing, 0.5 * fresh.statistics().mean_nearest_neighbor_distance, 1e-15);
   EXPECT_GT(refinement.grid_spacing, 1.1 * fresh.statistics().grid_spacing);  // (so the two grids differ)
@@ -973,6 +1215,37 @@ TEST(Fast_marching_oracle, ThinSlabWithTheDefaultBand) {
   const Vector<3> g = checked.project(Vector<3>(0.95, 0.95, 0.125));
   std::cout << "thin slab: Algorithm 3's start with the reach check lands at z = " << g.z() << "\n";
   EXPECT_LT(std::min(std::abs(g.z()), std::abs(g.z() - gap)), 0.03) << g.transpose();
+}
+
+// Close sheets: two spheres of 2144 points, of radii 1 and 1.15 (the gap,
+// about two spacings, is within twice the band radius, 0.165), and two
+// parallel lattices three spacings apart (two spacings apart, the thin band
+// joins their rims, 48 pairs across, and the two are taken for one surface:
+// not handled).  The thin band separates them (no
+// natural neighbour crosses), each part is sampled on its own and faces the
+// other across the gap: the reset refuses them as one surface with
+// Separate_surfaces, which labels each point's surface exactly, instead of
+// joining them by a thicker band.  Two coplanar lattices 7 apart (a gap
+// along one surface) are still rebuilt thicker (ThinBandThatBreaksIsRebuiltThicker).
+TEST(Fast_marching_oracle, CloseSheetsAreSeparateSurfaces) {
+  auto check = [](const Point_vector<3>& pts, std::size_t first, const char* what) {
+    Parallel_oracle<3> o;
+    try {
+      o.reset(pts);
+      ADD_FAILURE() << what << ": accepted as one surface";
+    } catch (const Separate_surfaces& e) {
+      std::cout << what << ": " << e.what() << "\n";
+      ASSERT_EQ(e.part().size(), pts.size());
+      EXPECT_EQ(e.number_of_surfaces(), 2u);
+      for (std::size_t i = 0; i < pts.size(); ++i) ASSERT_EQ(e.part()[i], i < first ? 0u : 1u) << what << ", point " << i;
+    }
+  };
+  Point_vector<3> nested = regular_sphere_points<3>(2144, 2);
+  for (const auto& p : regular_sphere_points<3>(2144, 3)) nested.push_back(1.15 * p);
+  check(nested, 2144, "nested spheres 0.15 apart");
+  Point_vector<3> planes = sheet(30, 0.1, 0.);
+  for (const auto& p : sheet(30, 0.1, 0.3)) planes.push_back(p + Vector<3>(0.05, 0.05, 0.));
+  check(planes, 900, "parallel lattices 0.3 apart");
 }
 
 namespace {
@@ -1132,6 +1405,7 @@ TEST(Fast_marching_oracle, AveragingMapsReachTheAveragingCentroids) {
   const auto& full = descent_oracle_2144();
   Fast_marching_oracle_parameters same_grid;  // (the grid of a reset for any centroid)
   same_grid.averaging_grid_spacing_factor = 0.;
+  same_grid.chart_neighbors = 0;  // (the neighbours from the band, as descent_oracle_2144()'s)
   Descent_oracle<3> avg(same_grid);
   avg.reset(pts, Centroid_use::averaging);
   std::cout << "local map vertices: " << full.statistics().local_map_vertices << " for any centroid, "

@@ -85,7 +85,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
   const po::variables_map vm = parse_arguments(
       join_negative_values(argc, argv,
                            {"--source", "--dimension", "--manifold-dimension", "--grid-spacing",
-                            "--grid-spacing-factor", "--band-radius", "--memory-budget", "--max-band-vertices-per-point"}),
+                            "--grid-spacing-factor", "--band-radius", "--memory-budget", "--max-band-vertices-per-point", "--chart-neighbors"}),
       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);

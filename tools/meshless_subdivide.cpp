@@ -118,7 +118,7 @@ bool parse_command_line(int argc, char** argv, Options& o) {
                                            {"--iterations", "--output-size", "--averaging-steps", "--dimension", "--threads",
                                             "--grid-spacing", "--grid-spacing-factor", "--band-radius",
                                             "--memory-budget", "--manifold-dimension", "--simplify",
-                                            "--max-band-vertices-per-point"}),
+                                            "--max-band-vertices-per-point", "--chart-neighbors"}),
                       visible);
   if (vm.count("help")) {
     print_help(std::cout, visible);

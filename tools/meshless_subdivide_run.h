@@ -17,6 +17,7 @@
 #include "parts.h"
 #include "take_out.h"
 
+#include <CGAL/Meshless_subdivision/Separate_surfaces.h>
 #include <CGAL/Meshless_subdivision/isolated_points.h>
 
 #include <algorithm>
@@ -162,6 +163,8 @@ void subdivide_points(const Options& o, Reporter& report, MS::Point_vector<m>& p
       if (!visitor.failed_in_reset()) throw Failure(std::string("the subdivision failed: ") + e.what());
       throw Bad_input(visitor.where(n) + e.what() + o.band.memory_hint(failed_dx, e.what()));
     }
+    // (separate surfaces in the input: subdivide_surfaces() subdivides each)
+    if (dynamic_cast<const MS::Separate_surfaces*>(&e) && visitor.failed_on_input()) throw;
     if (dynamic_cast<const std::invalid_argument*>(&e)) {
       if (visitor.failed_on_input()) {
         std::string message = visitor.where(n) + e.what();
@@ -269,6 +272,61 @@ void subdivide_part(const Options& o, Reporter& report, MS::Point_vector<m>& poi
   subdivide_points<m>(o, report, points, oracle, pairs, normals);
 }
 
+template <int m>
+void subdivide_surfaces(const Options& o, Reporter& report, MS::Point_vector<m>& points,
+                        MS::Point_vector<m>& normals, meshless_runs::Oracle_kind oracle);
+
+/// subdivides each of the pieces `part` of `points` (of `size` points each)
+/// on its own (`subdivide_surfaces()`), `--simplify` and `--output-size`
+/// shared in proportion to their points, into `points` and `normals`, one
+/// piece after the other; `what` names a piece in the report.
+template <int m>
+void subdivide_pieces(const Options& o, Reporter& report, MS::Point_vector<m>& points, MS::Point_vector<m>& normals,
+                      const std::vector<std::size_t>& part, const std::vector<std::size_t>& size, const char* what,
+                      meshless_runs::Oracle_kind oracle) {
+  const std::vector<meshless_runs::Part_share> shares = meshless_runs::part_shares(size, o.simplify, o.output_size);
+  MS::Point_vector<m> all, all_normals;
+  for (std::size_t k = 0; k < size.size(); ++k) {
+    MS::Point_vector<m> piece = meshless_runs::part_of(points, part, k), piece_normals;
+    Options one = o;
+    one.simplify = shares[k].simplify;
+    one.output_size = shares[k].output_size;
+    report.say(std::string(what) + " " + std::to_string(k + 1) + " of " + std::to_string(size.size()) + ": " +
+               std::to_string(size[k]) + " points");
+    subdivide_surfaces<m>(one, report, piece, piece_normals, oracle);
+    all.insert(all.end(), piece.begin(), piece.end());
+    all_normals.insert(all_normals.end(), piece_normals.begin(), piece_normals.end());
+  }
+  points.swap(all);
+  normals.swap(all_normals);
+}
+
+/// subdivides one part (`subdivide_part()`); when the oracle finds that the
+/// thin band separates it into surfaces each sampled on its own
+/// (`MS::Separate_surfaces`: close sheets), subdivides each surface on its
+/// own, unless --expect-connected (the refusal then stands).  The surfaces'
+/// outputs follow each other in the order of their first points.
+template <int m>
+void subdivide_surfaces(const Options& o, Reporter& report, MS::Point_vector<m>& points,
+                        MS::Point_vector<m>& normals, meshless_runs::Oracle_kind oracle) {
+  const MS::Point_vector<m> input = points;
+  try {
+    subdivide_part<m>(o, report, points, normals, oracle);
+  } catch (const MS::Separate_surfaces& e) {
+    if (o.expect_connected) throw Bad_input("'" + o.input + "': " + e.what() + " (drop --expect-connected to do so)");
+    // (with --simplify the surfaces are found among the base points: the
+    // refusal stands, naming them)
+    if (e.part().size() != input.size())
+      throw Bad_input("'" + o.input + "' simplified to " + std::to_string(e.part().size()) + " points: " + e.what() +
+                      " (without --simplify the tool does so)");
+    std::vector<std::size_t> part = e.part();
+    const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);
+    report.say(std::string(e.what()) + ": each is subdivided on its own (--expect-connected refuses them)");
+    points = input;
+    subdivide_pieces<m>(o, report, points, normals, part, size, "surface", oracle);
+  }
+}
+
 /// the fast-marching and extrinsic oracles (`oracle`): the outliers set
 /// aside; each separate part (`MS::find_point_parts()`) subdivided on its
 /// own, unless --expect-connected or --keep-outliers (the band must then
@@ -297,29 +355,14 @@ void run_point_cloud(const Options& o, Reporter& report, MS::Point_vector<m>& po
 
   const std::vector<std::size_t> size = meshless_runs::renumber_parts(part);  // (the parts left)
   if (size.size() <= 1 || o.expect_connected) {
-    subdivide_part<m>(local, report, points, normals, oracle);
+    subdivide_surfaces<m>(local, report, points, normals, oracle);
   } else {
     std::string sizes;
     for (std::size_t k = 0; k < size.size() && k < 8; ++k) sizes += (k ? ", " : "") + std::to_string(size[k]);
     if (size.size() > 8) sizes += ", ...";
     report.say("the cloud has " + std::to_string(size.size()) + " separate parts (" + sizes +
                " points): each is subdivided on its own (--expect-connected refuses such a cloud)");
-    const std::vector<meshless_runs::Part_share> shares =
-        meshless_runs::part_shares(size, local.simplify, local.output_size);
-    MS::Point_vector<m> all, all_normals;
-    for (std::size_t k = 0; k < size.size(); ++k) {
-      MS::Point_vector<m> piece = meshless_runs::part_of(points, part, k), piece_normals;
-      Options one = local;
-      one.simplify = shares[k].simplify;
-      one.output_size = shares[k].output_size;
-      report.say("part " + std::to_string(k + 1) + " of " + std::to_string(size.size()) + ": " +
-                 std::to_string(size[k]) + " points");
-      subdivide_part<m>(one, report, piece, piece_normals, oracle);
-      all.insert(all.end(), piece.begin(), piece.end());
-      all_normals.insert(all_normals.end(), piece_normals.begin(), piece_normals.end());
-    }
-    points.swap(all);
-    normals.swap(all_normals);
+    subdivide_pieces<m>(local, report, points, normals, part, size, "part", oracle);
   }
   if (o.outliers == Outliers::copy && !outliers.empty()) {
     points.insert(points.end(), outliers.begin(), outliers.end());

@@ -57,6 +57,7 @@ inline std::string with_options(std::string text) {
       {"grid_spacing", "--grid-spacing"},
       {"memory_budget_gib", "--memory-budget"},
       {"max_band_vertices_per_point", "--max-band-vertices-per-point"},
+      {"chart_neighbors", "--chart-neighbors"},
       {"manifold_dimension", "--manifold-dimension"},
       {"say so (its dimension m)", "say so (--dimension)"},
       {"read it as points of dimension 3", "read it with --dimension 3"},
@@ -234,6 +235,7 @@ struct Band_options {
   double band_radius = 0.;   // 0: chosen from the data
   double memory_budget_gib = MS::Fast_marching_oracle_parameters().memory_budget_gib;
   double max_band_vertices_per_point = MS::Fast_marching_oracle_parameters().max_band_vertices_per_point;
+  int chart_neighbors = MS::Fast_marching_oracle_parameters().chart_neighbors;
 
   /// adds the options, each description starting with `prefix`.
   static void add_to(po::options_description& d, const std::string& prefix = std::string()) {
@@ -256,7 +258,11 @@ struct Band_options {
          (prefix + "refuse, before building it, a band of more than N grid vertices per point (and 2^22), >= 0, 0: no "
                    "limit (default " +
           format_number(MS::Fast_marching_oracle_parameters().max_band_vertices_per_point) +
-          "; a surface in R^3 takes a few hundred)").c_str());
+          "; a surface in R^3 takes a few hundred)").c_str())
+        ("chart-neighbors", po::value<std::string>()->value_name("K"),
+         (prefix + "natural neighbours of a surface from the local charts of the K nearest points where every "
+                   "chart is certified, else from the band, >= 0, 0: always from the band (default " +
+          std::to_string(MS::Fast_marching_oracle_parameters().chart_neighbors) + ", see below)").c_str());
   }
 
   /// reads the options from `vm` for points of R^`dimension`.
@@ -283,6 +289,9 @@ struct Band_options {
       max_band_vertices_per_point =
           parse_in_range("max-band-vertices-per-point", vm["max-band-vertices-per-point"].as<std::string>(), 0.,
                          std::numeric_limits<double>::max(), "a number >= 0 (0: no limit)");
+    if (vm.count("chart-neighbors"))
+      chart_neighbors = parse_int("chart-neighbors", vm["chart-neighbors"].as<std::string>(), 0, 1000,
+                                  "a whole number from 0 to 1000 (0: the neighbours always from the band)");
   }
 
   /// the settings of the fast-marching oracle.
@@ -300,6 +309,7 @@ struct Band_options {
     p.band_radius = band_radius;
     p.memory_budget_gib = memory_budget_gib;
     p.max_band_vertices_per_point = max_band_vertices_per_point;
+    p.chart_neighbors = chart_neighbors;
     p.manifold_dimension = manifold_dimension;
   }
 
@@ -336,7 +346,13 @@ struct Band_options {
                     "points is refused with a radius that would; a grid beyond --memory-budget, or a band of "
                     "more estimated vertices than --max-band-vertices-per-point times the points, is refused before "
                     "it is allocated; a grid spacing above the mean nearest-neighbour distance, a band radius above the "
-                    "diameter of the points and fewer than 18 points are refused before any work.",
+                    "diameter of the points and fewer than 18 points are refused before any work.  The natural "
+                    "neighbours of a surface come by default from the local chart of each point (its Delaunay "
+                    "star among its --chart-neighbors nearest points, in its tangent plane) when every chart "
+                    "is certified (no neighbour bends more than 14.5 degrees off the tangent plane, the star "
+                    "is closed and no farther point can change it): the band is then built only if a "
+                    "centroid or a distance needs it.  Noise, close sheets, thin parts, creases and open "
+                    "boundaries leave the neighbours to the band's geodesic Voronoi diagram.",
                 "", "");
   }
 };
@@ -345,6 +361,11 @@ struct Band_options {
 inline std::string describe_band(const MS::Fast_marching_statistics& s) {
   std::ostringstream os;
   os.precision(4);
+  if (s.chart_natural_neighbors && !s.band_built) {
+    os << "natural neighbours from the local charts (every chart certified), no band built";
+    return os.str();
+  }
+  if (s.chart_natural_neighbors) os << "natural neighbours from the local charts; ";
   os << "grid spacing dx = " << s.grid_spacing << ", band radius r = " << s.band_radius << ", band half-width "
      << s.surface_band_half_width << ", " << s.band_vertices << " band vertices";
   return os.str();

@@ -102,6 +102,19 @@ class Matches_the_tools(unittest.TestCase):
             warnings.simplefilter("ignore")
             self.subdivide_both(np.vstack([points, points + [3.0, 0.0, 0.0]]), dict(threads=2), ["--threads", "2"])
 
+    def test_nested_surfaces(self):
+        # close sheets: a sphere and a turned copy 1.5 times as large (two
+        # spacings apart), each subdivided on its own as the tool does, none
+        # of the output between them
+        points = sphere_points(400)
+        nested = np.vstack([points, 1.5 * points[:, [1, 2, 0]]])
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            self.subdivide_both(nested, dict(threads=2), ["--threads", "2"])
+        self.assertTrue(any("separates the points into 2 surfaces" in str(w.message) for w in caught))
+        radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
+        self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.5) < 0.01)))
+
     def test_extrinsic_oracle_reciprocal_weights(self):
         self.subdivide_both(sphere_points(400), dict(oracle="extrinsic", weights="reciprocal"),
                             ["--oracle", "extrinsic", "--weights", "reciprocal"])

@@ -18,19 +18,30 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_statistics.h>
 #include <CGAL/Meshless_subdivision/Geodesic_centroids.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
+#include <CGAL/Meshless_subdivision/Separate_surfaces.h>
 #include <CGAL/Meshless_subdivision/internal/Chart_centroid.h>
+#include <CGAL/Meshless_subdivision/internal/Chart_neighbors.h>
 #include <CGAL/Meshless_subdivision/internal/projector_members.h>
 #include <CGAL/Meshless_subdivision/internal/Local_distance_maps.h>
 #include <CGAL/Meshless_subdivision/internal/Map_descent.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Voronoi_neighbors.h>
+#include <CGAL/Meshless_subdivision/internal/separate_surfaces.h>
 
 #include <CGAL/tags.h>
 
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
+
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -40,7 +51,6 @@
 
 namespace CGAL {
 namespace Meshless_subdivision {
-
 
 /// \ingroup PkgMeshlessSubdivisionOracles
 /// Model of `DistanceOracle` for a point cloud sampling a d-manifold of R^m,
@@ -67,6 +77,12 @@ namespace Meshless_subdivision {
 ///   points are natural neighbours where their labels meet across a grid
 ///   edge of the band (the discrete geodesic Voronoi diagram, Sec. 6.2.2).
 ///   Parts of the cloud whose bands do not touch never become neighbours.
+///   For a surface (`manifold_dimension` 2) they come by default from the
+///   local charts of the points instead, where a criterion certifies every
+///   point's chart (see `Fast_marching_oracle_parameters::chart_neighbors`):
+///   each point's Delaunay star among its nearest neighbours laid out in its
+///   tangent plane, the geodesic Delaunay graph to second order.  The band
+///   is then built only if a query needs it.
 /// - Geodesic distances: one local distance map per point, reaching a
 ///   little beyond the point's 2-ring, marched at its first read (by
 ///   `reset()` for every point, in parallel with `CGAL::Parallel_tag`, with
@@ -162,7 +178,14 @@ class Fast_marching_oracle {
     // (the averaging's set extends the refinement's: its band is the same
     // surface, and the refinement's grid can serve it)
     const bool refined = use == Centroid_use::averaging && band_.extends_points(points);
-    band_.estimate_surface(points, use == Centroid_use::averaging, progress.sub(0., 0.05));
+    // (the implicit surface only if the band is built: see chart_neighbors_reset())
+    band_.estimate_surface(points, use == Centroid_use::averaging, progress.sub(0., 0.05), tries_charts());
+    use_ = use;
+    if (chart_neighbors_reset(progress.sub(0.05, 0.9))) {
+      finish_reset(use, progress.sub(0.9, 1.));
+      return;
+    }
+    band_.fit_surface();
     for (int attempt = 0;; ++attempt) {
       maps_.clear();  // (their workspaces hold the slots of the previous grid)
       // (a retry keeps the surface estimate: only the grid changes)
@@ -173,6 +196,7 @@ class Fast_marching_oracle {
       const std::size_t parts =
           band_.parameters().expect_connected && width > 0. ? neighbors_.components().larger_than(small) : 1;
       if (parts <= 1) break;
+      if (attempt == 0) throw_if_separate_surfaces();
       // (the half-width may exceed surface_band_width dx: noisy points widen it)
       const double half_width = band_.surface_band_half_width(), now = half_width / band_.dx();
       width = attempt < 2 ? 2. * now : 0.;
@@ -201,13 +225,20 @@ class Fast_marching_oracle {
     warnings_.clear();
     maps_.clear();
     const internal::Stage_progress progress(&progress_);
-    band_.build(points, progress.sub(0., 0.9));
+    band_.estimate_surface(points, false, progress.sub(0., 0.9), true);
+    // (the neighbours are given: the band and its implicit surface wait for a query that needs them)
+    band_.clear_grid();
+    use_ = Centroid_use::any;
+    chart_neighbors_used_ = false;
+    chart_untrusted_ = 0;
+    pending_.reset(true);
     for (const auto& e : natural_neighbor_pairs)
       if (e[0] >= points.size() || e[1] >= points.size() || e[0] == e[1])
         throw std::invalid_argument("a natural-neighbour pair {" + std::to_string(e[0]) + ", " +
                                     std::to_string(e[1]) + "} is not a pair of two of the " +
                                     std::to_string(points.size()) + " points");
     neighbors_.assign(points.size(), natural_neighbor_pairs);
+    if (neighbors_.components().larger_than(0) > 1) band_.fit_surface();  // (the repair's ball queries)
     finish_reset(Centroid_use::any, progress.sub(0.9, 1.));
   }
 
@@ -235,6 +266,7 @@ class Fast_marching_oracle {
   /// when neither does).  Throws `std::out_of_range` when neither map
   /// reaches, i.e. j is far beyond the 2-ring of i.
   double geodesic_distance(std::size_t i, std::size_t j) const {
+    ensure_band();
     return descent_.geodesic_distance(band_, maps_, neighbors_.graph(), i, j);
   }
 
@@ -246,7 +278,10 @@ class Fast_marching_oracle {
   Vector weighted_centroid(const std::vector<std::size_t>& indices, const std::vector<double>& weights) const {
     return CentroidPolicy::centroid(
         [&]() -> Vector { return descent_.start(band_, projector_, indices, weights); },
-        [&](const Vector& g) { return descent_.descend(band_, maps_, projector_, indices, weights, g); },
+        [&](const Vector& g) {
+          ensure_band();
+          return descent_.descend(band_, maps_, projector_, indices, weights, g);
+        },
         [&](Vector& g) { return chart_centroid(indices, weights, g); });
   }
 
@@ -254,6 +289,7 @@ class Fast_marching_oracle {
   /// beyond `max_distance`), by a fresh march over the whole band.
   std::vector<double> distances_from(std::size_t i,
                                      double max_distance = std::numeric_limits<double>::infinity()) const {
+    ensure_band();
     return Descent::distances_from(band_, i, max_distance);
   }
 
@@ -281,6 +317,9 @@ class Fast_marching_oracle {
     s.far_starts = descent_.number_of_far_starts();
     s.chart_centroids = chart_centroids_;
     s.chart_fallbacks = chart_fallbacks_;
+    s.chart_natural_neighbors = chart_neighbors_used_;
+    s.chart_untrusted_points = chart_untrusted_;
+    s.band_built = band_.grid().number_of_band_vertices() > 0;
     return s;
   }
 
@@ -298,8 +337,15 @@ class Fast_marching_oracle {
   void finish_reset(Centroid_use use, const internal::Stage_progress& progress) {
     warnings_.insert(warnings_.end(), band_.warnings().begin(), band_.warnings().end());
     progress(0.);
+    if (band_.parameters().expect_connected) throw_if_separate_surfaces();
     neighbors_.repair(band_, warnings_);
-    maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset, progress.sub(0.1, 0.9));
+    // (a band whose grid or balls are given is built at once, its settings
+    // checked before any work, whatever the neighbours' path)
+    const Fast_marching_oracle_parameters& p = band_.parameters();
+    const bool given = p.grid_spacing > 0. || p.band_radius > 0. || !p.point_radii.empty();
+    if (pending_.waiting() && (CentroidPolicy::local_maps_on_reset || given)) build_pending_band(progress.sub(0.1, 0.9));
+    if (!pending_.waiting())
+      maps_.compute(band_, neighbors_.graph(), use, !CentroidPolicy::local_maps_on_reset, progress.sub(0.1, 0.9));
     // the band has measured the points' mean nearest-neighbour distance:
     // a projector that takes it runs no neighbour search of its own
     if constexpr (internal::Takes_local_spacings<Projector, m>::value)
@@ -312,6 +358,89 @@ class Fast_marching_oracle {
     chart_centroids_ = 0;
     chart_fallbacks_ = 0;
     progress(1.);
+  }
+
+  // the natural neighbours from the local charts, if enabled and certified
+  // for every point and (when expect_connected) connected; the band is then
+  // left to the first query that needs it
+  bool chart_neighbors_reset(const internal::Stage_progress& progress) {
+    const Fast_marching_oracle_parameters& p = band_.parameters();
+    chart_neighbors_used_ = false;
+    chart_untrusted_ = 0;
+    pending_.reset(false);
+    if (!tries_charts()) return false;
+    internal::Phase_timer timer;
+    internal::Neighbor_graph graph;
+    internal::Chart_neighbor_report report;
+    const bool certified = internal::chart_natural_neighbors<m, ConcurrencyTag>(
+        band_.points(), p.chart_neighbors, p.chart_max_bend, 0.5 * band_.mean_nearest_neighbor_distance(),
+        p.resolve_crossing_pairs, graph, report, progress);
+    timer("chart neighbours");
+    if (!certified) {
+      chart_untrusted_ = report.untrusted;
+      return false;
+    }
+    neighbors_.assign(std::move(graph));
+    const typename Neighbors::Components parts = neighbors_.components();
+    if (p.expect_connected && parts.larger_than(Neighbors::attached_component_size) > 1)
+      return false;  // (the band decides: it may join them, or refuse)
+    if (parts.larger_than(0) > 1) band_.fit_surface();  // (the repair's ball queries)
+    maps_.clear();
+    band_.clear_grid();
+    chart_neighbors_used_ = true;
+    pending_.reset(true);
+    return true;
+  }
+
+  // throws Separate_surfaces when the parts of the natural-neighbour graph
+  // are separate surfaces (see internal::separate_surfaces())
+  void throw_if_separate_surfaces() const {
+    const typename Neighbors::Components parts = neighbors_.components();
+    if (parts.larger_than(Neighbors::attached_component_size) <= 1) return;
+    internal::Surface_parts found;
+    if (!internal::separate_surfaces<m>(band_.points(), band_.nearest_neighbors(), parts.of, parts.size,
+                                        Neighbors::attached_component_size, band_.point_grid(), 2. * band_.radius(),
+                                        band_.parameters().manifold_dimension, found))
+      return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "the thin band (half-width " << band_.surface_band_half_width() << ") separates the points into "
+       << found.surfaces << " surfaces (";
+    for (std::size_t s = 0; s < found.surfaces && s < 8; ++s) os << (s ? ", " : "") << found.size[s];
+    os << (found.surfaces > 8 ? ", ..." : "") << " points), each sampled on its own (most of each point's "
+       << band_.nearest_neighbors().k << " nearest neighbours on its surface) and facing each other across a gap of at least "
+       << found.gap
+       << " (the nearest points across lie off each other's tangent planes): they are separate surfaces, such "
+          "as close sheets, which the balls of radius "
+       << band_.radius() << " join but no natural neighbour crosses; subdivide each surface on its own";
+    throw Separate_surfaces(os.str(), std::move(found.part), found.surfaces);
+  }
+
+  // whether the resets try the charts' natural neighbours first
+  bool tries_charts() const {
+    return band_.parameters().chart_neighbors > 0 && band_.parameters().manifold_dimension == 2;
+  }
+
+  // builds the band (and sizes the maps) for the first query that needs it
+  // after a reset whose neighbours came from the charts; once, whichever
+  // thread asks first, the others waiting
+  void ensure_band() const {
+    if (!pending_.waiting()) return;
+    std::call_once(*pending_.once, [this] {
+#ifdef CGAL_LINKED_WITH_TBB
+      // (isolated: a thread waiting in the build's parallel loops must not
+      // take another centroid that waits for this build)
+      tbb::this_task_arena::isolate([this] { build_pending_band(internal::Stage_progress()); });
+#else
+      build_pending_band(internal::Stage_progress());
+#endif
+    });
+  }
+
+  void build_pending_band(const internal::Stage_progress& progress) const {
+    band_.build_grid(band_.parameters().surface_band_width, progress.sub(0., 0.8));
+    maps_.compute(band_, neighbors_.graph(), use_, !CentroidPolicy::local_maps_on_reset, progress.sub(0.8, 1.));
+    pending_.done();
   }
 
   // the centroid on the local chart from g (see Chart_centroids), counted
@@ -331,10 +460,14 @@ class Fast_marching_oracle {
     return false;
   }
 
-  Band band_;
+  mutable Band band_;  // (built by the first query that needs it after a chart reset)
   Projector projector_;
   Neighbors neighbors_;
-  Maps maps_;
+  mutable Maps maps_;
+  mutable internal::Pending pending_;  // (whether the band waits for a query: see ensure_band())
+  Centroid_use use_ = Centroid_use::any;
+  bool chart_neighbors_used_ = false;
+  std::size_t chart_untrusted_ = 0;
   Descent descent_;
   std::vector<std::string> warnings_;
   std::function<bool(double)> progress_;

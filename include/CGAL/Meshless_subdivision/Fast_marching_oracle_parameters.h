@@ -122,6 +122,19 @@ struct Fast_marching_oracle_parameters {
   double chart_max_bend = 0.5;
   /// the iteration on the chart stops when its step is below this many dx
   double chart_tolerance = 1e-4;
+  /// the natural neighbours of a surface (`manifold_dimension` 2) from the
+  /// local charts of its points where a criterion certifies them, each the
+  /// Delaunay star of a point among its `chart_neighbors` nearest neighbours
+  /// in its tangent plane (3 and 8 times as many where the star needs more);
+  /// when any point's star is not certified (a neighbour bends more than
+  /// `chart_max_bend` away from the tangent plane: another sheet, a thin
+  /// part, a crease, a curvature radius near the spacing, noise; or the star
+  /// could change with farther points: a boundary, a gap), or when the
+  /// certified stars split the points into parts, they come from the band's
+  /// geodesic Voronoi diagram as for other dimensions.  0: always from the
+  /// band.  The band is then built only for the queries that need it (a
+  /// centroid the chart cannot be trusted with, a geodesic distance).
+  int chart_neighbors = 12;
 };
 
 }  // namespace Meshless_subdivision

@@ -61,6 +61,16 @@ struct Fast_marching_statistics {
   /// descent on the local distance maps instead (`Chart_centroids`; every
   /// centroid with `Geodesic_centroids`)
   std::size_t chart_fallbacks = 0;
+  /// whether the natural neighbours came from the local charts
+  /// (`Fast_marching_oracle_parameters::chart_neighbors`) rather than from
+  /// the band's geodesic Voronoi diagram
+  bool chart_natural_neighbors = false;
+  /// the points whose chart star was not certified (then the neighbours of
+  /// every point came from the band; 0 when the charts were not tried)
+  std::size_t chart_untrusted_points = 0;
+  /// whether the band was built: always when the neighbours came from it,
+  /// else only when a query needed it
+  bool band_built = false;
 };
 
 }  // namespace Meshless_subdivision

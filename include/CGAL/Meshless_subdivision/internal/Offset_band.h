@@ -83,10 +83,11 @@ class Offset_band {
   }
 
   /// the first part of the band: the checks of the points, the density, the
-  /// defaults, the implicit surface (the local PCA) and the noise estimate;
-  /// clears the warnings.  `averaging`: dx from `averaging_grid_spacing_factor`.
+  /// defaults, then (unless `defer_fit`: `fit_surface()` does it when asked)
+  /// the implicit surface (the local PCA) and the noise estimate; clears the
+  /// warnings.  `averaging`: dx from `averaging_grid_spacing_factor`.
   void estimate_surface(const Point_vector<m>& points, bool averaging = false,
-                        const Stage_progress& progress = Stage_progress()) {
+                        const Stage_progress& progress = Stage_progress(), bool defer_fit = false) {
     Phase_timer timer;
     progress(0.);
     const int d = parameters_.manifold_dimension;
@@ -246,6 +247,25 @@ class Offset_band {
     }
 
     timer("knn");
+    knn_ = std::move(knn);
+    fitted_ = false;
+    noise_ = noise_amplitude_ = 0.;
+    if (!defer_fit) fit_surface();
+    progress(1.);
+  }
+
+  /// the implicit surface of the points of the last `estimate_surface()`
+  /// (the local PCA) and the noise estimate, with their warnings, if not
+  /// done yet: the band's grid, its surface distances and `point_grid()`
+  /// need them.
+  void fit_surface() {
+    if (fitted_) return;
+    Phase_timer timer;
+    const int d = parameters_.manifold_dimension;
+    const std::size_t n = points_.size();
+    const K_nearest_neighbors<m>& knn = knn_;
+    const std::size_t k = knn.k;
+    const double mean_nn = mean_nn_;
     // per-point normal-space projectors by local PCA, and the implicit surface
     // (wider where the points are sparse: see sparse_spacing_ratio)
     const double h = parameters_.surface_bandwidth_factor * mean_nn;
@@ -261,12 +281,14 @@ class Offset_band {
     // the noise: how far the points are from their implicit surface
     double noise = 0.;
     std::size_t worst = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double s = surface_distance(points_[i]);
-      if (s > noise) {
-        noise = s;
-        worst = i;
-      }
+    {
+      std::vector<double> distance(n);
+      parallel_for<ConcurrencyTag>(0, n, [&](std::size_t i) { distance[i] = surface_distance(points_[i]); });
+      for (std::size_t i = 0; i < n; ++i)
+        if (distance[i] > noise) {
+          noise = distance[i];
+          worst = i;
+        }
     }
     const double pca_noise =
         std::accumulate(pca_residuals.begin(), pca_residuals.end(), 0.) / double(n);  // the mean over the points
@@ -316,13 +338,19 @@ class Offset_band {
             "radius of curvature near the spacing), or it is noisy; the result there is not reliable";
       warnings_.push_back(os.str() + ": sample that part more densely");
     }
+    fitted_ = true;
     timer("surface");
-    progress(1.);
   }
+
+  /// returns whether the implicit surface is fitted (see `fit_surface()`).
+  bool fitted() const { return fitted_; }
+  /// returns the `pca_neighbors` nearest neighbours of every point (see `estimate_surface()`).
+  const K_nearest_neighbors<m>& nearest_neighbors() const { return knn_; }
 
   /// the second part of the band: the sparse grid of the union of balls,
   /// with a thin band of half-width `surface_band_width` dx (0: none)
   void build_grid(double surface_band_width, const Stage_progress& progress = Stage_progress()) {
+    fit_surface();
     Phase_timer timer;
     // The thin band keeps the vertices within w of the implicit surface.
     const bool thin = surface_band_width > 0.;
@@ -372,6 +400,13 @@ class Offset_band {
     timer("band");
   }
 
+  /// drops the grid (after `estimate_surface()`, when the natural
+  /// neighbours come without it; `build_grid()` may follow later).
+  void clear_grid() {
+    grid_ = Grid();
+    surface_band_half_width_ = 0.;
+  }
+
   /// returns whether `points` extend the points of the last build: more
   /// points, of which the first are those points, unchanged (the set that
   /// a refinement of them makes), with a thin band built for them.
@@ -393,6 +428,7 @@ class Offset_band {
   /// regular), and the spacing becomes the grid's.  Returns false when a
   /// test fails; the grid, perhaps restricted, must then be built again.
   bool reuse_grid() {
+    fit_surface();
     Phase_timer timer;
     const double grid_dx = grid_.spacing();
     if (!(grid_dx <= max_grid_coarsening * dx_ && grid_dx * max_grid_coarsening >= dx_)) return false;
@@ -512,6 +548,8 @@ class Offset_band {
   std::vector<double> radii_;
   std::vector<double> local_spacings_;
   Implicit_surface<m> surface_;
+  K_nearest_neighbors<m> knn_;  // (the PCA's neighbours, kept for fit_surface())
+  bool fitted_ = false;
   double surface_band_half_width_ = 0.;
   double noise_amplitude_ = 0.;
   double mean_nn_ = 0.;

@@ -24,6 +24,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -55,6 +56,9 @@ class Voronoi_neighbors {
 
   /// the graph of `n` points with the natural-neighbour pairs given.
   void assign(std::size_t n, const std::vector<std::array<std::size_t, 2>>& pairs) { graph_.assign(n, pairs); }
+
+  /// the graph given.
+  void assign(Neighbor_graph graph) { graph_ = std::move(graph); }
 
   /// computes the natural neighbours from the discrete geodesic Voronoi
   /// diagram of the band (filtered by `min_contact_fraction` and

@@ -13,8 +13,11 @@
 #endif
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <type_traits>
 
 namespace CGAL {
@@ -93,6 +96,27 @@ void parallel_for_reporting(std::size_t n, const F& f, const Stage_progress& pro
       },
       std::max<std::size_t>(1, (n + chunks - 1) / chunks));
 }
+
+/// A job left for later and done once, by whichever thread asks first
+/// (`std::call_once` on `once`), the others waiting; a copy waits as the
+/// original does, with a flag of its own.
+struct Pending {
+  std::atomic<bool> flag{false};
+  std::unique_ptr<std::once_flag> once{new std::once_flag};
+  Pending() = default;
+  Pending(const Pending& other) : flag(other.flag.load()) {}
+  Pending& operator=(const Pending& other) {
+    reset(other.flag.load());
+    return *this;
+  }
+  /// leaves the job for later (`waiting`) or drops it, with a new flag.
+  void reset(bool waiting) {
+    once.reset(new std::once_flag);
+    flag.store(waiting, std::memory_order_release);
+  }
+  bool waiting() const { return flag.load(std::memory_order_acquire); }
+  void done() { flag.store(false, std::memory_order_release); }
+};
 
 }  // namespace internal
 }  // namespace Meshless_subdivision
