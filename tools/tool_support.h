@@ -365,6 +365,11 @@ inline std::string describe_band(const MS::Fast_marching_statistics& s) {
     os << "natural neighbours from the local charts (every chart certified), no band built";
     return os.str();
   }
+  if (!s.band_built) {
+    // (the natural neighbours given: the simplification's)
+    os << "natural neighbours given, no band built yet (it is built when a centroid or a distance needs it)";
+    return os.str();
+  }
   if (s.chart_natural_neighbors) os << "natural neighbours from the local charts; ";
   os << "grid spacing dx = " << s.grid_spacing << ", band radius r = " << s.band_radius << ", band half-width "
      << s.surface_band_half_width << ", " << s.band_vertices << " band vertices";
