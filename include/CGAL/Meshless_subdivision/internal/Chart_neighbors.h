@@ -33,14 +33,13 @@ namespace Meshless_subdivision {
 namespace internal {
 
 /// Why a point's chart was not trusted (`Chart_neighbor_report`).
-enum class Chart_failure : unsigned char { none, bend, open_star, reach, asymmetric };
+enum class Chart_failure : unsigned char { none, bend, open_star, reach };
 
 /// What `chart_natural_neighbors()` found.
 struct Chart_neighbor_report {
   std::size_t untrusted = 0;      // points whose star is not certified
   std::size_t first = 0;          // the first of them
   Chart_failure reason = Chart_failure::none;  // the first one's reason
-  std::size_t asymmetric = 0;     // pairs in one point's star only (kept; the crossing rule decides)
 };
 
 /// The star of the origin among the points `q` of the plane (none at the
@@ -241,7 +240,6 @@ bool chart_natural_neighbors(const Point_vector<m>& points, int neighbors, doubl
     std::size_t b = a + 1;
     double sum = directed[a].second;
     while (b < directed.size() && directed[b].first == directed[a].first) sum += directed[b++].second;
-    if (b - a == 1) ++report.asymmetric;
     contacts.push_back({directed[a].first, std::size_t(std::llround(1e6 * sum / double(b - a) / mean))});
     a = b;
   }
