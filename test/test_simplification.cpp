@@ -246,6 +246,17 @@ TEST(Farthest_point_simplification, Sphere20000To2144) {
             << recall * 100. << "%, extra " << extra * 100. << "%\n";
   EXPECT_GE(recall, 0.95);
   EXPECT_LE(extra, 0.05);
+
+  // the grid follows the base spacing wanted: dx = 1/8 of the input's mean
+  // nearest-neighbour distance times sqrt(20000 / 2144), not the input's 1/4
+  internal::Offset_band<3> input_band(prm.band);
+  input_band.estimate_surface(pts);
+  const double expected_dx =
+      prm.base_grid_spacing_factor * std::sqrt(20000. / 2144.) * input_band.mean_nearest_neighbor_distance();
+  std::cout << "  grid spacing " << res.grid_spacing << " = " << res.grid_spacing / input_band.dx()
+            << " x the input band's\n";
+  EXPECT_NEAR(res.grid_spacing, expected_dx, 1e-12 * expected_dx);
+  EXPECT_GT(res.grid_spacing, 1.5 * input_band.dx());
 }
 
 // A dense cloud in rows much closer along a row than the rows are apart
@@ -294,6 +305,7 @@ TEST(Farthest_point_simplification, StoppingRules) {
   const Point_vector<3>& pts = sphere_2000();
   Farthest_point_simplification_parameters prm;
   prm.size = 300;
+  prm.base_grid_spacing_factor = 0.;  // one band for every stopping rule (a size would coarsen it)
   prm.first = 1234;
   const auto sized = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
   ASSERT_EQ(sized.indices.size(), 300u);
@@ -306,6 +318,7 @@ TEST(Farthest_point_simplification, StoppingRules) {
   // a spacing between the radii of 200 and 199 points: exactly 200 points
   Farthest_point_simplification_parameters sp;
   sp.first = 1234;
+  sp.base_grid_spacing_factor = 0.;
   sp.spacing = 0.5 * (sized.covering_radii[199] + sized.covering_radii[198]);
   ASSERT_LT(sized.covering_radii[199], sized.covering_radii[198]);
   const auto spaced = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, sp);
@@ -344,8 +357,10 @@ TEST(Farthest_point_simplification, StoppingRules) {
 // value), which reorders the farthest point's near-ties: the first choices
 // agree (15 for the cube rotation, 9 for a generic one, measured; it was 131
 // and 26 with an earlier band, which shows how chaotic the order of
-// near-ties is), then mostly the same points (139 and 103 of 150 measured),
-// and the same covering radius within 1%.
+// near-ties is), then many of the same points (150 and 69 of 150 measured
+// on the default grid, which the size of 150 coarsens to 0.46 of the
+// input's spacing; 139 and 103 on the input's own grid, 0.25), and the same
+// covering radius within 1.5% (1.1% measured for the generic rotation).
 TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   const Point_vector<3>& pts = bumpy_2000();
   Farthest_point_simplification_parameters prm;
@@ -406,7 +421,7 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   }
   EXPECT_GE(prefix(r1.indices), 5u);
   EXPECT_GE(shared(r1.indices), 130u);
-  EXPECT_NEAR(r1.covering_radius, ref.covering_radius, 0.01 * ref.covering_radius);
+  EXPECT_NEAR(r1.covering_radius, ref.covering_radius, 0.015 * ref.covering_radius);
   EXPECT_EQ(s1.indices, ref.indices);
   EXPECT_EQ(s1.covering_radius, 2. * ref.covering_radius);
   EXPECT_EQ(s1.natural_neighbor_pairs, ref.natural_neighbor_pairs);
@@ -415,8 +430,8 @@ TEST(Farthest_point_simplification, InvariantUnderRotationsAndScalings) {
   // float roundings (measured 9e-8 relative)
   EXPECT_NEAR(s2.covering_radius, 3.7 * ref.covering_radius, 1e-6 * 3.7 * ref.covering_radius);
   EXPECT_GE(prefix(r2.indices), 5u);
-  EXPECT_GE(shared(r2.indices), 95u);  // 63%
-  EXPECT_NEAR(r2.covering_radius, ref.covering_radius, 0.01 * ref.covering_radius);
+  EXPECT_GE(shared(r2.indices), 55u);  // 37%
+  EXPECT_NEAR(r2.covering_radius, ref.covering_radius, 0.015 * ref.covering_radius);
 }
 
 // The Clifford torus (cos a, sin a, cos b, sin b) / sqrt 2 in R^4, a flat
@@ -496,6 +511,7 @@ TEST(Farthest_point_simplification, CliffordTorusInR4) {
   // the spacing rule in R^4: 30 points (the prefix of the sized run)
   Farthest_point_simplification_parameters sp = prm;
   sp.size = 0;
+  sp.band.grid_spacing = res.grid_spacing;  // the sized run's band (its size coarsened the grid)
   sp.spacing = res.covering_radii[29];
   const auto spaced = farthest_point_simplification<4, CGAL::Parallel_tag>(pts, sp);
   EXPECT_LE(spaced.covering_radius, sp.spacing);

@@ -94,6 +94,21 @@ struct Farthest_point_simplification_parameters {
     p.pca_neighbors = 20;
     return p;
   }
+  /// the grid of the band, relative to the spacing of the base points
+  /// wanted.  When `size` is given and `band.grid_spacing` is 0, the band's
+  /// `grid_spacing_factor` f (times the mean nearest-neighbour distance of
+  /// the input) becomes max(f, min(2 f, `base_grid_spacing_factor` (n /
+  /// size)^(1/d))), n the input points and d the manifold dimension: the
+  /// base points are expected about (n / size)^(1/d) input spacings apart,
+  /// so the default 1/8 makes dx about half the grid spacing that the oracle
+  /// chooses for the base set (1/4 of its spacing), and no finer than the
+  /// input needs.  A grid coarser by a factor c has about c^-3 as many
+  /// vertices in R^3.  Measured on armadillo's 26002 vertices to 2000
+  /// points (f = 0.45): 1.19 M band vertices instead of 6.14 M, the
+  /// simplification 4.0 s instead of 21.5 s, covering radius 3.192 instead
+  /// of 3.160.  0 keeps `band.grid_spacing_factor`; with `spacing` alone
+  /// (no `size`) the factor is kept too.
+  double base_grid_spacing_factor = 0.125;
   /// optional: called after each choice (the first one included, at most
   /// about a thousand times in all) with the `Progress` of the phase
   /// "simplification" (one iteration, one step), whose fraction is the
@@ -146,6 +161,22 @@ struct Farthest_point_simplification_result {
   double band_seconds = 0.;
 };
 
+namespace internal {
+/// the band of `farthest_point_simplification()` on `n` points: `band` with
+/// its grid spacing factor raised after `base_grid_spacing_factor`
+inline Fast_marching_oracle_parameters simplification_band(const Farthest_point_simplification_parameters& p,
+                                                          std::size_t n) {
+  Fast_marching_oracle_parameters band = p.band;
+  const int d = band.manifold_dimension;
+  if (p.size > 0 && band.grid_spacing <= 0. && p.base_grid_spacing_factor > 0. && d > 0 && n > p.size) {
+    const double f = band.grid_spacing_factor;
+    const double wanted = p.base_grid_spacing_factor * std::pow(double(n) / double(p.size), 1. / double(d));
+    band.grid_spacing_factor = std::max(f, std::min(2. * f, wanted));
+  }
+  return band;
+}
+}  // namespace internal
+
 /// \ingroup PkgMeshlessSubdivisionSimplification
 /// Intrinsic farthest point simplification (Moenning and Dodgson; paper
 /// Sec. 5.2): chooses base points among `points`, one at a time, each at the
@@ -187,8 +218,10 @@ struct Farthest_point_simplification_result {
 /// the max-heap add O(n log(size) log n).  Memory: the band's grid and one
 /// labelled march (22 bytes per vertex slot), plus 4 bytes per slot and
 /// 12 2^m bytes per input point for the point-vertex attachments.  On 20000
-/// points of the unit sphere (2 million band vertices), 2144 points took
-/// 10 to 19 s on a shared 2-core machine, of which 3 to 7 s built the band.
+/// points of the unit sphere, 2144 points took 2.3 to 2.6 s on a shared
+/// 2-core machine, of which 0.8 s built the band (0.87 million vertices, on
+/// the grid coarsened by `base_grid_spacing_factor`; 5.5 s and 2.06 million
+/// on the dense cloud's grid).
 /// Sequential except for building the band (on `ConcurrencyTag`); the result
 /// does not depend on the number of threads.
 ///
@@ -223,7 +256,7 @@ Farthest_point_simplification_result farthest_point_simplification(
   typedef std::chrono::steady_clock Clock;
   const Clock::time_point start = Clock::now();
   const std::size_t n = points.size();
-  internal::Offset_band<m, ConcurrencyTag> band(parameters.band);  // checks the manifold dimension
+  internal::Offset_band<m, ConcurrencyTag> band(internal::simplification_band(parameters, n));  // checks the manifold dimension
   const int d = parameters.band.manifold_dimension;
   const std::size_t min_size = std::size_t(d + 2);
   const char* what = "farthest point simplification: ";
