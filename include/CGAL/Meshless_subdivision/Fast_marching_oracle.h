@@ -30,11 +30,6 @@
 
 #include <CGAL/tags.h>
 
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/task_arena.h>
-#endif
-
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -423,18 +418,10 @@ class Fast_marching_oracle {
 
   // builds the band (and sizes the maps) for the first query that needs it
   // after a reset whose neighbours came from the charts; once, whichever
-  // thread asks first, the others waiting
+  // thread asks first, the others helping with its loops (see internal::Pending)
   void ensure_band() const {
     if (!pending_.waiting()) return;
-    std::call_once(*pending_.once, [this] {
-#ifdef CGAL_LINKED_WITH_TBB
-      // (isolated: a thread waiting in the build's parallel loops must not
-      // take another centroid that waits for this build)
-      tbb::this_task_arena::isolate([this] { build_pending_band(internal::Stage_progress()); });
-#else
-      build_pending_band(internal::Stage_progress());
-#endif
-    });
+    pending_.run_once([this] { build_pending_band(internal::Stage_progress()); });
   }
 
   void build_pending_band(const internal::Stage_progress& progress) const {

@@ -14,6 +14,7 @@
 #include <CGAL/Meshless_subdivision/internal/Implicit_surface.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/band_input.h>
 #include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/parallel.h>
 
@@ -93,104 +94,17 @@ class Offset_band {
     const int d = parameters_.manifold_dimension;
     const std::size_t n = points.size();
     warnings_.clear();
-    if (n < std::size_t(d + 2))
-      throw std::invalid_argument("the fast-marching oracle needs at least " + std::to_string(d + 2) +
-                                  " points, got " + std::to_string(n));
-    {
-      // The tangent space of a point is fitted to its pca_neighbors nearest
-      // neighbours, which must be a small part of the cloud: with fewer points
-      // they span it, and the refined points collapse toward its centre (the
-      // 4 vertices of a regular tetrahedron came out as the origin; 5 to 12
-      // points of the unit sphere as points 0.9 to 1 inside it).
-      const std::size_t neighbourhood = std::size_t(std::max(parameters_.pca_neighbors, 3)) + 1;
-      if (n < 2 * neighbourhood)
-        throw std::invalid_argument(
-            "too few points for a neighbourhood: the tangent space of a point is fitted to its " +
-            std::to_string(neighbourhood - 1) +
-            " nearest neighbours (pca_neighbors), which must be a small part of the cloud, so the oracle needs "
-            "at least " +
-            std::to_string(2 * neighbourhood) + " points, got " + std::to_string(n) + "; give more points");
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (!points[i].allFinite())
-        throw std::invalid_argument("point " + std::to_string(i) + " has a NaN or infinite coordinate");
-    {
-      // coordinates whose squared differences overflow a double
-      double largest = 0.;
-      std::size_t at = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        if (points[i].cwiseAbs().maxCoeff() > largest) {
-          largest = points[i].cwiseAbs().maxCoeff();
-          at = i;
-        }
-      if (largest > 1e150) {
-        std::ostringstream os;
-        os.precision(3);
-        os << "point " << at << " has a coordinate of magnitude " << largest
-           << ": the squared distances between such points overflow a double (beyond 1.8e308); scale the points "
-              "down, within about 1e150 of the origin (the result scales with them)";
-        throw std::invalid_argument(os.str());
-      }
-    }
+    check_band_points<m>(points, d, parameters_.pca_neighbors);
     points_ = points;
 
     // nearest neighbours: duplicates, the density, the local PCA
     K_nearest_neighbors<m> knn;
     const std::size_t k = std::min<std::size_t>(std::max(parameters_.pca_neighbors, 3), n - 1);
     knn.template compute<ConcurrencyTag>(points_, k);
-    double mean_nn = 0.;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (knn.distance[i * k] == 0.) {
-        std::size_t j = knn.index[i * k];
-        std::ostringstream os;
-        os << "points " << std::min(i, j) << " and " << std::max(i, j);
-        if (points[i] == points[j])
-          os << " are the same point; remove duplicate points from the input";
-        else
-          os << " are distinct, but so close that their squared distance underflows to 0 in a double "
-                "(coordinates that differ by less than about 1e-154); scale the points up";
-        throw std::invalid_argument(os.str());
-      }
-      mean_nn += knn.distance[i * k];
-    }
-    mean_nn /= double(n);
+    const double mean_nn = mean_distinct_spacing<m>(points, knn);
     mean_nn_ = mean_nn;
     local_spacings_ = internal::local_spacings(knn);
-    if (!(mean_nn > 1e-150)) {
-      std::ostringstream os;
-      os.precision(3);
-      os << "the points are too close together for a double: the mean distance from a point to its nearest "
-            "neighbour is "
-         << mean_nn << ", and the squares of the grid's distances underflow; scale the points up";
-      throw std::invalid_argument(os.str());
-    }
-    const bool coarse = averaging && parameters_.averaging_grid_spacing_factor > 0.;
-    const double factor = coarse ? parameters_.averaging_grid_spacing_factor : parameters_.grid_spacing_factor;
-    const char* factor_name = coarse ? "averaging_grid_spacing_factor" : "grid_spacing_factor";
-    dx_ = parameters_.grid_spacing > 0. ? parameters_.grid_spacing : factor * mean_nn;
-    if (!(dx_ > 0.) || !std::isfinite(dx_)) throw std::invalid_argument("the grid spacing must be positive");
-    if (dx_ > mean_nn) {
-      // A grid coarser than the points loses their Voronoi cells (on 400
-      // points of the sphere, 147 cells have no grid vertex at 2 times the
-      // mean spacing, 373 at 4 times), and the queries of the implicit
-      // surface around a block visit (dx / spacing)^m cells of the points'
-      // hash grid: dx = 100 on the unit sphere runs for hours.
-      std::ostringstream os;
-      os.precision(4);
-      if (parameters_.grid_spacing > 0.)
-        os << "grid_spacing " << dx_;
-      else
-        os << "the grid spacing " << dx_ << " (" << factor_name << " " << factor
-           << " times the mean nearest-neighbour distance)";
-      os << " is larger than the mean distance " << mean_nn
-         << " from a point to its nearest neighbour: the grid cannot resolve the points (their Voronoi cells "
-            "fall between its vertices); give a grid spacing of at most that distance ("
-         << factor_name << " at most 1; the default factor is "
-         << (coarse ? Fast_marching_oracle_parameters().averaging_grid_spacing_factor
-                    : Fast_marching_oracle_parameters().grid_spacing_factor)
-         << ")";
-      throw std::invalid_argument(os.str());
-    }
+    dx_ = band_grid_spacing(parameters_, mean_nn, averaging);
     if (!parameters_.point_radii.empty()) {
       if (parameters_.point_radii.size() != n)
         throw std::invalid_argument("point_radii has " + std::to_string(parameters_.point_radii.size()) +
@@ -202,28 +116,10 @@ class Offset_band {
         r_default = std::max(r_default, knn.distance[i * k + std::min<std::size_t>(2, k - 1)]);
       r_default += 2. * dx_;
       double r = parameters_.band_radius;
-      if (r > 0.) {
-        // a band of balls wider than the cloud fills its hull: refused before the grid is sized
-        Vector lo = points_[0], hi = points_[0];
-        for (const Vector& p : points_) {
-          lo = lo.cwiseMin(p);
-          hi = hi.cwiseMax(p);
-        }
-        const double diameter = (hi - lo).norm();
-        if (r > diameter) {
-          std::ostringstream os;
-          os.precision(4);
-          os << "band_radius " << r << " is larger than the diameter " << diameter
-             << " of the points (the diagonal of their bounding box): the band would fill their hull, and its "
-                "distances would be straight lines; give a band radius of a few point spacings (the default here "
-                "is "
-             << r_default << ": the largest distance from a point to its third nearest neighbour plus 2 grid "
-                             "spacings)";
-          throw std::invalid_argument(os.str());
-        }
-      } else {
+      if (r > 0.)
+        check_band_radius<m>(points_, r, r_default);
+      else
         r = r_default;
-      }
       radii_.assign(n, r);
     }
     r_ = *std::max_element(radii_.begin(), radii_.end());

@@ -335,40 +335,8 @@ class Sparse_band_grid {
     }
     std::vector<std::array<std::uint32_t, 2>>().swap(meets);
     parallel_for_reporting<ConcurrencyTag>(block_coords_.size(), [&](std::size_t blk) {
-      const auto& bc = block_coords_[blk];
-      std::uint32_t marked = 0;
-      for (std::size_t k = first_meet[blk]; k < first_meet[blk + 1] && marked < block_size; ++k) {
-        const std::size_t i = meeting[k];
-        const double r2 = radii[i] * radii[i];
-        const Vector<m>& p = points[i];
-        // the squared offsets along each axis of the block's 4 coordinates
-        // on it, summed per vertex in the order of the axes
-        double t2[m][block_side];
-        double farthest = 0.;  // (a floating-point sum does not decrease with its terms)
-        for (int a = 0; a < m; ++a) {
-          double largest = 0.;
-          for (std::uint32_t c = 0; c < block_side; ++c) {
-            const double t = origin_[a] + dx * double(std::int64_t(bc[a]) * block_side + c) - p[a];
-            t2[a][c] = t * t;
-            largest = std::max(largest, t2[a][c]);
-          }
-          farthest += largest;
-        }
-        if (farthest <= r2) {  // the ball holds the whole block
-          std::fill(flags_.begin() + std::ptrdiff_t(blk * block_size),
-                    flags_.begin() + std::ptrdiff_t((blk + 1) * block_size), std::uint8_t(1));
-          break;
-        }
-        for (std::uint32_t l = 0; l < block_size; ++l) {
-          if (flags_[blk * block_size + l]) continue;  // (already in an earlier ball)
-          double d2 = 0.;
-          for (int a = 0; a < m; ++a) d2 += t2[a][(l >> (2 * a)) & 3u];
-          if (d2 <= r2) {
-            flags_[blk * block_size + l] = 1;
-            ++marked;
-          }
-        }
-      }
+      Blocks::mark_balls(origin_, dx, block_coords_[blk], meeting.data() + first_meet[blk],
+                         meeting.data() + first_meet[blk + 1], points, radii, flags_.data() + blk * block_size);
     }, progress.sub(0.3, 0.45));
     // the filter of the vertices (the blocks dropped above hold none)
     filter_vertices<ConcurrencyTag>(distance_near, max_distance, progress.sub(0.45, 1.));

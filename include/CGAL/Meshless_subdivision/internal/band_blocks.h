@@ -133,6 +133,47 @@ struct Band_blocks {
       if (i == m) return;
     }
   }
+
+  // marks in `flags` (the block's block_size flags) the vertices of the
+  // block of coordinates `bc` within the balls of the points
+  // [first, last) (indices into `points` and `radii`), until every vertex
+  // is marked
+  static void mark_balls(const Vector<m>& org, double dx, const std::array<std::int32_t, m>& bc,
+                         const std::uint32_t* first, const std::uint32_t* last, const Point_vector<m>& points,
+                         const std::vector<double>& radii, std::uint8_t* flags) {
+    std::uint32_t marked = 0;
+    for (const std::uint32_t* k = first; k != last && marked < block_size; ++k) {
+      const std::size_t i = *k;
+      const double r2 = radii[i] * radii[i];
+      const Vector<m>& p = points[i];
+      // the squared offsets along each axis of the block's 4 coordinates
+      // on it, summed per vertex in the order of the axes
+      double t2[m][block_side];
+      double farthest = 0.;  // (a floating-point sum does not decrease with its terms)
+      for (int a = 0; a < m; ++a) {
+        double largest = 0.;
+        for (std::uint32_t c = 0; c < block_side; ++c) {
+          const double t = org[a] + dx * double(std::int64_t(bc[a]) * block_side + c) - p[a];
+          t2[a][c] = t * t;
+          largest = std::max(largest, t2[a][c]);
+        }
+        farthest += largest;
+      }
+      if (farthest <= r2) {  // the ball holds the whole block
+        std::fill(flags, flags + block_size, std::uint8_t(1));
+        break;
+      }
+      for (std::uint32_t l = 0; l < block_size; ++l) {
+        if (flags[l]) continue;  // (already in an earlier ball)
+        double d2 = 0.;
+        for (int a = 0; a < m; ++a) d2 += t2[a][(l >> (2 * a)) & 3u];
+        if (d2 <= r2) {
+          flags[l] = 1;
+          ++marked;
+        }
+      }
+    }
+  }
 };
 
 }  // namespace internal

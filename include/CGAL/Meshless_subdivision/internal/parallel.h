@@ -9,6 +9,7 @@
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/collaborative_call_once.h>
 #include <tbb/parallel_for.h>
 #endif
 
@@ -19,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <type_traits>
+#include <utility>
 
 namespace CGAL {
 namespace Meshless_subdivision {
@@ -98,11 +100,18 @@ void parallel_for_reporting(std::size_t n, const F& f, const Stage_progress& pro
 }
 
 /// A job left for later and done once, by whichever thread asks first
-/// (`std::call_once` on `once`), the others waiting; a copy waits as the
-/// original does, with a flag of its own.
+/// (`run_once()`), the others waiting; with TBB the waiting threads take
+/// part in the job's parallel loops (`tbb::collaborative_call_once`), and
+/// take no other work meanwhile.  A copy waits as the original does, with
+/// a flag of its own.
 struct Pending {
+#ifdef CGAL_LINKED_WITH_TBB
+  typedef tbb::collaborative_once_flag Once_flag;
+#else
+  typedef std::once_flag Once_flag;
+#endif
   std::atomic<bool> flag{false};
-  std::unique_ptr<std::once_flag> once{new std::once_flag};
+  std::unique_ptr<Once_flag> once{new Once_flag};
   Pending() = default;
   Pending(const Pending& other) : flag(other.flag.load()) {}
   Pending& operator=(const Pending& other) {
@@ -111,11 +120,20 @@ struct Pending {
   }
   /// leaves the job for later (`waiting`) or drops it, with a new flag.
   void reset(bool waiting) {
-    once.reset(new std::once_flag);
+    once.reset(new Once_flag);
     flag.store(waiting, std::memory_order_release);
   }
   bool waiting() const { return flag.load(std::memory_order_acquire); }
   void done() { flag.store(false, std::memory_order_release); }
+  /// runs `job` unless it ran already (an exception leaves it to run again).
+  template <class F>
+  void run_once(F&& job) {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::collaborative_call_once(*once, std::forward<F>(job));
+#else
+    std::call_once(*once, std::forward<F>(job));
+#endif
+  }
 };
 
 }  // namespace internal
