@@ -312,6 +312,13 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
           MS::Point_vector<M> chosen;
           chosen.reserve(r.indices.size());
           for (std::size_t i : r.indices) chosen.push_back(pts[i]);
+          if (oracle != "sphere") {  // (the exact sphere is its own surface)
+            MS::Alexa_adamson_parameters projection;
+            projection.manifold_dimension = settings.band.manifold_dimension;
+            std::string coarse =
+                meshless_runs::coarse_base_set_warning<M>(pts, chosen, projection, "the points", "simplify=");
+            if (!coarse.empty()) warnings.push_back(std::move(coarse));
+          }
           pts.swap(chosen);
           pairs = std::move(r.natural_neighbor_pairs);
         }

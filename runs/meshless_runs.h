@@ -121,6 +121,28 @@ template <int m>
 MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
                                                          const MS::Farthest_point_simplification_parameters& parameters);
 
+/// the largest gap, relative to the input's bounding-box diagonal, that
+/// 99% of the input's points may keep from the surface of a base set chosen
+/// among them before `coarse_base_set_warning()` warns
+constexpr double max_base_set_gap = 0.01;
+
+/// the warning that the base set `base`, chosen among `input` (`what`
+/// names the input), is too coarse for the shape, or "" when it is not: when
+/// 1% of the input's points lie more than `max_base_set_gap` of its
+/// bounding-box diagonal from the surface of `base` (`MS::base_set_gap()`
+/// with the projector's settings `projection`).  The subdivision follows
+/// that surface, so its output cannot come nearer the shape.  `base` must
+/// be in the order of its farthest point simplification: the gap of its
+/// first half, a base set too, gives the gap's fall with the size, from
+/// which the warning names the base size that would do (as `option`
+/// followed by the size: "--simplify ", "simplify="), or says that a part
+/// of the shape is thinner than the base set's spacing when the gap hardly
+/// falls (size^-0.25 or slower).
+template <int m>
+std::string coarse_base_set_warning(const MS::Point_vector<m>& input, const MS::Point_vector<m>& base,
+                                    const MS::Alexa_adamson_parameters& projection, const std::string& what,
+                                    const std::string& option);
+
 /// the part of each point of `points` (`MS::find_point_parts<m>(points)`
 /// with the default criterion), numbered from 0 in the order of the parts'
 /// first points.

@@ -590,6 +590,41 @@ else
   else
     fail "meshless_subdivide --simplify 400" "exit $?; $(head -c 300 "$work/stderr")"
   fi
+  ! grep -q "too coarse" "$work/stderr" &&
+    pass "meshless_subdivide --simplify 400 of the sphere: no coarse-base warning" ||
+    fail "meshless_subdivide --simplify 400 of the sphere warns of a coarse base set" "$(grep "too coarse" "$work/stderr" | head -c 400)"
+  # a thin torus (tube radius 0.06 around a circle of radius 1, 200 x 12
+  # points): 60 base points, 0.2 apart, cannot hold the tube, 1200 can
+  awk 'BEGIN { pi = atan2(0, -1);
+    for (i = 0; i < 200; i++) for (j = 0; j < 12; j++) {
+      a = 2 * pi * (i + 0.5 * (j % 2)) / 200; b = 2 * pi * j / 12; r = 1 + 0.06 * cos(b);
+      printf "%.17g %.17g %.17g\n", r * cos(a), r * sin(a), 0.06 * sin(b) } }' > "$work/thin_torus.xyz"
+  if run "$work/thin_torus.xyz" "$work/thin_torus_60.xyz" --simplify 60; then
+    grep -q "base set of 60 points is too coarse" "$work/stderr" && grep -q "thinner than the base set's spacing" "$work/stderr" &&
+      pass "meshless_subdivide --simplify 60 of a thin torus warns that the base set is too coarse for a thin part" ||
+      fail "meshless_subdivide --simplify 60 of a thin torus: no coarse-base warning" "$(head -c 600 "$work/stderr")"
+  else
+    fail "meshless_subdivide --simplify 60 of a thin torus" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
+  # 20 sphere points: too coarse, and the size the warning names is not
+  if run "$work/sphere_dense.xyz" "$work/sphere_20.xyz" --simplify 20 --iterations 0; then
+    k=$(grep "base set of 20 points is too coarse" "$work/stderr" | grep -o "give --simplify [0-9]*" | grep -o "[0-9]*$")
+    if [ -n "$k" ] && run "$work/sphere_dense.xyz" "$work/sphere_k.xyz" --simplify "$k" --iterations 0 &&
+      ! grep -q "too coarse" "$work/stderr"; then
+      pass "meshless_subdivide --simplify 20 of $ns sphere points warns and names --simplify $k, which does not warn"
+    else
+      fail "meshless_subdivide --simplify 20 of the sphere: the size named ('$k')" "$(head -c 600 "$work/stderr")"
+    fi
+  else
+    fail "meshless_subdivide --simplify 20 of the sphere" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
+  if run "$work/thin_torus.xyz" "$work/thin_torus_1200.xyz" --simplify 1200; then
+    ! grep -q "too coarse" "$work/stderr" &&
+      pass "meshless_subdivide --simplify 1200 of a thin torus: no coarse-base warning" ||
+      fail "meshless_subdivide --simplify 1200 of a thin torus warns of a coarse base set" "$(grep "too coarse" "$work/stderr" | head -c 400)"
+  else
+    fail "meshless_subdivide --simplify 1200 of a thin torus" "exit $?; $(head -c 300 "$work/stderr")"
+  fi
   o="$work/refused.ply"
   expect_refusal "meshless_subdivide --simplify beyond the input" 2 "--simplify" "$work/sphere_fm.xyz" "$o" --simplify 500
   expect_refusal "meshless_subdivide --simplify 2" 2 "--simplify" "$work/sphere_fm.xyz" "$o" --simplify 2

@@ -11,6 +11,7 @@
 
 #include <CGAL/Meshless_subdivision/Exact_sphere_oracle.h>
 #include <CGAL/Meshless_subdivision/Fast_marching_oracle.h>
+#include <CGAL/Meshless_subdivision/base_set_gap.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 #include <CGAL/Meshless_subdivision/internal/Fast_marching.h>
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
@@ -257,6 +258,58 @@ TEST(Farthest_point_simplification, Sphere20000To2144) {
             << " x the input band's\n";
   EXPECT_NEAR(res.grid_spacing, expected_dx, 1e-12 * expected_dx);
   EXPECT_GT(res.grid_spacing, 1.5 * input_band.dx());
+}
+
+// The gap between a dense cloud and its base set's surface, on the unit
+// sphere: every dense point is on the sphere, so its gap is at least the
+// distance of its projection from the sphere, | |proj(p)| - 1 |, computed
+// here by the test's own projector; the base set chosen from 20000 points
+// (2144 of them) keeps 99% of the points within 0.1% of the radius (3.1e-5
+// measured), its
+// first 12 points (its prefix, a coarse base set) are much farther; the gap
+// scales with the points; every k-th point is measured.
+TEST(Base_set_gap, FineBaseSetsFollowTheSurfaceCoarseOnesDoNot) {
+  const Point_vector<3>& dense = sphere_20000();
+  Farthest_point_simplification_parameters prm;
+  prm.size = 2144;
+  const Point_vector<3> fine = farthest_point_simplified<3, CGAL::Parallel_tag>(dense, prm);
+  const Point_vector<3> coarse(fine.begin(), fine.begin() + 12);
+  const Base_set_gap g = base_set_gap<3, CGAL::Parallel_tag>(dense, fine, Alexa_adamson_projector<3>(), 0);
+  const Base_set_gap c = base_set_gap<3, CGAL::Parallel_tag>(dense, coarse, Alexa_adamson_projector<3>(), 0);
+  EXPECT_EQ(g.measured, 20000u);
+  EXPECT_EQ(g.unprojected, 0u);
+  Alexa_adamson_projector<3> projector;
+  projector.reset(fine);
+  double radial_max = 0., radial_mean = 0.;
+  for (const Vector<3>& p : dense) {
+    const double e = std::abs(projector.project(p).norm() - 1.);
+    radial_max = std::max(radial_max, e);
+    radial_mean += e / double(dense.size());
+  }
+  std::cout << "gap of 20000 sphere points from the surface of 2144 of them: mean " << g.mean << ", 99% "
+            << g.quantile_99 << ", max " << g.max << " (radial: mean " << radial_mean << ", max " << radial_max
+            << "); from 12 of them: mean " << c.mean << ", 99% " << c.quantile_99 << ", max " << c.max << "\n";
+  EXPECT_GE(g.max, radial_max);
+  EXPECT_GE(g.mean, radial_mean);
+  EXPECT_LE(g.mean, 1.5 * radial_mean + 1e-4);
+  EXPECT_LE(g.quantile_99, g.max);
+  EXPECT_GE(g.quantile_99, g.mean);
+  EXPECT_LT(g.quantile_99, 1e-3);
+  EXPECT_GT(c.quantile_99, 10. * g.quantile_99);
+  EXPECT_EQ((dense[g.farthest] - projector.project(dense[g.farthest])).norm(), g.max);
+  // scaled by 3.7: the same gaps, scaled (to the projector's roundings)
+  Point_vector<3> dense_s, fine_s;
+  for (const Vector<3>& p : dense) dense_s.push_back(3.7 * p);
+  for (const Vector<3>& p : fine) fine_s.push_back(3.7 * p);
+  const Base_set_gap s = base_set_gap<3, CGAL::Parallel_tag>(dense_s, fine_s, Alexa_adamson_projector<3>(), 0);
+  EXPECT_NEAR(s.mean, 3.7 * g.mean, 1e-6 * 3.7 * g.mean);
+  EXPECT_NEAR(s.quantile_99, 3.7 * g.quantile_99, 1e-6 * 3.7 * g.quantile_99);
+  // at most 3000 of the 20000 measured: every 7th point, 2858 of them
+  const Base_set_gap k = base_set_gap<3, CGAL::Parallel_tag>(dense, fine, Alexa_adamson_projector<3>(), 3000);
+  EXPECT_EQ(k.measured, 2858u);
+  EXPECT_EQ(k.farthest % 7, 0u);
+  EXPECT_NEAR(k.mean, g.mean, 0.2 * g.mean);
+  EXPECT_THROW(base_set_gap<3>(Point_vector<3>(), fine), std::invalid_argument);
 }
 
 // A dense cloud in rows much closer along a row than the rows are apart

@@ -69,7 +69,9 @@ void print_help(std::ostream& os, const po::options_description& visible) {
      << wrap("With --simplify N, the input is first reduced to N of its points by intrinsic farthest point "
              "simplification (each point chosen the farthest, in geodesic distance in the band of the input, "
              "from those chosen before); the first iteration reuses the geodesic Voronoi diagram of that "
-             "simplification for its natural neighbours.",
+             "simplification for its natural neighbours. The tool warns when 1% of the input's points lie more "
+             "than 1% of its bounding-box diagonal from the surface of the base set (the subdivision follows that "
+             "surface), and names the base size that would do.",
              "", "")
      << "\n"
      << wrap("The fast-marching and extrinsic oracles choose their band on the points of each level:", "", "")

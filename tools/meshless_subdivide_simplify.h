@@ -45,6 +45,11 @@ std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporte
   MS::Point_vector<m> base;
   base.reserve(r.indices.size());
   for (std::size_t i : r.indices) base.push_back(points[i]);
+  if (o.oracle != "sphere") {  // (the exact sphere is its own surface)
+    const std::string coarse = meshless_runs::coarse_base_set_warning<m>(points, base, o.band.projection(),
+                                                                         "'" + o.input + "'", "--simplify ");
+    if (!coarse.empty()) report.warn(coarse);
+  }
   points.swap(base);
   return r.natural_neighbor_pairs;
 }

@@ -115,6 +115,20 @@ class Matches_the_tools(unittest.TestCase):
         radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
         self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.5) < 0.01)))
 
+    def test_coarse_base_set(self):
+        # a thin torus (tube radius 0.06): 60 base points cannot hold the
+        # tube, and the module warns as the tool does, naming simplify=
+        a, b = np.meshgrid(np.arange(200), np.arange(12), indexing="ij")
+        u = 2 * np.pi * (a + 0.5 * (b % 2)) / 200
+        v = 2 * np.pi * b / 12
+        r = 1 + 0.06 * np.cos(v)
+        torus = np.column_stack([(r * np.cos(u)).ravel(), (r * np.sin(u)).ravel(), (0.06 * np.sin(v)).ravel()])
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            ms.subdivide(torus, simplify=60)
+        self.assertTrue(any("base set of 60 points is too coarse" in str(w.message) and "simplify=" in str(w.message)
+                            for w in caught), [str(w.message)[:200] for w in caught])
+
     def test_extrinsic_oracle_reciprocal_weights(self):
         self.subdivide_both(sphere_points(400), dict(oracle="extrinsic", weights="reciprocal"),
                             ["--oracle", "extrinsic", "--weights", "reciprocal"])
