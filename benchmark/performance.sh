@@ -62,6 +62,23 @@ for entry in "${benchmarks[@]}"; do
   } >> "$tmp"
   rm -f "$log"
 done
+# what a user runs on a real shape, when the data set is unpacked (scripts/real_shapes.sh does)
+meshes="${MESHLESS_MESH_DIR:-$build/data/data/meshes}"
+{
+  echo
+  echo "## meshless_subdivide on real shapes"
+  echo
+  echo "\`meshless_subdivide MESH.off OUT.ply --simplify 2000 --iterations 2\` on the"
+  echo "vertex clouds of five of CGAL's meshes (\`benchmark/real_shapes_tool.sh\`),"
+  echo "the whole tool: reading, simplification, two iterations, normals, writing."
+  echo
+  if [ -s "$meshes/armadillo.off" ]; then
+    echo "performance.sh: running real_shapes_tool.sh" >&2
+    bash "$repo/benchmark/real_shapes_tool.sh" "$build" "$meshes"
+  else
+    echo "Not run: the meshes are not unpacked in $meshes (run \`scripts/real_shapes.sh\` first)."
+  fi
+} >> "$tmp"
 mv "$tmp" "$out"
 trap - EXIT
 echo "performance.sh: wrote $out" >&2

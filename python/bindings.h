@@ -66,6 +66,7 @@ struct Simplification {
   std::vector<std::size_t> indices;  // into the input, in the order chosen
   Pairs natural_neighbor_pairs;      // of positions in `indices`
   std::vector<std::string> warnings;
+  MS::Farthest_point_simplification_result result;  // the whole result (its surfaces), indices and pairs moved out
 };
 
 /// subdivides `points` with the oracle `oracle` and the settings `s`; the
@@ -129,6 +130,7 @@ Simplification simplify(const MS::Point_vector<m>& points, std::size_t size, dou
   s.indices = std::move(r.indices);
   s.natural_neighbor_pairs = std::move(r.natural_neighbor_pairs);
   s.warnings = std::move(r.warnings);
+  s.result = std::move(r);
   return s;
 }
 

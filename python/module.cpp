@@ -309,6 +309,7 @@ py::object subdivide(const Array& input, int iterations, const std::string& orac
         if (base > 0) {
           Simplification r = meshless_python::simplify<M>(pts, base, 0., 0, settings.band);
           for (std::string& w : r.warnings) warnings.push_back(std::move(w));
+          meshless_runs::throw_if_separate_surfaces(r.result);  // (close sheets: subdivide_surfaces() below)
           MS::Point_vector<M> chosen;
           chosen.reserve(r.indices.size());
           for (std::size_t i : r.indices) chosen.push_back(pts[i]);

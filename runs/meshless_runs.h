@@ -22,12 +22,14 @@
 #include <CGAL/Meshless_subdivision/Fast_marching_statistics.h>
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/Progress.h>
+#include <CGAL/Meshless_subdivision/Separate_surfaces.h>
 #include <CGAL/Meshless_subdivision/farthest_point_simplification.h>
 
 #include <array>
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -120,6 +122,25 @@ bool subdivide_points(MS::Point_vector<m>& points, const Subdivision_settings& s
 template <int m>
 MS::Farthest_point_simplification_result simplify_points(const MS::Point_vector<m>& points,
                                                          const MS::Farthest_point_simplification_parameters& parameters);
+
+/// throws `MS::Separate_surfaces`, with the surface of each input point,
+/// when the simplification `r` found its input to be surfaces held apart
+/// by its band (`r.number_of_surfaces` > 1): close sheets, which the base
+/// points' spacing may join, to be simplified and subdivided each on its own.
+inline void throw_if_separate_surfaces(const MS::Farthest_point_simplification_result& r) {
+  if (r.number_of_surfaces < 2) return;
+  std::vector<std::size_t> size(r.number_of_surfaces, 0);
+  for (std::size_t s : r.surfaces) ++size[s];
+  std::ostringstream os;
+  os.precision(3);
+  os << "the band of the input separates it into " << r.number_of_surfaces << " surfaces (";
+  for (std::size_t s = 0; s < size.size() && s < 8; ++s) os << (s ? ", " : "") << size[s];
+  os << (size.size() > 8 ? ", ..." : "") << " points), each sampled on its own and facing each other across a gap of "
+     << "at least " << r.surface_gap
+     << ": they are separate surfaces, such as close sheets, which the base points' spacing would join; "
+        "simplify and subdivide each surface on its own";
+  throw MS::Separate_surfaces(os.str(), r.surfaces, r.number_of_surfaces);
+}
 
 /// the largest gap, relative to the input's bounding-box diagonal, that
 /// 99% of the input's points may keep from the surface of a base set chosen

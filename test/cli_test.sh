@@ -955,6 +955,28 @@ else
   fail "nested spheres two spacings apart" "exit $?; $(head -c 300 "$work/stderr")"
 fi
 expect_refusal "nested spheres with --expect-connected" 2 "separate surfaces" "$work/nested.xyz" "$o" --expect-connected
+# Close sheets with --simplify: 2000 sphere points and a turned copy 1.3
+# times as large (0.3 apart, about three spacings), simplified to 300 points,
+# whose spacing (about 0.3) would join the spheres: the simplification's band
+# holds them apart, and each sphere is simplified and subdivided on its own,
+# no output point between them (simplified first without the split, all
+# 1299 output points lie between them).
+sphere_points 2000 > "$work/nested_dense.xyz"
+awk '{ printf "%.17g %.17g %.17g\n", 1.3 * $2, 1.3 * $3, 1.3 * $1 }' "$work/nested_dense.xyz" > "$work/outer.xyz"
+cat "$work/outer.xyz" >> "$work/nested_dense.xyz"
+if run "$work/nested_dense.xyz" "$work/nested_simplified.xyz" --simplify 300; then
+  count=$(wc -l < "$work/nested_simplified.xyz")
+  between=$(awk '{ r = sqrt($1 * $1 + $2 * $2 + $3 * $3); if ((r - 1) ^ 2 > 1e-4 && (r - 1.3) ^ 2 > 1e-4) n++ }
+                 END { print n + 0 }' "$work/nested_simplified.xyz")
+  if [ "$between" = 0 ] && [ "$count" -gt 1000 ] &&
+     grep -q "the band of the input separates it into 2 surfaces (2000, 2000 points)" "$work/stderr"; then
+    pass "nested spheres, --simplify 300: each simplified and subdivided on its own, $count points, none between them"
+  else
+    fail "nested spheres, --simplify 300" "$count points, $between between the spheres; $(grep -m 1 'surfaces' "$work/stderr" | head -c 300)"
+  fi
+else
+  fail "nested spheres, --simplify 300" "exit $?; $(head -c 300 "$work/stderr")"
+fi
 # Two parts whose spacings differ 100 times: the sphere and a copy of it
 # scaled by 0.01, 3 away.  Each part is subdivided at its own spacing: the
 # second part's output, scaled back, is the lone sphere's within 1e-6.

@@ -595,6 +595,32 @@ TEST(Farthest_point_simplification, SeparateParts) {
   for (const auto& e : res.natural_neighbor_pairs)
     EXPECT_EQ(res.indices[e[0]] < half, res.indices[e[1]] < half) << e[0] << " " << e[1];
   EXPECT_FALSE(res.natural_neighbor_pairs.empty());
+  EXPECT_EQ(res.number_of_surfaces, 0u);  // parts 1 apart: not close sheets facing each other
+  EXPECT_TRUE(res.surfaces.empty());
+}
+
+// Close sheets: a sphere of 2000 points and a turned copy 1.3 times as
+// large, 0.3 (about three spacings) apart.  Simplified to 300 points, whose
+// spacing (about 0.3) would join them, the band holds them apart: each
+// input point is named on its own sphere, no pair joins them; the lone
+// sphere is one surface.
+TEST(Farthest_point_simplification, CloseSheetsAreNamedSurfaces) {
+  const Point_vector<3>& one = sphere_2000();
+  Point_vector<3> pts = one;
+  for (const Vector<3>& p : one) pts.push_back(1.3 * Vector<3>(p[1], p[2], p[0]));
+  Farthest_point_simplification_parameters prm;
+  prm.size = 300;
+  const auto res = farthest_point_simplification<3, CGAL::Parallel_tag>(pts, prm);
+  std::cout << "nested spheres 2 x 2000 -> 300: " << res.number_of_surfaces << " surfaces, gap " << res.surface_gap
+            << "\n";
+  ASSERT_EQ(res.number_of_surfaces, 2u);
+  ASSERT_EQ(res.surfaces.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) ASSERT_EQ(res.surfaces[i], i < one.size() ? 0u : 1u) << i;
+  EXPECT_NEAR(res.surface_gap, 0.3, 0.05);
+  for (const auto& e : res.natural_neighbor_pairs)
+    EXPECT_EQ(res.indices[e[0]] < one.size(), res.indices[e[1]] < one.size()) << e[0] << " " << e[1];
+  const auto lone = farthest_point_simplification<3, CGAL::Parallel_tag>(one, prm);
+  EXPECT_EQ(lone.number_of_surfaces, 0u);
 }
 
 // The progress callback: fractions in [0, 1], non-decreasing, ending at 1;

@@ -42,6 +42,7 @@ std::vector<std::array<std::size_t, 2>> simplify_input(const Options& o, Reporte
      << r.band_vertices << " band vertices; covering radius " << r.covering_radius << ", "
      << r.natural_neighbor_pairs.size() << " natural-neighbour pairs";
   report.say(os.str());
+  meshless_runs::throw_if_separate_surfaces(r);  // (each surface is then simplified on its own: subdivide_surfaces())
   MS::Point_vector<m> base;
   base.reserve(r.indices.size());
   for (std::size_t i : r.indices) base.push_back(points[i]);

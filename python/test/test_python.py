@@ -115,6 +115,19 @@ class Matches_the_tools(unittest.TestCase):
         radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
         self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.5) < 0.01)))
 
+    def test_nested_surfaces_simplified(self):
+        # close sheets with simplify=300: 2000 sphere points and a turned copy
+        # 1.3 times as large; the simplification's band holds them apart, each
+        # sphere simplified and subdivided on its own
+        points = sphere_points(2000)
+        nested = np.vstack([points, 1.3 * points[:, [1, 2, 0]]])
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            self.subdivide_both(nested, dict(simplify=300), ["--simplify", "300"])
+        self.assertTrue(any("separates it into 2 surfaces" in str(w.message) for w in caught))
+        radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
+        self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.3) < 0.01)))
+
     def test_coarse_base_set(self):
         # a thin torus (tube radius 0.06): 60 base points cannot hold the
         # tube, and the module warns as the tool does, naming simplify=

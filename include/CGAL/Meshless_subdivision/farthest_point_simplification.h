@@ -17,8 +17,10 @@
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Point_field_reader.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
+#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
 #include <CGAL/Meshless_subdivision/internal/point_range.h>
+#include <CGAL/Meshless_subdivision/internal/separate_surfaces.h>
 
 #include <CGAL/tags.h>
 
@@ -153,6 +155,18 @@ struct Farthest_point_simplification_result {
   std::size_t vertex_updates = 0;
   /// the warnings of the band (see `Fast_marching_oracle::warnings()`)
   std::vector<std::string> warnings;
+  /// when the band holds the input apart in surfaces that are each sampled
+  /// on their own and face each other across a gap (close sheets: nested
+  /// spheres, parallel planes a few spacings apart; see
+  /// `Separate_surfaces`): the surface of each input point, numbered from 0
+  /// in the order of their first points.  No natural-neighbour pair joins
+  /// two of them, but the base points' own spacing may: subdivide each
+  /// surface on its own.  Empty otherwise (one surface, or parts far apart)
+  std::vector<std::size_t> surfaces;
+  /// the number of those surfaces (0 when `surfaces` is empty)
+  std::size_t number_of_surfaces = 0;
+  /// the shortest distance between input points of two of the surfaces
+  double surface_gap = 0.;
   /// whether `progress` cancelled the simplification
   bool cancelled = false;
   /// the wall-clock time of the whole simplification, in seconds
@@ -205,7 +219,11 @@ inline Fast_marching_oracle_parameters simplification_band(const Farthest_point_
 /// discrete geodesic Voronoi diagram of the chosen points is what the
 /// marches leave in the labels: natural neighbours are the labels that meet
 /// across a band edge, filtered as in `Fast_marching_oracle`
-/// (`min_contact_fraction`, `resolve_crossing_pairs`).
+/// (`min_contact_fraction`, `resolve_crossing_pairs`).  When those pairs
+/// fall into parts that hold each input point of their cells, each part
+/// sampled on its own and facing the others (the oracle's test of close
+/// sheets, see `Separate_surfaces`), the result names each input point's
+/// surface (`surfaces`).
 ///
 /// Cost.  With N band vertices and n input points: the band, O(N) (as the
 /// oracle); the first march, O(N log N); the k-th new cell covers about 1/k
@@ -394,6 +412,38 @@ Farthest_point_simplification_result farthest_point_simplification(
     for (std::size_t p = 0; p < k; ++p)
       for (std::size_t q : graph.neighbors(p))
         if (q > p) result.natural_neighbor_pairs.push_back({p, q});
+
+    // close sheets: the base points' graph in parts that the band holds
+    // apart, each input point in the part of the base point whose cell
+    // holds it (its attached band vertex of smallest distance plus offset)
+    internal::Union_find uf(k);
+    for (const auto& e : result.natural_neighbor_pairs) uf.unite(e[0], e[1]);
+    std::vector<std::size_t> base_part(k), base_size(k, 0);
+    for (std::size_t p = 0; p < k; ++p) ++base_size[base_part[p] = uf.find(p)];
+    const std::size_t small = 8;  // (parts of at most this many points go with a neighbour, as in the oracle)
+    if (std::count_if(base_size.begin(), base_size.end(), [small](std::size_t c) { return c > small; }) > 1) {
+      std::vector<std::size_t> of(n, 0), size(k, 0);
+      std::vector<double> best(n, std::numeric_limits<double>::infinity());
+      for (std::uint32_t v = 0; v < grid.number_of_slots(); ++v) {
+        if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+        const Vector<m> x = grid.position(v);
+        reader.for_each_point_of(v, [&](std::size_t p) {
+          const double t = double(fm.value(v)) + (points[p] - x).norm();
+          if (t < best[p]) {
+            best[p] = t;
+            of[p] = base_part[fm.label(v)];
+          }
+        });
+      }
+      for (std::size_t p = 0; p < n; ++p) ++size[of[p]];
+      internal::Surface_parts found;
+      if (internal::separate_surfaces<m>(points, band.nearest_neighbors(), of, size, small, band.point_grid(),
+                                         2. * band.radius(), d, found)) {
+        result.surfaces = std::move(found.part);
+        result.number_of_surfaces = found.surfaces;
+        result.surface_gap = found.gap;
+      }
+    }
   }
   if (!result.cancelled && parameters.progress) {
     Progress done;
