@@ -102,31 +102,30 @@ class Matches_the_tools(unittest.TestCase):
             warnings.simplefilter("ignore")
             self.subdivide_both(np.vstack([points, points + [3.0, 0.0, 0.0]]), dict(threads=2), ["--threads", "2"])
 
-    def test_nested_surfaces(self):
-        # close sheets: a sphere and a turned copy 1.5 times as large (two
-        # spacings apart), each subdivided on its own as the tool does, none
-        # of the output between them
-        points = sphere_points(400)
-        nested = np.vstack([points, 1.5 * points[:, [1, 2, 0]]])
+    def subdivide_nested_spheres(self, n, scale, python_args, tool_args, said):
+        # n sphere points and a turned copy `scale` times as large, subdivided
+        # by the module and the tool alike: a warning holds `said`, and no
+        # output point lies between the spheres (all within 0.01 of radius 1
+        # or `scale`)
+        points = sphere_points(n)
+        nested = np.vstack([points, scale * points[:, [1, 2, 0]]])
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            self.subdivide_both(nested, dict(threads=2), ["--threads", "2"])
-        self.assertTrue(any("separates the points into 2 surfaces" in str(w.message) for w in caught))
+            self.subdivide_both(nested, python_args, tool_args)
+        self.assertTrue(any(said in str(w.message) for w in caught))
         radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
-        self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.5) < 0.01)))
+        self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - scale) < 0.01)))
+
+    def test_nested_surfaces(self):
+        # close sheets two spacings apart, each subdivided on its own as the tool does
+        self.subdivide_nested_spheres(400, 1.5, dict(threads=2), ["--threads", "2"],
+                                      "separates the points into 2 surfaces")
 
     def test_nested_surfaces_simplified(self):
-        # close sheets with simplify=300: 2000 sphere points and a turned copy
-        # 1.3 times as large; the simplification's band holds them apart, each
-        # sphere simplified and subdivided on its own
-        points = sphere_points(2000)
-        nested = np.vstack([points, 1.3 * points[:, [1, 2, 0]]])
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            self.subdivide_both(nested, dict(simplify=300), ["--simplify", "300"])
-        self.assertTrue(any("separates it into 2 surfaces" in str(w.message) for w in caught))
-        radii = np.linalg.norm(np.loadtxt(self.output), axis=1)
-        self.assertTrue(np.all((np.abs(radii - 1.0) < 0.01) | (np.abs(radii - 1.3) < 0.01)))
+        # close sheets with simplify=300: the simplification's band holds them
+        # apart, each sphere simplified and subdivided on its own
+        self.subdivide_nested_spheres(2000, 1.3, dict(simplify=300), ["--simplify", "300"],
+                                      "separates it into 2 surfaces")
 
     def test_coarse_base_set(self):
         # a thin torus (tube radius 0.06): 60 base points cannot hold the
