@@ -17,7 +17,6 @@
 #include <CGAL/Meshless_subdivision/internal/Offset_band.h>
 #include <CGAL/Meshless_subdivision/internal/Point_field_reader.h>
 #include <CGAL/Meshless_subdivision/internal/Sparse_band_grid.h>
-#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 #include <CGAL/Meshless_subdivision/internal/neighbor_graph.h>
 #include <CGAL/Meshless_subdivision/internal/point_range.h>
 #include <CGAL/Meshless_subdivision/internal/separate_surfaces.h>
@@ -413,36 +412,12 @@ Farthest_point_simplification_result farthest_point_simplification(
       for (std::size_t q : graph.neighbors(p))
         if (q > p) result.natural_neighbor_pairs.push_back({p, q});
 
-    // close sheets: the base points' graph in parts that the band holds
-    // apart, each input point in the part of the base point whose cell
-    // holds it (its attached band vertex of smallest distance plus offset)
-    internal::Union_find uf(k);
-    for (const auto& e : result.natural_neighbor_pairs) uf.unite(e[0], e[1]);
-    std::vector<std::size_t> base_part(k), base_size(k, 0);
-    for (std::size_t p = 0; p < k; ++p) ++base_size[base_part[p] = uf.find(p)];
-    const std::size_t small = 8;  // (parts of at most this many points go with a neighbour, as in the oracle)
-    if (std::count_if(base_size.begin(), base_size.end(), [small](std::size_t c) { return c > small; }) > 1) {
-      std::vector<std::size_t> of(n, 0), size(k, 0);
-      std::vector<double> best(n, std::numeric_limits<double>::infinity());
-      for (std::uint32_t v = 0; v < grid.number_of_slots(); ++v) {
-        if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
-        const Vector<m> x = grid.position(v);
-        reader.for_each_point_of(v, [&](std::size_t p) {
-          const double t = double(fm.value(v)) + (points[p] - x).norm();
-          if (t < best[p]) {
-            best[p] = t;
-            of[p] = base_part[fm.label(v)];
-          }
-        });
-      }
-      for (std::size_t p = 0; p < n; ++p) ++size[of[p]];
-      internal::Surface_parts found;
-      if (internal::separate_surfaces<m>(points, band.nearest_neighbors(), of, size, small, band.point_grid(),
-                                         2. * band.radius(), d, found)) {
-        result.surfaces = std::move(found.part);
-        result.number_of_surfaces = found.surfaces;
-        result.surface_gap = found.gap;
-      }
+    // close sheets: the base points' graph in parts that the band holds apart
+    internal::Surface_parts found;
+    if (internal::cell_surfaces<m>(points, band, fm, reader, result.natural_neighbor_pairs, k, found)) {
+      result.surfaces = std::move(found.part);
+      result.number_of_surfaces = found.surfaces;
+      result.surface_gap = found.gap;
     }
   }
   if (!result.cancelled && parameters.progress) {

@@ -11,10 +11,13 @@
 #include <CGAL/Meshless_subdivision/Point_traits.h>
 #include <CGAL/Meshless_subdivision/internal/Chart_neighbors.h>
 #include <CGAL/Meshless_subdivision/internal/Neighbor_search.h>
+#include <CGAL/Meshless_subdivision/internal/band_connectivity.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -98,6 +101,44 @@ bool separate_surfaces(const Point_vector<m>& points, const K_nearest_neighbors<
   found.size.assign(found.surfaces, 0);
   for (std::size_t i = 0; i < n; ++i) ++found.size[found.part[i]];
   return true;
+}
+
+/// returns whether the input `points` of a farthest point simplification
+/// are separate surfaces, and if so labels them in `found`: when the
+/// natural-neighbour `pairs` of its `k` chosen points fall into parts of
+/// more than 8 points, each input point goes to the part of the chosen
+/// point whose cell holds it (its attached band vertex, in `reader`, of
+/// smallest distance of the labelled march `fm` plus offset), and
+/// `separate_surfaces()` tests those parts on the input points with the
+/// band's neighbours, within twice the band radius.
+template <int m, class Band, class Marching, class Reader>
+bool cell_surfaces(const Point_vector<m>& points, const Band& band, const Marching& fm, const Reader& reader,
+                   const std::vector<std::array<std::size_t, 2>>& pairs, std::size_t k, Surface_parts& found) {
+  const std::size_t n = points.size();
+  Union_find uf(k);
+  for (const auto& e : pairs) uf.unite(e[0], e[1]);
+  std::vector<std::size_t> base_part(k), base_size(k, 0);
+  for (std::size_t p = 0; p < k; ++p) ++base_size[base_part[p] = uf.find(p)];
+  constexpr std::size_t small = 8;  // (parts of at most this many points go with a neighbour, as in the oracle)
+  if (std::count_if(base_size.begin(), base_size.end(), [](std::size_t c) { return c > small; }) < 2)
+    return false;
+  const auto& grid = band.grid();
+  std::vector<std::size_t> of(n, 0), size(k, 0);
+  std::vector<double> best(n, std::numeric_limits<double>::infinity());
+  for (std::uint32_t v = 0; v < grid.number_of_slots(); ++v) {
+    if (!grid.in_band(v) || !fm.is_finalised(v)) continue;
+    const Vector<m> x = grid.position(v);
+    reader.for_each_point_of(v, [&](std::size_t p) {
+      const double t = double(fm.value(v)) + (points[p] - x).norm();
+      if (t < best[p]) {
+        best[p] = t;
+        of[p] = base_part[fm.label(v)];
+      }
+    });
+  }
+  for (std::size_t p = 0; p < n; ++p) ++size[of[p]];
+  return separate_surfaces<m>(points, band.nearest_neighbors(), of, size, small, band.point_grid(), 2. * band.radius(),
+                              band.parameters().manifold_dimension, found);
 }
 
 }  // namespace internal
